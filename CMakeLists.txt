@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.20)
+project(voidspan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VOIDSPAN_WERROR "Treat warnings as errors (CI)" OFF)
+option(VOIDSPAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(VOIDSPAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VOIDSPAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+# Project-wide warning and sanitizer flags, applied through one interface target so
+# that third-party headers are not affected.
+add_library(voidspan_warnings INTERFACE)
+target_compile_options(voidspan_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${VOIDSPAN_WERROR}>:-Werror>)
+if(VOIDSPAN_SANITIZE)
+  target_compile_options(voidspan_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(voidspan_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_subdirectory(analytical)
+add_subdirectory(dem_fem)
+add_subdirectory(cli)
+
+if(VOIDSPAN_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VOIDSPAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+// `voidspan check CONFIG.json`: validate a config of any kind, print it resolved.
+#include <iostream>
+
+#include "commands.h"
+#include "version.h"
+
+namespace voidspan::cli {
+
+std::string version_string() { return std::string("voidspan ") + kVersion; }
+
+Json resolve_any_config(const Json& doc, const std::string& source) {
+  auto it = doc.find("kind");
+  if (it == doc.end() || !it->is_string()) {
+    throw InputError(source + ": /kind: is required (\"design\" or \"scene\"), it says what the config describes");
+  }
+  const std::string kind = it->get<std::string>();
+  if (kind == "design") return resolve_design_config_json(doc, source);
+  if (kind == "scene") return resolve_scene_config_json(doc, source);
+  std::string msg = source + ": /kind: must be \"design\" or \"scene\", got \"" + kind + "\"";
+  if (auto hint = did_you_mean(kind, {"design", "scene"})) msg += " (did you mean \"" + *hint + "\"?)";
+  throw InputError(msg);
+}
+
+void add_check_command(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("check", "Validate a config (any kind) and print it resolved with defaults");
+  static std::string path;
+  cmd->add_option("CONFIG", path, "JSON config file")->required();
+  cmd->callback([&action] {
+    action = [] {
+      const Json doc = load_json_file(path);
+      const Json resolved = resolve_any_config(doc, path);
+      std::cout << resolved.dump(2) << '\n';
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace voidspan::cli

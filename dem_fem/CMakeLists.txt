@@ -1,0 +1,11 @@
+# The FEM-DEM engine: every .cpp below dem_fem/ (one folder per concern, see
+# docs/architecture in README). OpenMP is used by the hot loops.
+file(GLOB_RECURSE VOIDSPAN_DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(VOIDSPAN_DEM_SOURCES)
+  add_library(voidspan_dem_fem STATIC ${VOIDSPAN_DEM_SOURCES})
+  target_include_directories(voidspan_dem_fem PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(voidspan_dem_fem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE voidspan_warnings)
+else()
+  add_library(voidspan_dem_fem INTERFACE)
+  target_include_directories(voidspan_dem_fem INTERFACE ${PROJECT_SOURCE_DIR})
+endif()

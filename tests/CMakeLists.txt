@@ -1,0 +1,32 @@
+include(GoogleTest)
+
+# One GoogleTest executable per part; test files are picked up by folder so that
+# adding a test never needs a CMake edit.
+function(voidspan_add_test_exe name)
+  cmake_parse_arguments(ARG "" "" "DIRS;LIBS" ${ARGN})
+  set(srcs)
+  foreach(d ${ARG_DIRS})
+    file(GLOB s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/*.cpp)
+    list(APPEND srcs ${s})
+  endforeach()
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(${name} ${srcs})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main voidspan_warnings)
+  target_compile_definitions(${name} PRIVATE VOIDSPAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+endfunction()
+
+voidspan_add_test_exe(voidspan_tests_analytical
+  DIRS unit/analytical validation/analytical LIBS voidspan_analytical GSL::gsl)
+voidspan_add_test_exe(voidspan_tests_dem
+  DIRS unit/dem validation/dem regression/dem LIBS voidspan_dem_fem)
+voidspan_add_test_exe(voidspan_tests_cli
+  DIRS unit/cli LIBS voidspan_cli)
+
+# Tests through the real executable (every data/examples/*.json, bad inputs, outputs).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
