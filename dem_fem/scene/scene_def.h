@@ -1,0 +1,151 @@
+// Scene definition: the typed, SI input of the DEM engine (no JSON here; the CLI's
+// scene reader fills these structs and validates ranges). Defaults are the values a
+// reader uses when a field is absent.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace voidspan::dem {
+
+using Vec3d = std::array<double, 3>;
+
+/// Viscous contact damping. LAMMPS gran/hooke uses a mass-proportional rate:
+/// F = -m_eff * gamma * v, so `rate_per_s` reproduces it exactly; `ratio` gives
+/// c = 2 zeta sqrt(m_eff k); `restitution` is converted to zeta = -ln e / sqrt(pi^2 + ln^2 e).
+struct ViscousDampingDef {
+  enum class Mode { none, ratio, restitution, rate };
+  Mode mode = Mode::none;
+  double normal = 0.0;      ///< zeta_n, e_n or gamma_n [1/s] depending on mode
+  double tangential = 0.0;  ///< zeta_t or gamma_t [1/s]; restitution mode: tangential zeta = normal zeta
+};
+
+struct MaterialDef {
+  std::string name = "default";
+  double density_kg_per_m3 = 2650.0;           ///< > 0
+  double normal_stiffness_N_per_m = 1e6;        ///< k_n > 0 (per contact, constant)
+  double tangential_stiffness_N_per_m = 5e5;    ///< k_t >= 0
+  double friction_coefficient = 0.5;            ///< mu >= 0 (Coulomb)
+  ViscousDampingDef viscous;                    ///< optional contact dashpots
+};
+
+/// Degrees of freedom a particle group may lose (kept outside the integrated ranges).
+enum class Mobility {
+  free,           ///< translation + rotation
+  no_rotation,    ///< translation only
+  vertical_only,  ///< z translation only, no rotation (the paper's subsoil spheres)
+  fixed           ///< does not move at all
+};
+
+/// Shape of a rigid cluster in its body frame: member sphere offsets and radii,
+/// expressed for a cluster of nominal size 1 (diameter of the member spheres = 1
+/// when scale = D). Default: two spheres of radius R with centre distance d = R
+/// (cluster length 1.5 D).
+struct ClusterShapeDef {
+  std::vector<Vec3d> offsets = {{0.0, 0.0, -0.25}, {0.0, 0.0, 0.25}};  ///< in units of D
+  std::vector<double> radii = {0.5, 0.5};                               ///< in units of D
+};
+
+/// Where particles come from.
+struct ParticleSourceDef {
+  enum class Kind { file, random_cloud, lattice, list };
+  Kind kind = Kind::file;
+  std::string material = "default";
+  Mobility mobility = Mobility::free;
+  bool clusters = false;  ///< true: each item is a rigid cluster of `cluster_shape`
+  ClusterShapeDef cluster_shape;
+
+  // file: "# N lx ly lz" header then "x y z r" per line (SI). With clusters, r is D/2.
+  std::string path;
+
+  // random_cloud: seeded, non-overlapping, in an axis-aligned box.
+  std::uint64_t seed = 1;
+  std::int64_t count = 0;
+  Vec3d box_min{0, 0, 0}, box_max{1, 1, 1};
+  double diameter_min_m = 0.02, diameter_max_m = 0.02;  ///< uniform in [min, max]
+  int max_attempts_per_particle = 1000;                 ///< then the request is an input error
+
+  // lattice: simple cubic, `spacing_m` apart, `counts` per axis starting at `origin`.
+  Vec3d origin{0, 0, 0};
+  std::array<int, 3> counts{1, 1, 1};
+  double spacing_m = 0.02;
+  double diameter_m = 0.02;
+
+  // list: explicit particles (tests, small scenes): centre, diameter, velocity, spin.
+  struct Item {
+    Vec3d position{0, 0, 0};
+    double diameter_m = 0.02;
+    Vec3d velocity{0, 0, 0};
+    Vec3d angular_velocity{0, 0, 0};
+    Vec3d axis{0, 0, 1};  ///< cluster body z-axis direction in the world frame
+  };
+  std::vector<Item> items;
+};
+
+struct WallDef {
+  enum class Kind { plane, box };
+  Kind kind = Kind::plane;
+  std::string name;
+  std::string material = "default";
+  // plane: a point and the unit normal pointing into the domain (towards particles).
+  Vec3d point{0, 0, 0};
+  Vec3d normal{0, 0, 1};
+  // box: six inward planes of [box_min, box_max], named name.xmin ... name.zmax.
+  Vec3d box_min{0, 0, 0}, box_max{1, 1, 1};
+  Vec3d velocity_m_per_s{0, 0, 0};  ///< prescribed translation velocity (0 = fixed)
+};
+
+struct RunDef {
+  std::optional<std::int64_t> steps;               ///< run length in steps, or
+  std::optional<double> time_s;                    ///< in simulated time, or
+  std::optional<double> unbalanced_force_ratio;    ///< until the ratio falls below this
+  std::int64_t max_steps = 10'000'000;             ///< guard for the ratio criterion
+};
+
+struct TimeStepDef {
+  std::optional<double> dt_s;  ///< user dt; above the stable limit = input error
+  double safety_factor = 0.2;  ///< dt = safety * sqrt(min m / max k) when dt_s absent
+};
+
+struct DampingDef {
+  double local_alpha = 0.0;  ///< Cundall local non-viscous damping, [0, 1)
+};
+
+struct DomainDef {
+  enum class LeavePolicy { error, warn, remove };
+  std::optional<Vec3d> min, max;  ///< absent = bounding box of walls / particles, enlarged
+  LeavePolicy leave_policy = LeavePolicy::error;
+};
+
+struct NeighborDef {
+  double skin_m = 0.0;          ///< 0 = automatic (0.2 * min radius)
+  int sort_every_rebuilds = 50; ///< spatial sort period
+};
+
+struct OutputDef {
+  std::string directory;             ///< empty = no files
+  std::int64_t vtu_every_steps = 0;  ///< 0 = none
+  std::int64_t csv_every_steps = 0;  ///< 0 = none
+  std::int64_t checkpoint_every_steps = 0;
+  bool contacts_in_vtu = true;
+};
+
+struct SceneDef {
+  std::vector<MaterialDef> materials{MaterialDef{}};
+  std::vector<ParticleSourceDef> sources;
+  std::vector<WallDef> walls;
+  Vec3d gravity_m_per_s2{0.0, 0.0, -9.81};
+  TimeStepDef time_step;
+  DampingDef damping;
+  RunDef run;
+  DomainDef domain;
+  NeighborDef neighbors;
+  OutputDef output;
+  int threads = 1;
+  std::optional<std::string> restart_from;  ///< checkpoint file to resume from
+};
+
+}  // namespace voidspan::dem
