@@ -86,6 +86,11 @@ struct ChecksDef {
   double pullout_factor_required = 1.0;           ///< required T_cap / T_A
   double bs8006_lambda = 1.0;                     ///< lambda of BS 8006 (0.67 often used for circular)
   std::optional<double> allowed_settlement_m;     ///< input of the RAFAEL inverse design
+  // BS 8006 bond length L_b = f_n f_p T / (sigma_v (alpha_u tan d_u + alpha_l tan d_l))
+  double bond_factor_fn = 1.0;    ///< f_n, economic ramification factor
+  double bond_factor_fp = 1.0;    ///< f_p, pull-out partial factor
+  double bond_alpha_upper = 1.0;  ///< interaction coefficient, upper face
+  double bond_alpha_lower = 1.0;  ///< interaction coefficient, lower face
 };
 
 struct DesignInput {
@@ -107,13 +112,14 @@ enum class Status { ok, ok_with_sliding, anchorage_failure };
 struct AnchorSideResult {
   Regime regime = Regime::none;
   std::optional<double> length_m;         ///< empty = infinite
-  double edge_displacement_m = 0.0;       ///< U: displacement of the sheet at the edge towards the cavity
+  double edge_displacement_m = 0.0;       ///< U: displacement of the sheet at the edge towards the cavity (includes sliding_m)
   double mobilised_length_m = 0.0;        ///< s_p: fully mobilised (plastic) length
   double decay_length_m = 0.0;            ///< distance where T falls below 1 % of T_A
-  double free_end_displacement_m = 0.0;   ///< u_end (0 for infinite)
+  double free_end_displacement_m = 0.0;   ///< u_end (0 for infinite; includes sliding_m)
   double capacity_N_per_m = 0.0;          ///< tau_max * LG (inf for infinite)
   double pullout_safety_factor = 0.0;     ///< T_cap / T_A (inf for infinite)
   double sliding_m = 0.0;                 ///< rigid slip beyond capacity (sliding regime)
+  double elastic_length_m = 0.0;          ///< L_e = LG - s_p (finite), inf for infinite
 };
 
 /// Profiles along the sheet, x measured from the cavity centre (m). Edge points
@@ -171,7 +177,11 @@ struct DesignResult {
   std::vector<CheckResult> checks;
   Profile profile;
 
+  std::optional<double> bond_length_m;   ///< BS 8006 bond (anchorage) length
+
   int root_iterations = 0;  ///< Brent iterations of the compatibility solve
+  bool converged = true;    ///< the main root met its tolerance
+  double compatibility_residual_m = 0.0;  ///< S0 - L - U_l - U_r at the solution (BV)
   std::vector<std::string> assumptions;  ///< human-readable switches and assumptions used
 };
 

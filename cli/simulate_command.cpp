@@ -1,22 +1,162 @@
-// `voidspan simulate SCENE.json`: placeholder until the DEM engine lands (issue 3).
+// `voidspan simulate SCENE.json [--out DIR] [--threads N] [--json] [--steps N]`:
+// read and validate the scene, build the engine, run it with the output observer,
+// report how it ended. Exit codes: 0 ok, 1 runtime failure, 2 invalid input.
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
 #include "commands.h"
+#include "dem_fem/scene/errors.h"
+#include "dem_fem/scene/simulation.h"
+#include "scene_config.h"
+#include "simulate_observer.h"
 
 namespace voidspan::cli {
 
-Json resolve_scene_config_json(const Json&, const std::string& source) {
-  throw InputError(source + ": /kind: \"scene\" configs are not supported yet by this build");
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SimulateOptions {
+  std::string scene;
+  std::string out;
+  int threads = 0;          // 0 = as in the scene
+  std::int64_t steps = -1;  // -1 = as in the scene
+  bool json = false;
+};
+
+/// Command-line overrides win over the scene; the resolved config records what ran.
+void apply_overrides(const SimulateOptions& o, SceneConfig& cfg) {
+  if (o.threads > 0) {
+    cfg.def.threads = o.threads;
+    cfg.resolved["threads"] = o.threads;
+  }
+  if (o.steps >= 0) {
+    cfg.def.run = dem::RunDef{};
+    cfg.def.run.steps = o.steps;
+    cfg.resolved["run"] = Json{{"steps", o.steps}, {"time_s", nullptr},
+                               {"unbalanced_force_ratio", nullptr}, {"max_steps", cfg.def.run.max_steps}};
+  }
+  std::string dir = o.out;
+  if (dir.empty()) dir = cfg.def.output.directory;
+  if (dir.empty()) dir = fs::path(o.scene).stem().string() + "_out";  // in the working directory
+  cfg.def.output.directory = fs::absolute(dir).lexically_normal().string();
+  cfg.resolved["output"]["directory"] = cfg.def.output.directory;
 }
 
+std::int64_t planned_steps(const dem::RunDef& run, double dt) {
+  if (run.steps) return *run.steps;
+  if (run.time_s && dt > 0) return static_cast<std::int64_t>(std::ceil(*run.time_s / dt - 1e-9));
+  return 0;
+}
+
+const char* reason_name(dem::StopReason r) {
+  switch (r) {
+    case dem::StopReason::steps: return "steps";
+    case dem::StopReason::time: return "time";
+    case dem::StopReason::unbalanced_force: return "unbalanced_force";
+    case dem::StopReason::max_steps: return "max_steps";
+  }
+  return "unknown";
+}
+
+Json summary_json(const dem::Simulation& sim, const dem::RunSummary& s, int threads,
+                  const std::string& out_dir) {
+  const auto p = dem::particles(sim);
+  double max_z = p.size() ? -1e300 : 0.0;
+  for (double z : p.z) max_z = std::max(max_z, z);
+  const auto& e = s.energies;
+  Json j;
+  j["steps"] = s.final_step;
+  j["steps_run"] = s.steps_run;
+  j["time_s"] = s.simulated_time_s;
+  j["dt_s"] = dem::time_step_s(sim);
+  j["particles"] = p.size();
+  j["clusters"] = dem::clusters(sim).size();
+  j["contacts"] = dem::contact_count(sim);
+  j["coordination_number"] = dem::coordination_number(sim);
+  j["kinetic_energy_J"] = e.kinetic();
+  j["kinetic_translational_J"] = e.kinetic_translational;
+  j["elastic_energy_J"] = e.elastic_contact;
+  j["energy_relative_residual"] = e.relative_residual();
+  j["unbalanced_force_ratio"] = s.final_unbalanced_force_ratio;
+  j["max_z_m"] = max_z;
+  j["stop_reason"] = reason_name(s.reason);
+  j["wall_time_s"] = s.wall_seconds;
+  j["particle_steps_per_s"] = s.particle_steps_per_s;
+  j["threads"] = threads;
+  j["output_dir"] = out_dir;
+  j["warnings"] = s.warnings;
+  Json stages = Json::array();
+  for (const auto& t : s.timings) stages.push_back({{"name", t.name}, {"seconds", t.seconds}, {"calls", t.calls}});
+  j["stages"] = stages;
+  return j;
+}
+
+int simulate(const SimulateOptions& opt) {
+  const Json doc = load_json_file(opt.scene);
+  SceneConfig cfg = read_scene_config(doc, opt.scene);
+  apply_overrides(opt, cfg);
+  const dem::SceneDef& def = cfg.def;
+  const std::string& dir = def.output.directory;
+  dem::Simulation sim;
+  try {
+    sim = dem::build_simulation(def);
+  } catch (const dem::SceneError& e) {
+    throw InputError(opt.scene + ": " + e.what());
+  }
+  // Only a scene that builds gets an output directory: invalid input leaves no files.
+  fs::create_directories(dir);
+  {
+    Json resolved = cfg.resolved;
+    resolved["version"] = version_string();
+    std::ofstream(fs::path(dir) / "resolved_config.json") << resolved.dump(2) << '\n';
+  }
+  SimulateObserver observer(def, dir, planned_steps(def.run, dem::time_step_s(sim)), isatty(STDERR_FILENO) == 1);
+  dem::RunSummary summary;
+  try {
+    summary = dem::run(sim, def.run, observer);
+  } catch (const dem::SimulationFailure& e) {
+    std::cerr << "voidspan: simulation failed: " << e.what() << '\n';
+    try {
+      std::cerr << "voidspan: " << observer.write_last_good(sim) << '\n';
+    } catch (const std::exception& w) {
+      std::cerr << "voidspan: could not write the last good state: " << w.what() << '\n';
+    }
+    return kExitRuntime;
+  } catch (const dem::SceneError& e) {  // e.g. a checkpoint rejected when the run starts
+    throw InputError(opt.scene + ": " + e.what());
+  }
+
+  const Json j = summary_json(sim, summary, def.threads, dir);
+  // With --json stdout carries only the summary object; the human report goes to stderr.
+  std::ostream& report = opt.json ? std::cerr : std::cout;
+  report << "voidspan: " << j["steps_run"] << " steps (stop: " << j["stop_reason"].get<std::string>()
+         << "), t = " << summary.simulated_time_s << " s, " << j["particles"] << " spheres, "
+         << j["contacts"] << " contacts, E_kin = " << j["kinetic_energy_J"].get<double>() << " J, "
+         << summary.wall_seconds << " s wall, " << summary.particle_steps_per_s << " particle-steps/s on "
+         << def.threads << (def.threads == 1 ? " thread\n" : " threads\n");
+  for (const auto& w : summary.warnings) report << "voidspan: warning: " << w << '\n';
+  report << dem::format_stage_table(summary.timings);
+  report << "voidspan: outputs in " << dir << '\n';
+  if (opt.json) std::cout << j.dump(2) << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
 void add_simulate_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("simulate", "Run a DEM / FEM-DEM scene");
-  static std::string path;
-  cmd->add_option("SCENE", path, "JSON scene file")->required();
-  cmd->callback([&action] {
-    action = [] {
-      throw InputError(path + ": the simulate command is not available in this build yet");
-      return kExitInput;
-    };
-  });
+  auto* cmd = app.add_subcommand("simulate", "Run a DEM scene (kind \"scene\"); writes outputs and a run summary");
+  static SimulateOptions opt;
+  cmd->add_option("SCENE", opt.scene, "JSON scene file")->required();
+  cmd->add_option("--out", opt.out, "output directory (default: the scene's output.directory, else ./<scene>_out)");
+  cmd->add_option("--threads", opt.threads, "threads (overrides the scene's \"threads\")")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", opt.steps, "run exactly N steps (overrides the scene's \"run\")")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", opt.json, "print one JSON summary object on stdout at the end");
+  cmd->callback([&action] { action = [] { return simulate(opt); }; });
 }
 
 }  // namespace voidspan::cli

@@ -131,6 +131,9 @@ struct OutputDef {
   std::int64_t csv_every_steps = 0;  ///< 0 = none
   std::int64_t checkpoint_every_steps = 0;
   bool contacts_in_vtu = true;
+  /// Track the energy ledger (friction, damping, gravity and wall work) every step.
+  /// Off saves ~5-10 % of the step in contact-heavy scenes (benchmarks).
+  bool energy_ledger = true;
 };
 
 struct SceneDef {

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# Peer benchmark (never part of ctest): voidspan vs LAMMPS on the same settled bed of
+# 10,000 spheres (bench/lammps/lammps_packed.in <-> data/examples/bench_packed_10000.json,
+# identical physics), on 1 and 2 threads/ranks; then voidspan alone on 10,000 two-sphere
+# clusters. Prints the machine, particle-steps/s, the voidspan/LAMMPS ratio, a physics
+# agreement check (contacts, kinetic energy after the run) and voidspan's stage costs.
+#
+#   bench/bench_dem_vs_lammps.sh [BUILD_DIR]     (default build/; needs a Release build)
+#
+# Installs lammps and openmpi-bin with apt-get when they are missing (needs root).
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD=${1:-$ROOT/build}
+VOIDSPAN=$BUILD/cli/voidspan
+WORK=$(mktemp -d /tmp/voidspan_bench.XXXXXX)
+STEPS=5000
+N_SPHERES=10000
+
+# Physics agreement tolerances: the contact count of a settled bed is robust (2 %);
+# the residual kinetic energy of an almost static bed is a small, noisy number, so only
+# its order of magnitude is compared (factor 2).
+CONTACT_TOL=0.02
+KE_FACTOR=2.0
+
+[[ -x $VOIDSPAN ]] || { echo "no voidspan executable at $VOIDSPAN (build it first: cmake --build $BUILD)" >&2; exit 2; }
+need_pkgs=()
+command -v lmp >/dev/null || need_pkgs+=(lammps)
+command -v mpirun >/dev/null || need_pkgs+=(openmpi-bin)
+if ((${#need_pkgs[@]})); then
+  echo "installing ${need_pkgs[*]} ..." >&2
+  apt-get update -qq && apt-get install -y -qq "${need_pkgs[@]}" >/dev/null
+fi
+command -v jq >/dev/null || { echo "jq is needed to read voidspan's --json summary" >&2; exit 2; }
+
+cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -1)
+echo "machine: $(nproc) cores, ${cpu:-unknown CPU}, $(uname -sr)"
+echo "voidspan: $($VOIDSPAN --version)   LAMMPS: $(lmp -h | sed -n 's/^Large-scale Atomic.*- //p;/^LAMMPS (/p' | head -1)"
+echo "case: $N_SPHERES spheres, $STEPS steps of 1e-5 s (scratch: $WORK)"
+echo
+
+# --- LAMMPS ---------------------------------------------------------------------------
+mpi_flags=()
+[[ $(id -u) == 0 ]] && mpi_flags+=(--allow-run-as-root)
+run_lammps() {  # $1 = ranks; prints "loop_seconds ke contacts max_z"
+  local ranks=$1 log=$WORK/lammps_$1.log
+  (cd "$ROOT/bench/lammps" &&
+     if ((ranks == 1)); then
+       lmp -in lammps_packed.in -var data scene_packed_10000.lmp -var steps $STEPS -log none
+     else
+       mpirun "${mpi_flags[@]}" -np "$ranks" lmp -in lammps_packed.in -var data scene_packed_10000.lmp \
+         -var steps $STEPS -var px "$ranks" -log none
+     fi) >"$log" 2>&1 || { echo "LAMMPS failed, see $log" >&2; exit 1; }
+  local loop final
+  loop=$(grep -m1 "^Loop time of" "$log" | awk '{print $4}')
+  # The line after the "... c_cnsum" header: step atoms ke zmax cnsum (cnsum counts each contact twice).
+  final=$(awk '/c_cnsum/{getline; print; exit}' "$log")
+  echo "$loop $(echo "$final" | awk '{print $3, $5 / 2, $4}')"
+}
+read -r l1_loop l1_ke l1_contacts l1_zmax <<<"$(run_lammps 1)"
+read -r l2_loop l2_ke l2_contacts l2_zmax <<<"$(run_lammps 2)"
+
+# --- voidspan ---------------------------------------------------------------------------
+run_voidspan() {  # $1 = scene, $2 = threads, $3 = tag; writes $WORK/$3.json and .err
+  "$VOIDSPAN" simulate "$ROOT/data/examples/$1" --json --threads "$2" --out "$WORK/$3" \
+    >"$WORK/$3.json" 2>"$WORK/$3.err" || { echo "voidspan failed, see $WORK/$3.err" >&2; exit 1; }
+}
+field() { jq -r ".$2" "$WORK/$1.json"; }
+run_voidspan bench_packed_10000.json 1 spheres_1
+run_voidspan bench_packed_10000.json 2 spheres_2
+run_voidspan bench_clusters_10000.json 1 clusters_1
+run_voidspan bench_clusters_10000.json 2 clusters_2
+
+# --- report -----------------------------------------------------------------------------
+pss() { awk -v n="$N_SPHERES" -v s="$STEPS" -v t="$1" 'BEGIN{printf "%.3g", n * s / t}'; }
+row() { printf "%-30s %7s %9s %10s %18s %10s %12s\n" "$@"; }
+row "case" "threads" "steps" "wall_s" "particle-steps/s" "contacts" "E_kin_J"
+row "LAMMPS spheres" "1 rank" $STEPS "$l1_loop" "$(pss "$l1_loop")" "$l1_contacts" "$l1_ke"
+row "LAMMPS spheres (mpirun)" "2 ranks" $STEPS "$l2_loop" "$(pss "$l2_loop")" "$l2_contacts" "$l2_ke"
+for tag in spheres_1 spheres_2 clusters_1 clusters_2; do
+  name="voidspan ${tag%_*}"
+  [[ $tag == clusters_* ]] && name="voidspan clusters ($(field $tag particles) sph.)"
+  row "$name" "$(field $tag threads)" "$(field $tag steps)" "$(printf %.3f "$(field $tag wall_time_s)")" \
+    "$(printf %.3g "$(field $tag particle_steps_per_s)")" "$(field $tag contacts)" \
+    "$(printf %.4g "$(field $tag kinetic_translational_J)")"
+done
+echo
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; }
+echo "speed ratio voidspan / LAMMPS (particle-steps/s): 1 thread $(ratio "$(field spheres_1 particle_steps_per_s)" "$(pss "$l1_loop")"), 2 threads vs 2 ranks $(ratio "$(field spheres_2 particle_steps_per_s)" "$(pss "$l2_loop")")"
+echo "voidspan scaling 1 -> 2 threads: spheres x$(ratio "$(field spheres_2 particle_steps_per_s)" "$(field spheres_1 particle_steps_per_s)"), clusters x$(ratio "$(field clusters_2 particle_steps_per_s)" "$(field clusters_1 particle_steps_per_s)")"
+echo
+
+# Physics agreement on the sphere bed (LAMMPS 'ke' is translational only: compare like with like).
+v_contacts=$(field spheres_1 contacts)
+v_ke=$(field spheres_1 kinetic_translational_J)
+v_zmax=$(field spheres_1 max_z_m)
+verdict=$(awk -v vc="$v_contacts" -v lc="$l1_contacts" -v vk="$v_ke" -v lk="$l1_ke" -v ct="$CONTACT_TOL" -v kf="$KE_FACTOR" 'BEGIN{
+  dc = (vc - lc) / lc; rk = vk / lk;
+  ok = (dc < ct && dc > -ct && rk < kf && rk > 1 / kf);
+  printf "contacts %d vs %d (%+.2f %%, tolerance %.0f %%); E_kin %.4g vs %.4g J (ratio %.2f, tolerance x%.0f): %s",
+         vc, lc, 100 * dc, 100 * ct, vk, lk, rk, kf, ok ? "AGREE" : "DISAGREE" }')
+echo "physics (voidspan 1 thread vs LAMMPS 1 rank): $verdict"
+echo "max z: voidspan $v_zmax m, LAMMPS $l1_zmax m; threads agree: contacts $(field spheres_2 contacts) (2 threads) vs $v_contacts (1 thread)"
+echo
+stage_table() { grep -v -e '^voidspan: ' "$WORK/$1.err" || true; }
+echo "voidspan stage costs, spheres, 1 thread:"
+stage_table spheres_1
+echo "voidspan stage costs, clusters, 1 thread:"
+stage_table clusters_1

@@ -1,0 +1,247 @@
+#include "design_config.h"
+
+#include <array>
+#include <numbers>
+#include <optional>
+
+#include "commands.h"
+#include "version.h"
+
+namespace voidspan::cli {
+namespace {
+
+namespace an = voidspan::analytical;
+
+constexpr double kKilo = 1e3;  // kN -> N, kPa -> Pa, kN/m3 -> N/m3
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+constexpr std::array kMethods = {an::Method::briancon_villard, an::Method::fixed_ends,
+                                 an::Method::giroud, an::Method::bs8006,
+                                 an::Method::rafael_inverse};
+
+template <class E>
+struct Named {
+  const char* name;
+  E value;
+};
+
+template <class E, std::size_t N>
+std::vector<std::string> names_of(const std::array<Named<E>, N>& table) {
+  std::vector<std::string> out;
+  for (const auto& e : table) out.emplace_back(e.name);
+  return out;
+}
+
+template <class E, std::size_t N>
+E lookup(const std::array<Named<E>, N>& table, const std::string& name, E fallback) {
+  for (const auto& e : table)
+    if (name == e.name) return e.value;
+  return fallback;  // only reached after the reader recorded an error
+}
+
+/// Optional enum-valued key: the default is the table entry holding `def`.
+template <class E, std::size_t N>
+E read_enum(ObjectReader& r, const std::string& key, const std::array<Named<E>, N>& table, E def) {
+  std::string def_name;
+  for (const auto& e : table)
+    if (e.value == def) def_name = e.name;
+  return lookup(table, r.choice(key, names_of(table), def_name), def);
+}
+
+constexpr std::array<Named<an::CavityShape>, 2> kShapes{
+    {{"strip", an::CavityShape::strip}, {"circular", an::CavityShape::circular}}};
+constexpr std::array<Named<an::ArchingModel>, 2> kArching{
+    {{"terzaghi", an::ArchingModel::terzaghi}, {"none", an::ArchingModel::none}}};
+constexpr std::array<Named<an::KRule>, 4> kKRules{{{"one", an::KRule::one},
+                                                   {"rankine_active", an::KRule::rankine_active},
+                                                   {"jaky", an::KRule::jaky},
+                                                   {"krynine", an::KRule::krynine}}};
+constexpr std::array<Named<an::EdgeFriction>, 4> kEdgeRules{
+    {{"lower", an::EdgeFriction::lower},
+     {"upper", an::EdgeFriction::upper},
+     {"both", an::EdgeFriction::both},
+     {"none", an::EdgeFriction::none}}};
+constexpr std::array<Named<an::CavityStrain>, 3> kCavityStrain{
+    {{"local", an::CavityStrain::local},
+     {"uniform_TH", an::CavityStrain::uniform_TH},
+     {"uniform_Tedge", an::CavityStrain::uniform_Tedge}}};
+constexpr std::array<Named<an::SettlementRule>, 3> kSettlementRules{
+    {{"plane_parabolic", an::SettlementRule::plane_parabolic},
+     {"axisym_parabolic", an::SettlementRule::axisym_parabolic},
+     {"plane_uniform", an::SettlementRule::plane_uniform}}};
+constexpr std::array<Named<an::StrengthScheme>, 2> kSchemes{
+    {{"iso_tr_20432", an::StrengthScheme::iso_tr_20432}, {"ebgeo", an::StrengthScheme::ebgeo}}};
+
+std::optional<double> scaled(std::optional<double> v, double factor) {
+  if (v) *v *= factor;
+  return v;
+}
+
+// Angle rules: friction angles of soil are open at 0 (no arching otherwise),
+// interface and draw angles may be 0; 90 deg is never meaningful.
+const NumberRule kSoilAngle = NumberRule::open(0, 90);
+const NumberRule kInterfaceAngle = NumberRule::right_open(0, 90);
+const NumberRule kStrain = NumberRule::left_open(0, 1);  // fraction: 0.12 = 12 %
+const NumberRule kReduction = NumberRule::closed(1, 100);  // reduction/partial factors >= 1
+const NumberRule kLoadFactor = NumberRule::left_open(0, 10);
+
+void read_cavity(ObjectReader r, an::CavityDef& c) {
+  c.width_m = r.number("width_m", "m", NumberRule::positive());
+  c.shape = lookup(kShapes, r.choice("shape", names_of(kShapes)), c.shape);
+  r.finish();
+}
+
+void read_fill(ObjectReader r, an::FillDef& f) {
+  f.height_m = r.number("height_m", "m", NumberRule::positive());
+  f.unit_weight_N_per_m3 =
+      kKilo * r.number("unit_weight_kN_per_m3", "kN/m3", NumberRule::left_open(0, 100));
+  f.friction_angle_rad = kRadPerDeg * r.number("friction_angle_deg", "deg", kSoilAngle);
+  f.cohesion_Pa = kKilo * r.number("cohesion_kPa", "kPa", NumberRule::non_negative(), 0.0);
+  f.surcharge_Pa = kKilo * r.number("surcharge_kPa", "kPa", NumberRule::non_negative(), 0.0);
+  f.expansion_coefficient =
+      r.number("expansion_coefficient", "", NumberRule::right_open(1, 2));
+  r.finish();
+}
+
+void read_arching(ObjectReader r, an::ArchingDef& a) {
+  a.model = read_enum(r, "model", kArching, a.model);
+  std::optional<double> k_number;
+  const std::string k = r.choice_or_number("K", names_of(kKRules), NumberRule::left_open(0, 10),
+                                           "one", k_number);
+  if (k_number) {
+    a.k_rule = an::KRule::value;
+    a.k_value = *k_number;
+  } else {
+    a.k_rule = lookup(kKRules, k, an::KRule::one);
+  }
+  r.finish();
+}
+
+void read_sheet(ObjectReader r, an::SheetDef& s) {
+  s.stiffness_N_per_m = kKilo * r.number("stiffness_kN_per_m", "kN/m", NumberRule::positive());
+  s.tensile_strength_N_per_m =
+      scaled(r.optional_number("tensile_strength_kN_per_m", "kN/m", NumberRule::positive()), kKilo);
+  s.strain_at_break = r.optional_number("strain_at_break", "", kStrain);
+  r.finish();
+}
+
+void read_interfaces(ObjectReader r, an::InterfaceDef& i) {
+  i.upper_friction_angle_rad = kRadPerDeg * r.number("upper_friction_angle_deg", "deg", kInterfaceAngle);
+  i.lower_friction_angle_rad = kRadPerDeg * r.number("lower_friction_angle_deg", "deg", kInterfaceAngle);
+  i.mobilisation_displacement_m =
+      r.number("mobilisation_displacement_m", "m", NumberRule::left_open(0, 1));
+  r.finish();
+}
+
+void read_anchorage(ObjectReader r, an::AnchorageDef& a) {
+  a.left_length_m = r.nullable_number("left_length_m", "m", NumberRule::positive(), "an infinite anchorage");
+  a.right_length_m = r.nullable_number("right_length_m", "m", NumberRule::positive(), "an infinite anchorage");
+  r.finish();
+}
+
+void read_options(ObjectReader r, an::OptionsDef& o) {
+  std::optional<double> mu;
+  const std::string edge = r.choice_or_number("edge_friction", names_of(kEdgeRules),
+                                              NumberRule::right_open(0, 10), "lower", mu);
+  if (mu) {
+    o.edge_friction = an::EdgeFriction::value;
+    o.edge_friction_value = *mu;
+  } else {
+    o.edge_friction = lookup(kEdgeRules, edge, an::EdgeFriction::lower);
+  }
+  o.cavity_strain = read_enum(r, "cavity_strain", kCavityStrain, o.cavity_strain);
+  o.settlement_rule = read_enum(r, "settlement_rule", kSettlementRules, o.settlement_rule);
+  o.quadrature_points = static_cast<int>(
+      r.integer("quadrature_points", NumberRule::closed(8, 1024), o.quadrature_points));
+  o.profile_step_m = r.number("profile_step_m", "m", NumberRule::closed(0.001, 10), o.profile_step_m);
+  r.finish();
+}
+
+void read_checks(ObjectReader r, an::ChecksDef& c) {
+  c.load_factor_fill = r.number("load_factor_fill", "", kLoadFactor, c.load_factor_fill);
+  c.load_factor_surcharge = r.number("load_factor_surcharge", "", kLoadFactor, c.load_factor_surcharge);
+  c.strength_scheme = read_enum(r, "strength_scheme", kSchemes, c.strength_scheme);
+  c.rf_creep = r.number("rf_creep", "", kReduction, c.rf_creep);
+  c.rf_installation = r.number("rf_installation", "", kReduction, c.rf_installation);
+  c.rf_weathering = r.number("rf_weathering", "", kReduction, c.rf_weathering);
+  c.rf_chemical = r.number("rf_chemical", "", kReduction, c.rf_chemical);
+  c.material_factor = r.number("material_factor", "", kReduction, c.material_factor);
+  c.a1 = r.number("ebgeo_a1_creep", "", kReduction, c.a1);
+  c.a2 = r.number("ebgeo_a2_installation", "", kReduction, c.a2);
+  c.a3 = r.number("ebgeo_a3_joints", "", kReduction, c.a3);
+  c.a4 = r.number("ebgeo_a4_environment", "", kReduction, c.a4);
+  c.a5 = r.number("ebgeo_a5_dynamic", "", kReduction, c.a5);
+  c.strain_limit = r.optional_number("strain_limit", "", kStrain);
+  c.settlement_limit_m = r.optional_number("settlement_limit_m", "m", NumberRule::positive());
+  c.settlement_ratio_limit = r.optional_number("settlement_ratio_limit", "", NumberRule::left_open(0, 1));
+  c.draw_angle_rad = kRadPerDeg * r.number("draw_angle_deg", "deg", kInterfaceAngle, 0.0);
+  c.pullout_factor_required =
+      r.number("pullout_factor_required", "", kReduction, c.pullout_factor_required);
+  c.bs8006_lambda = r.number("bs8006_lambda", "", NumberRule::left_open(0, 2), c.bs8006_lambda);
+  c.allowed_settlement_m = r.optional_number("allowed_settlement_m", "m", NumberRule::positive());
+  r.finish();
+}
+
+}  // namespace
+
+std::vector<std::string> design_method_names() {
+  std::vector<std::string> names;
+  for (auto m : kMethods) names.emplace_back(an::to_string(m));
+  names.emplace_back("all");
+  return names;
+}
+
+DesignConfig read_design_config(const Json& doc, const std::string& source) {
+  // Another kind of config would drown the one useful message in missing-key errors.
+  const auto kind = doc.find("kind");
+  if (kind != doc.end() && kind->is_string() && kind->get<std::string>() != "design") {
+    throw InputError(source + ": /kind: must be \"design\" for the design command, got \"" +
+                     kind->get<std::string>() + "\"" +
+                     (kind->get<std::string>() == "scene" ? " (run scenes with: voidspan simulate)" : ""));
+  }
+  ConfigErrors errors;
+  DesignConfig cfg;
+  ObjectReader top(&doc, "", errors, cfg.resolved);
+  top.choice("kind", {"design"});
+  // Accepted so that a written resolved_config.json can be run again; the value used
+  // is always this build's version.
+  top.string("voidspan_version", kVersion);
+  cfg.resolved["voidspan_version"] = kVersion;
+  cfg.title = top.string("title", "");
+  cfg.method_name = top.choice("method", design_method_names());
+
+  an::DesignInput in;
+  read_cavity(top.object("cavity", true), in.cavity);
+  read_fill(top.object("fill", true), in.fill);
+  read_arching(top.object("arching", false), in.arching);
+  read_sheet(top.object("sheet", true), in.sheet);
+  read_interfaces(top.object("interfaces", true), in.interfaces);
+  read_anchorage(top.object("anchorage", true), in.anchorage);
+  read_options(top.object("options", false), in.options);
+  read_checks(top.object("checks", false), in.checks);
+  top.finish();
+
+  if (cfg.method_name == "rafael_inverse" && !in.checks.allowed_settlement_m) {
+    errors.add("/checks/allowed_settlement_m",
+               "is required when /method is \"rafael_inverse\" (the allowed surface settlement "
+               "the inverse design starts from, m, > 0)");
+  }
+  errors.throw_if_any(source);
+
+  for (auto m : kMethods) {
+    if (cfg.method_name != "all" && cfg.method_name != an::to_string(m)) continue;
+    if (m == an::Method::rafael_inverse && !in.checks.allowed_settlement_m) {
+      cfg.skipped.emplace_back("rafael_inverse: needs /checks/allowed_settlement_m");
+      continue;
+    }
+    in.method = m;
+    cfg.runs.push_back(in);
+  }
+  return cfg;
+}
+
+Json resolve_design_config_json(const Json& doc, const std::string& source) {
+  return read_design_config(doc, source).resolved;
+}
+
+}  // namespace voidspan::cli

@@ -1,0 +1,128 @@
+#include "simulate_observer.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include "dem_fem/io/contact_lines.h"
+
+namespace voidspan::cli {
+
+namespace fs = std::filesystem;
+
+SimulateObserver::SimulateObserver(const dem::SceneDef& def, const std::string& out_dir,
+                                   std::int64_t total_steps, bool terminal)
+    : def_(def), dir_(out_dir), progress_(std::cerr, terminal, total_steps) {}
+
+dem::io::Box SimulateObserver::drawing_box(const dem::Simulation& s) const {
+  if (def_.domain.min && def_.domain.max) return {*def_.domain.min, *def_.domain.max};
+  // No explicit domain: the bounding box of the particles, box walls and wall points,
+  // enlarged by 5 % so that walls on its faces are still drawn.
+  dem::Vec3d lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+  auto grow = [&](const dem::Vec3d& a, double r) {
+    for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], a[i] - r), hi[i] = std::max(hi[i], a[i] + r);
+  };
+  const auto p = dem::particles(s);
+  for (std::size_t i = 0; i < p.size(); ++i) grow({p.x[i], p.y[i], p.z[i]}, p.radius[i]);
+  for (const auto& w : def_.walls) {
+    if (w.kind == dem::WallDef::Kind::box) grow(w.box_min, 0), grow(w.box_max, 0);
+    else grow(w.point, 0);
+  }
+  if (lo[0] > hi[0]) return {};
+  for (int i = 0; i < 3; ++i) {
+    const double pad = 0.05 * std::max(hi[i] - lo[i], 1e-3);
+    lo[i] -= pad, hi[i] += pad;
+  }
+  return {lo, hi};
+}
+
+void SimulateObserver::on_start(const dem::Simulation& s) {
+  const auto& o = def_.output;
+  if (o.vtu_every_steps > 0) {
+    vtu_.emplace((fs::path(dir_) / "vtu").string(), o.contacts_in_vtu);
+    box_ = drawing_box(s);
+    files_.push_back((fs::path(dir_) / "vtu" / "particles.pvd").string());
+  }
+  if (o.csv_every_steps > 0) {
+    std::vector<std::string> names;
+    for (const auto& w : dem::walls(s)) names.push_back(w.name);
+    const std::string path = (fs::path(dir_) / "time_series.csv").string();
+    csv_.emplace(path, names);
+    files_.push_back(path);
+  }
+  write_frame(s);
+  write_row(s);
+}
+
+void SimulateObserver::on_step(const dem::Simulation& s) {
+  const std::int64_t n = dem::step_count(s);
+  const auto& o = def_.output;
+  if (vtu_ && n % o.vtu_every_steps == 0) write_frame(s);
+  if (csv_ && n % o.csv_every_steps == 0) write_row(s);
+  if (o.checkpoint_every_steps > 0 && n % o.checkpoint_every_steps == 0) write_checkpoint(s);
+  progress_.update(n, dem::time_s(s));
+}
+
+void SimulateObserver::on_warning(const dem::Simulation& s, const std::string& message) {
+  progress_.finish();
+  std::cerr << "voidspan: warning at step " << dem::step_count(s) << ": " << message << '\n';
+}
+
+void SimulateObserver::on_finish(const dem::Simulation& s, const dem::RunSummary&) {
+  progress_.finish();
+  // The last state is always in the series, whatever the intervals.
+  write_frame(s);
+  write_row(s);
+}
+
+void SimulateObserver::write_frame(const dem::Simulation& s) {
+  const std::int64_t n = dem::step_count(s);
+  if (!vtu_ || n == last_frame_) return;
+  last_frame_ = n;
+  const auto p = dem::particles(s);
+  const auto records = dem::contacts(s);
+  const auto walls = dem::walls(s);
+  vtu_->write(n, dem::time_s(s), p, dem::io::contact_lines(p, records), walls, *box_);
+}
+
+void SimulateObserver::write_row(const dem::Simulation& s) {
+  const std::int64_t n = dem::step_count(s);
+  if (!csv_ || n == last_row_) return;
+  last_row_ = n;
+  const auto e = dem::energies(s);
+  std::vector<dem::Vec3d> forces;
+  for (const auto& w : dem::walls(s)) forces.push_back(w.force);
+  dem::io::TimeSeriesRow row;
+  row.step = n;
+  row.time_s = dem::time_s(s);
+  row.kinetic_energy_J = e.kinetic();
+  row.elastic_energy_J = e.elastic_contact;
+  row.friction_dissipation_J = e.friction_dissipation;
+  row.damping_dissipation_J = e.viscous_dissipation + e.local_damping_dissipation;
+  row.gravity_work_J = e.work_gravity;
+  row.wall_work_J = e.work_walls;
+  row.unbalanced_force_ratio = dem::unbalanced_force_ratio(s);
+  row.coordination_number = dem::coordination_number(s);
+  row.contacts = dem::contact_count(s);
+  row.wall_forces_N = forces;
+  csv_->append(row);
+}
+
+void SimulateObserver::write_checkpoint(const dem::Simulation& s) {
+  // Write-then-rename: a crash during the write keeps the previous checkpoint usable.
+  const std::string path = (fs::path(dir_) / "checkpoint.bin").string();
+  dem::write_checkpoint(s, path + ".tmp");
+  fs::rename(path + ".tmp", path);
+  if (std::find(files_.begin(), files_.end(), path) == files_.end()) files_.push_back(path);
+}
+
+std::string SimulateObserver::write_last_good(const dem::Simulation& s) {
+  progress_.finish();
+  const std::string vtu = (fs::path(dir_) / "last_good.vtu").string();
+  const std::string chk = (fs::path(dir_) / "last_good.checkpoint").string();
+  dem::io::write_particles_vtu(vtu, dem::particles(s));
+  dem::write_checkpoint(s, chk);
+  return "the last good state (step " + std::to_string(dem::step_count(s)) + ") is in " + vtu + " and " + chk;
+}
+
+}  // namespace voidspan::cli

@@ -1,0 +1,50 @@
+// The observer `voidspan simulate` attaches to a run: VTU/PVD frames, the CSV time
+// series, periodic checkpoints and the progress display, each at its own interval.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dem_fem/io/csv_series.h"
+#include "dem_fem/io/vtu_writer.h"
+#include "dem_fem/scene/simulation.h"
+#include "progress.h"
+
+namespace voidspan::cli {
+
+class SimulateObserver final : public dem::Observer {
+ public:
+  /// `total_steps` 0 = unknown (unbalanced-force criterion). `domain` frames the walls.
+  SimulateObserver(const dem::SceneDef& def, const std::string& out_dir, std::int64_t total_steps,
+                   bool terminal);
+
+  void on_start(const dem::Simulation& s) override;
+  void on_step(const dem::Simulation& s) override;
+  void on_warning(const dem::Simulation& s, const std::string& message) override;
+  void on_finish(const dem::Simulation& s, const dem::RunSummary& summary) override;
+
+  /// After a SimulationFailure: the simulation holds the last good state; writes it as
+  /// last_good.vtu + last_good.checkpoint and returns a sentence naming the files.
+  std::string write_last_good(const dem::Simulation& s);
+  /// Files written so far (for the summary).
+  const std::vector<std::string>& files() const { return files_; }
+
+ private:
+  void write_frame(const dem::Simulation& s);
+  void write_row(const dem::Simulation& s);
+  void write_checkpoint(const dem::Simulation& s);
+  dem::io::Box drawing_box(const dem::Simulation& s) const;
+
+  const dem::SceneDef& def_;
+  std::string dir_;
+  Progress progress_;
+  std::optional<dem::io::VtuSeriesWriter> vtu_;
+  std::optional<dem::io::TimeSeriesCsv> csv_;
+  std::optional<dem::io::Box> box_;
+  std::int64_t last_frame_ = -1, last_row_ = -1;
+  std::vector<std::string> files_;
+};
+
+}  // namespace voidspan::cli

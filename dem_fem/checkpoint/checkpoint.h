@@ -1,0 +1,14 @@
+// Binary checkpoint of the full dynamic state (positions, velocities, spins, clusters,
+// walls, contact histories, Verlet reference state, step counter, energy ledger).
+// Layout: magic "VSDEMCKP", u32 format version, u64 payload length, payload, u64 FNV-1a
+// of the payload. Restoring it into a simulation built from the same scene continues
+// bitwise identically (the derived CSR offsets are rebuilt deterministically).
+#pragma once
+
+#include "dem_fem/scene/simulation.h"  // declares write_checkpoint / read_checkpoint
+
+namespace voidspan::dem {
+
+inline constexpr unsigned kCheckpointVersion = 1;
+
+}  // namespace voidspan::dem

@@ -1,0 +1,121 @@
+#include "dem_fem/diagnostics/energy.h"
+
+#include <cmath>
+
+#include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/scene/simulation_state.h"
+
+namespace voidspan::dem {
+
+double kinetic_translational(const SimulationState& s) {
+  const ParticleStore& p = s.p;
+  double e = 0.0;
+  for (std::size_t i = 0; i < s.ranges.spheres_end(); ++i)
+    if (p.inv_mass[i] > 0) e += 0.5 / p.inv_mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+  const ClusterStore& c = s.clusters;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    e += 0.5 * c.mass[k] * (c.vx[k] * c.vx[k] + c.vy[k] * c.vy[k] + c.vz[k] * c.vz[k]);
+  return e;
+}
+
+double kinetic_rotational(const SimulationState& s) {
+  const ParticleStore& p = s.p;
+  double e = 0.0;
+  for (std::size_t i = 0; i < s.ranges.spheres_end(); ++i)
+    if (p.inv_inertia[i] > 0) e += 0.5 / p.inv_inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+  const ClusterStore& c = s.clusters;
+  for (std::size_t k = 0; k < c.size(); ++k) e += 0.5 * (c.wx[k] * c.Lx[k] + c.wy[k] * c.Ly[k] + c.wz[k] * c.Lz[k]);
+  return e;
+}
+
+double elastic_energy(const SimulationState& s) {
+  const ParticleStore& p = s.p;
+  double e = 0.0;
+  const PairStore& ps = s.pairs;
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    if (ps.state[k] == 0) continue;
+    const std::uint32_t i = ps.i[k], j = ps.j[k];
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+    const double delta = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+    const PairParams& pp = s.materials.get(static_cast<std::size_t>(p.material[i]), static_cast<std::size_t>(p.material[j]));
+    e += contact_elastic_energy(pp, delta > 0 ? delta : 0.0, ps.xix[k], ps.xiy[k], ps.xiz[k]);
+  }
+  const WallContactStore& wc = s.wall_contacts;
+  for (std::size_t k = 0; k < wc.size(); ++k) {
+    if (wc.state[k] == 0) continue;
+    const std::uint32_t i = wc.p[k], w = wc.w[k];
+    const auto& pt = s.walls.point[w];
+    const auto& n = s.walls.normal[w];
+    const double delta = p.radius[i] - ((p.x[i] - pt[0]) * n[0] + (p.y[i] - pt[1]) * n[1] + (p.z[i] - pt[2]) * n[2]);
+    const PairParams& pp = s.materials.get(static_cast<std::size_t>(s.walls.material[w]), static_cast<std::size_t>(p.material[i]));
+    e += contact_elastic_energy(pp, delta > 0 ? delta : 0.0, wc.xix[k], wc.xiy[k], wc.xiz[k]);
+  }
+  return e;
+}
+
+EnergyLedger compute_ledger(const SimulationState& s) {
+  EnergyLedger L;
+  L.kinetic_translational = kinetic_translational(s);
+  L.kinetic_rotational = kinetic_rotational(s);
+  L.elastic_contact = elastic_energy(s);
+  L.friction_dissipation = s.energy.friction;
+  L.viscous_dissipation = s.energy.viscous;
+  L.local_damping_dissipation = s.energy.local_damping;
+  L.work_gravity = s.energy.gravity;
+  L.work_walls = s.energy.walls;
+  L.initial_kinetic = s.energy.initial_kinetic;
+  L.initial_elastic = s.energy.initial_elastic;
+  return L;
+}
+
+void start_energy_ledger(SimulationState& s) {
+  s.energy = EnergyAccumulators{};
+  s.energy.initial_kinetic = kinetic_translational(s) + kinetic_rotational(s);
+  s.energy.initial_elastic = elastic_energy(s);
+}
+
+double compute_unbalanced_force_ratio(const SimulationState& s) {
+  const ParticleStore& p = s.p;
+  double sum_res = 0.0, sum_contact = 0.0;
+  std::size_t nb = 0, nc = 0;
+  for (std::size_t i = 0; i < s.ranges.last(SphereRanges::kVertical); ++i) {
+    const double m = 1.0 / p.inv_mass[i];
+    const double fx = p.fx[i] + m * s.gx, fy = p.fy[i] + m * s.gy, fz = p.fz[i] + m * s.gz;
+    sum_res += std::sqrt(fx * fx + fy * fy + fz * fz);
+    ++nb;
+  }
+  const ClusterStore& c = s.clusters;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (c.inv_mass[k] == 0) continue;
+    const double fx = c.fx[k] + c.mass[k] * s.gx, fy = c.fy[k] + c.mass[k] * s.gy, fz = c.fz[k] + c.mass[k] * s.gz;
+    sum_res += std::sqrt(fx * fx + fy * fy + fz * fz);
+    ++nb;
+  }
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    if (s.pairs.state[k] == 0) continue;
+    sum_contact += std::sqrt(s.pairs.fjx[k] * s.pairs.fjx[k] + s.pairs.fjy[k] * s.pairs.fjy[k] + s.pairs.fjz[k] * s.pairs.fjz[k]);
+    ++nc;
+  }
+  for (std::size_t k = 0; k < s.wall_contacts.size(); ++k) {
+    if (s.wall_contacts.state[k] == 0) continue;
+    const auto& w = s.wall_contacts;
+    sum_contact += std::sqrt(w.fx[k] * w.fx[k] + w.fy[k] * w.fy[k] + w.fz[k] * w.fz[k]);
+    ++nc;
+  }
+  if (nb == 0 || nc == 0 || sum_contact == 0.0) return 0.0;
+  return (sum_res / static_cast<double>(nb)) / (sum_contact / static_cast<double>(nc));
+}
+
+std::int64_t count_touching_pairs(const SimulationState& s) {
+  std::int64_t n = 0;
+  for (std::uint8_t st : s.pairs.state) n += st != 0;
+  return n;
+}
+
+double compute_coordination_number(const SimulationState& s) {
+  const std::size_t bodies = s.ranges.spheres_end() + s.clusters.size();
+  if (bodies == 0) return 0.0;
+  return 2.0 * static_cast<double>(count_touching_pairs(s)) / static_cast<double>(bodies);
+}
+
+}  // namespace voidspan::dem

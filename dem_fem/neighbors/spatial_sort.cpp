@@ -1,0 +1,106 @@
+#include "dem_fem/neighbors/spatial_sort.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "dem_fem/neighbors/cell_grid.h"
+#include "dem_fem/particles/permute.h"
+#include "dem_fem/scene/simulation_state.h"
+
+namespace voidspan::dem {
+
+namespace {
+
+constexpr std::uint32_t kDropped = 0xffffffffu;
+
+/// Re-keys pairs to new indices (i < j kept by swapping; the history is the
+/// displacement of j relative to i, so a swap negates it) and re-sorts them.
+void remap_pairs(PairStore& ps, const std::vector<std::uint32_t>& inv) {
+  const std::size_t n = ps.size();
+  std::vector<std::uint64_t> key(n);
+  std::vector<std::uint32_t> idx;
+  idx.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t a = inv[ps.i[k]], b = inv[ps.j[k]];
+    if (a == kDropped || b == kDropped) continue;
+    if (a > b) {
+      std::swap(a, b);
+      ps.xix[k] = -ps.xix[k];
+      ps.xiy[k] = -ps.xiy[k];
+      ps.xiz[k] = -ps.xiz[k];
+    }
+    ps.i[k] = a;
+    ps.j[k] = b;
+    key[k] = (static_cast<std::uint64_t>(a) << 32) | b;
+    idx.push_back(static_cast<std::uint32_t>(k));
+  }
+  std::sort(idx.begin(), idx.end(), [&](std::uint32_t u, std::uint32_t v) { return key[u] < key[v]; });
+  PairStore out;
+  out.resize(idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const std::uint32_t o = idx[k];
+    out.i[k] = ps.i[o];
+    out.j[k] = ps.j[o];
+    out.xix[k] = ps.xix[o];
+    out.xiy[k] = ps.xiy[o];
+    out.xiz[k] = ps.xiz[o];
+    out.state[k] = ps.state[o];
+  }
+  out.i_begin.swap(ps.i_begin);
+  out.j_begin.swap(ps.j_begin);
+  ps = std::move(out);
+}
+
+void remap_wall_contacts(WallContactStore& wc, const std::vector<std::uint32_t>& inv) {
+  std::vector<std::uint32_t> idx;
+  for (std::size_t k = 0; k < wc.size(); ++k) {
+    if (inv[wc.p[k]] == kDropped) continue;
+    wc.p[k] = inv[wc.p[k]];
+    idx.push_back(static_cast<std::uint32_t>(k));
+  }
+  std::sort(idx.begin(), idx.end(), [&](std::uint32_t u, std::uint32_t v) {
+    return wc.p[u] != wc.p[v] ? wc.p[u] < wc.p[v] : wc.w[u] < wc.w[v];
+  });
+  WallContactStore out;
+  out.resize(idx.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const std::uint32_t o = idx[k];
+    out.p[k] = wc.p[o];
+    out.w[k] = wc.w[o];
+    out.xix[k] = wc.xix[o];
+    out.xiy[k] = wc.xiy[o];
+    out.xiz[k] = wc.xiz[o];
+    out.state[k] = wc.state[o];
+  }
+  wc = std::move(out);
+}
+
+}  // namespace
+
+void apply_sphere_order(SimulationState& s, const std::vector<std::uint32_t>& order) {
+  std::vector<std::uint32_t> inv(s.p.size(), kDropped);
+  for (std::size_t k = 0; k < order.size(); ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
+  gather_store(s.p, order);
+  gather_store(s.cold, order);
+  remap_pairs(s.pairs, inv);
+  remap_wall_contacts(s.wall_contacts, inv);
+  s.neighbors.rebuild_requested = true;
+}
+
+void spatial_sort(SimulationState& s) {
+  const std::size_t n = s.ranges.spheres_end();
+  if (n < 2) return;
+  auto& nb = s.neighbors;
+  (void)bin_points(s.p.x.data(), s.p.y.data(), s.p.z.data(), n,
+                                2.0 * nb.max_radius + nb.skin, nb.cell_of, nb.cell_start, nb.cell_items);
+  std::vector<std::uint32_t> order(s.p.size());
+  std::iota(order.begin(), order.end(), 0u);
+  for (int r = SphereRanges::kFree; r < SphereRanges::kMembers; ++r) {
+    std::stable_sort(order.begin() + static_cast<std::ptrdiff_t>(s.ranges.first(r)),
+                     order.begin() + static_cast<std::ptrdiff_t>(s.ranges.last(r)),
+                     [&](std::uint32_t a, std::uint32_t b) { return nb.cell_of[a] < nb.cell_of[b]; });
+  }
+  apply_sphere_order(s, order);
+}
+
+}  // namespace voidspan::dem

@@ -1,0 +1,299 @@
+// build_simulation: validates the scene, fills the stores from the particle sources and
+// walls, builds the first neighbour lists, chooses/validates dt, and assembles the stage
+// list once from what the scene contains (architecture.md: a scene pays only for what
+// it contains).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "dem_fem/checkpoint/checkpoint.h"
+#include "dem_fem/clusters/cluster_integrate.h"
+#include "dem_fem/contacts/pair_forces.h"
+#include "dem_fem/diagnostics/domain_check.h"
+#include "dem_fem/diagnostics/energy.h"
+#include "dem_fem/integrate/leapfrog.h"
+#include "dem_fem/integrate/time_step.h"
+#include "dem_fem/neighbors/verlet_build.h"
+#include "dem_fem/scene/errors.h"
+#include "dem_fem/scene/particle_sources.h"
+#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/scene/validate_scene.h"
+#include "dem_fem/walls/wall_forces.h"
+
+namespace voidspan::dem {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+int sphere_range_of(Mobility m) {
+  switch (m) {
+    case Mobility::free: return SphereRanges::kFree;
+    case Mobility::no_rotation: return SphereRanges::kNoRotation;
+    case Mobility::vertical_only: return SphereRanges::kVertical;
+    case Mobility::fixed: return SphereRanges::kFixed;
+  }
+  return SphereRanges::kFree;
+}
+
+void push_sphere(SimulationState& s, const BodySpec& b, double r, double inv_m, double inv_i, std::int32_t cluster,
+                 std::int64_t id) {
+  ParticleStore& p = s.p;
+  p.x.push_back(b.position[0]);
+  p.y.push_back(b.position[1]);
+  p.z.push_back(b.position[2]);
+  const bool moves = b.mobility != Mobility::fixed && cluster < 0;
+  p.vx.push_back(moves && b.mobility != Mobility::vertical_only ? b.velocity[0] : 0.0);
+  p.vy.push_back(moves && b.mobility != Mobility::vertical_only ? b.velocity[1] : 0.0);
+  p.vz.push_back(moves ? b.velocity[2] : 0.0);
+  const bool spins = moves && b.mobility == Mobility::free;
+  p.wx.push_back(spins ? b.omega[0] : 0.0);
+  p.wy.push_back(spins ? b.omega[1] : 0.0);
+  p.wz.push_back(spins ? b.omega[2] : 0.0);
+  for (auto* a : {&p.fx, &p.fy, &p.fz, &p.tx, &p.ty, &p.tz}) a->push_back(0.0);
+  p.radius.push_back(r);
+  p.inv_mass.push_back(inv_m);
+  p.inv_inertia.push_back(inv_i);
+  p.material.push_back(b.material);
+  p.cluster.push_back(cluster);
+  s.cold.id.push_back(id);
+}
+
+void push_cluster(SimulationState& s, const BodySpec& b, const ResolvedShape& sh, double density, std::int64_t cid,
+                  std::int64_t& sphere_id) {
+  ClusterStore& cs = s.clusters;
+  const double D = b.diameter;
+  const double mass = density * sh.unit.volume * D * D * D;
+  const double I[3] = {density * sh.unit.principal[0] * std::pow(D, 5), density * sh.unit.principal[1] * std::pow(D, 5),
+                       density * sh.unit.principal[2] * std::pow(D, 5)};
+  const bool fixed = b.mobility == Mobility::fixed;
+  const Quat q = cluster_orientation(sh, b.axis);
+  const auto c = static_cast<std::int32_t>(cs.size());
+  cs.x.push_back(b.position[0]);
+  cs.y.push_back(b.position[1]);
+  cs.z.push_back(b.position[2]);
+  const bool lateral = !fixed && b.mobility != Mobility::vertical_only;
+  cs.vx.push_back(lateral ? b.velocity[0] : 0.0);
+  cs.vy.push_back(lateral ? b.velocity[1] : 0.0);
+  cs.vz.push_back(fixed ? 0.0 : b.velocity[2]);
+  const bool spins = b.mobility == Mobility::free;
+  const double w[3] = {spins ? b.omega[0] : 0.0, spins ? b.omega[1] : 0.0, spins ? b.omega[2] : 0.0};
+  cs.wx.push_back(w[0]);
+  cs.wy.push_back(w[1]);
+  cs.wz.push_back(w[2]);
+  // L = R I R^T w (world)
+  double wb[3], L[3];
+  rotate_inverse(q, w[0], w[1], w[2], wb[0], wb[1], wb[2]);
+  rotate(q, I[0] * wb[0], I[1] * wb[1], I[2] * wb[2], L[0], L[1], L[2]);
+  cs.Lx.push_back(L[0]);
+  cs.Ly.push_back(L[1]);
+  cs.Lz.push_back(L[2]);
+  cs.qw.push_back(q.w);
+  cs.qx.push_back(q.x);
+  cs.qy.push_back(q.y);
+  cs.qz.push_back(q.z);
+  for (auto* a : {&cs.fx, &cs.fy, &cs.fz, &cs.tx, &cs.ty, &cs.tz}) a->push_back(0.0);
+  cs.mass.push_back(mass);
+  cs.inv_mass.push_back(fixed ? 0.0 : 1.0 / mass);
+  cs.inv_i1.push_back(1.0 / I[0]);
+  cs.inv_i2.push_back(1.0 / I[1]);
+  cs.inv_i3.push_back(1.0 / I[2]);
+  cs.i_min.push_back(std::min({I[0], I[1], I[2]}));
+  cs.mobility.push_back(static_cast<std::int32_t>(b.mobility));
+  cs.id.push_back(cid);
+  if (cs.member_begin.empty()) cs.member_begin.push_back(static_cast<std::uint32_t>(s.p.size()));
+  const auto pos = member_world_positions(sh, D, q, b.position);
+  for (std::size_t m = 0; m < pos.size(); ++m) {
+    BodySpec mb = b;
+    mb.position = pos[m];
+    push_sphere(s, mb, sh.radii[m] * D, fixed ? 0.0 : 1.0 / mass, 0.0, c, sphere_id++);
+    cs.ox.push_back(sh.body_offsets[m][0] * D);
+    cs.oy.push_back(sh.body_offsets[m][1] * D);
+    cs.oz.push_back(sh.body_offsets[m][2] * D);
+  }
+  cs.member_begin.push_back(static_cast<std::uint32_t>(s.p.size()));
+}
+
+/// Spheres in range order, then clusters in mobility order; ids in scene order.
+void fill_stores(SimulationState& s, const std::vector<BodySpec>& bodies, const std::vector<ResolvedShape>& shapes) {
+  std::vector<std::int64_t> first_sphere_id(bodies.size()), cluster_id(bodies.size(), -1);
+  std::int64_t sid = 0, cid = 0;
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    first_sphere_id[k] = sid;
+    if (bodies[k].cluster) {
+      cluster_id[k] = cid++;
+      sid += static_cast<std::int64_t>(shapes[static_cast<std::size_t>(bodies[k].source)].radii.size());
+    } else {
+      ++sid;
+    }
+  }
+  for (int r = SphereRanges::kFree; r < SphereRanges::kMembers; ++r) {
+    s.ranges.begin[static_cast<std::size_t>(r)] = s.p.size();
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      const BodySpec& b = bodies[k];
+      if (b.cluster || sphere_range_of(b.mobility) != r) continue;
+      const double rad = 0.5 * b.diameter;
+      const double m = s.def.materials[static_cast<std::size_t>(b.material)].density_kg_per_m3 * 4.0 / 3.0 * kPi * rad * rad * rad;
+      const bool fixed = b.mobility == Mobility::fixed;
+      push_sphere(s, b, rad, fixed ? 0.0 : 1.0 / m, b.mobility == Mobility::free ? 1.0 / (0.4 * m * rad * rad) : 0.0, -1,
+                  first_sphere_id[k]);
+    }
+  }
+  s.ranges.begin[SphereRanges::kMembers] = s.p.size();
+  for (int r = SphereRanges::kFree; r < SphereRanges::kMembers; ++r)
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+      const BodySpec& b = bodies[k];
+      if (!b.cluster || sphere_range_of(b.mobility) != r) continue;
+      std::int64_t id = first_sphere_id[k];
+      push_cluster(s, b, shapes[static_cast<std::size_t>(b.source)],
+                   s.def.materials[static_cast<std::size_t>(b.material)].density_kg_per_m3, cluster_id[k], id);
+    }
+  s.ranges.begin[SphereRanges::kCount] = s.p.size();
+}
+
+std::int32_t material_of(const SceneDef& def, const std::string& name) {
+  for (std::size_t m = 0; m < def.materials.size(); ++m)
+    if (def.materials[m].name == name) return static_cast<std::int32_t>(m);
+  return 0;
+}
+
+void add_plane(WallStore& w, const std::string& name, std::int32_t mat, const Vec3d& pt, const Vec3d& n, const Vec3d& v) {
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  w.name.push_back(name);
+  w.point.push_back({pt[0], pt[1], pt[2]});
+  w.normal.push_back({n[0] / len, n[1] / len, n[2] / len});
+  w.velocity.push_back({v[0], v[1], v[2]});
+  w.force.push_back({0, 0, 0});
+  w.material.push_back(mat);
+  w.contact_count.push_back(0);
+  w.stiffness_sum.push_back(0.0);
+  w.point_at_rebuild.push_back({pt[0], pt[1], pt[2]});
+}
+
+void build_walls(SimulationState& s) {
+  static const char* kFace[6] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+  for (std::size_t k = 0; k < s.def.walls.size(); ++k) {
+    const WallDef& w = s.def.walls[k];
+    const std::int32_t mat = material_of(s.def, w.material);
+    const std::string name = w.name.empty() ? "wall" + std::to_string(k) : w.name;
+    if (w.kind == WallDef::Kind::plane) {
+      add_plane(s.walls, name, mat, w.point, w.normal, w.velocity_m_per_s);
+      continue;
+    }
+    for (int f = 0; f < 6; ++f) {
+      const auto a = static_cast<std::size_t>(f / 2);
+      Vec3d pt = w.box_min, n{0, 0, 0};
+      if (f % 2 == 1) pt = w.box_max;
+      n[a] = f % 2 == 0 ? 1.0 : -1.0;
+      add_plane(s.walls, name + "." + kFace[f], mat, pt, n, w.velocity_m_per_s);
+    }
+  }
+}
+
+/// Domain for the leave policy: given, or the bounding box of spheres and wall points
+/// enlarged by half its size (and at least 10 largest radii) on every side.
+void set_domain(SimulationState& s) {
+  if (s.def.domain.min && s.def.domain.max) {
+    for (int a = 0; a < 3; ++a) {
+      s.domain_min[a] = (*s.def.domain.min)[static_cast<std::size_t>(a)];
+      s.domain_max[a] = (*s.def.domain.max)[static_cast<std::size_t>(a)];
+    }
+    return;
+  }
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  const double* c[3] = {s.p.x.data(), s.p.y.data(), s.p.z.data()};
+  for (std::size_t i = 0; i < s.p.size(); ++i)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], c[a][i] - s.p.radius[i]);
+      hi[a] = std::max(hi[a], c[a][i] + s.p.radius[i]);
+    }
+  for (const auto& pt : s.walls.point)
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], pt[static_cast<std::size_t>(a)]);
+      hi[a] = std::max(hi[a], pt[static_cast<std::size_t>(a)]);
+    }
+  double ext = 0.0;
+  for (int a = 0; a < 3; ++a) ext = std::max(ext, hi[a] - lo[a]);
+  const double margin = std::max(0.5 * ext, 10.0 * s.neighbors.max_radius);
+  for (int a = 0; a < 3; ++a) {
+    s.domain_min[a] = (s.def.domain.min ? (*s.def.domain.min)[static_cast<std::size_t>(a)] : lo[a] - margin);
+    s.domain_max[a] = (s.def.domain.max ? (*s.def.domain.max)[static_cast<std::size_t>(a)] : hi[a] + margin);
+  }
+}
+
+void build_stages(SimulationState& s) {
+  StageList& L = s.stages;
+  const bool has_walls = s.walls.size() > 0;
+  const bool damped = s.local_alpha > 0.0;
+  L.add("neighbors", &refresh_neighbors_stage);
+  L.add("pair_forces", select_pair_forces_stage(s.materials, s.ledger));
+  L.add("pair_gather", &pair_gather_stage);
+  if (has_walls) L.add("wall_forces", select_wall_forces_stage(s.materials, s.ledger));
+  if (s.clusters.size() > 0) L.add("cluster_reduce", &cluster_reduce_stage);
+  L.add("check_finite", &check_finite_stage);
+  if (s.ranges.first(SphereRanges::kFree) < s.ranges.last(SphereRanges::kVertical))
+    L.add("integrate_spheres", select_sphere_integrate_stage(damped, s.ledger));
+  if (s.clusters.size() > 0) L.add("integrate_clusters", select_cluster_integrate_stage(damped, s.ledger));
+  if (has_walls && s.walls.any_moving()) L.add("walls_move", &walls_move_stage);
+  L.add("domain", &domain_check_stage);
+}
+
+void choose_time_step(SimulationState& s) {
+  s.dt = default_time_step(s, s.def.time_step.safety_factor);
+  s.dt_estimate = estimate_critical_time_step(s);
+  if (s.def.time_step.dt_s) {
+    const double dt = *s.def.time_step.dt_s;
+    if (dt > s.dt_estimate.critical_s) {
+      std::ostringstream os;
+      os << "/time_step/dt_s = " << dt << " s is above the stable limit " << s.dt_estimate.critical_s << " s set by "
+         << (s.dt_estimate.limiting_is_cluster ? "cluster" : "sphere") << " id " << s.dt_estimate.limiting_id
+         << " (material \"" << s.dt_estimate.limiting_material << "\", " << s.dt_estimate.limiting_dof
+         << "); use dt <= " << s.dt_estimate.critical_s << " s or omit dt_s (default " << s.dt << " s)";
+      throw SceneError(os.str());
+    }
+    s.dt = dt;
+  }
+  s.dt_estimate.chosen_s = s.dt;
+}
+
+}  // namespace
+
+Simulation build_simulation(const SceneDef& def) {
+  validate_scene(def);
+  auto st = std::make_unique<SimulationState>();
+  SimulationState& s = *st;
+  s.def = def;
+  s.threads = def.threads;
+  s.gx = def.gravity_m_per_s2[0];
+  s.gy = def.gravity_m_per_s2[1];
+  s.gz = def.gravity_m_per_s2[2];
+  s.local_alpha = def.damping.local_alpha;
+  s.leave_policy = def.domain.leave_policy;
+  s.ledger = def.output.energy_ledger;
+  s.materials = make_material_table(def.materials);
+
+  std::vector<ResolvedShape> shapes(def.sources.size());
+  for (std::size_t k = 0; k < def.sources.size(); ++k)
+    if (def.sources[k].clusters) shapes[k] = resolve_shape(def.sources[k].cluster_shape);
+  fill_stores(s, generate_bodies(def, shapes), shapes);
+  build_walls(s);
+
+  double rmin = 1e300;
+  for (double r : s.p.radius) {
+    s.neighbors.max_radius = std::max(s.neighbors.max_radius, r);
+    rmin = std::min(rmin, r);
+  }
+  s.neighbors.skin = def.neighbors.skin_m > 0 ? def.neighbors.skin_m : (s.p.size() ? 0.2 * rmin : 0.0);
+  s.neighbors.sort_every_builds = def.neighbors.sort_every_rebuilds;
+  set_domain(s);
+  rebuild_neighbors(s, true);
+  choose_time_step(s);
+  build_stages(s);
+  Simulation sim(std::move(st));
+  if (def.restart_from) read_checkpoint(sim, *def.restart_from);  // restores the ledger too
+  else start_energy_ledger(sim.state());
+  return sim;
+}
+
+}  // namespace voidspan::dem

@@ -1,0 +1,16 @@
+// Particle sources of a scene (SceneDef::sources): file, seeded random cloud, lattice,
+// explicit list. Every failure is a SceneError naming the source ("/sources/<k>/...").
+#pragma once
+
+#include <vector>
+
+#include "dem_fem/clusters/cluster_shape.h"
+#include "dem_fem/scene/body_spec.h"
+
+namespace voidspan::dem {
+
+/// Bodies of all sources in scene order. `shapes[k]` is the resolved cluster shape of
+/// source k (unused for sphere sources). Random clouds avoid every body placed before.
+std::vector<BodySpec> generate_bodies(const SceneDef& def, const std::vector<ResolvedShape>& shapes);
+
+}  // namespace voidspan::dem

@@ -1,0 +1,78 @@
+// run(): the step loop with its stop criteria and observer callbacks.
+#include <chrono>
+#include <cmath>
+
+#include "dem_fem/diagnostics/energy.h"
+#include "dem_fem/scene/errors.h"
+#include "dem_fem/scene/simulation.h"
+#include "dem_fem/scene/simulation_state.h"
+
+namespace voidspan::dem {
+
+namespace {
+
+/// The unbalanced-force ratio costs a pass over bodies and contacts: checked every
+/// kRatioCheckEvery steps (cheap against the settling times it is used for).
+constexpr std::int64_t kRatioCheckEvery = 10;
+
+void pass_warnings(Simulation& sim, Observer& obs) {
+  SimulationState& s = sim.state();
+  while (s.warnings_reported < s.warnings.size()) obs.on_warning(sim, s.warnings[s.warnings_reported++]);
+}
+
+}  // namespace
+
+RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
+  SimulationState& s = sim.state();
+  const std::int64_t start = s.step;
+  std::int64_t target = start;
+  StopReason reason = StopReason::steps;
+  if (def.steps) {
+    target = start + *def.steps;
+  } else if (def.time_s) {
+    target = start + static_cast<std::int64_t>(std::ceil(*def.time_s / s.dt - 1e-9));
+    reason = StopReason::time;
+  } else if (def.unbalanced_force_ratio) {
+    target = start + def.max_steps;
+    reason = StopReason::max_steps;
+  }
+  obs.on_start(sim);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t sphere_steps = 0;
+  while (s.step < target) {
+    try {
+      step(sim);
+    } catch (...) {
+      pass_warnings(sim, obs);
+      throw;
+    }
+    sphere_steps += s.p.size();
+    pass_warnings(sim, obs);
+    obs.on_step(sim);
+    if (def.unbalanced_force_ratio && !def.steps && !def.time_s && (s.step - start) % kRatioCheckEvery == 0 &&
+        compute_unbalanced_force_ratio(s) < *def.unbalanced_force_ratio && count_touching_pairs(s) > 0) {
+      reason = StopReason::unbalanced_force;
+      break;
+    }
+  }
+  RunSummary sum;
+  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.steps_run = s.step - start;
+  sum.final_step = s.step;
+  sum.simulated_time_s = s.time;
+  sum.particle_steps_per_s = sum.wall_seconds > 0 ? static_cast<double>(sphere_steps) / sum.wall_seconds : 0.0;
+  sum.reason = reason;
+  sum.final_unbalanced_force_ratio = compute_unbalanced_force_ratio(s);
+  sum.energies = compute_ledger(s);
+  sum.timings = stage_timings(sim);
+  sum.warnings = s.warnings;
+  obs.on_finish(sim, sum);
+  return sum;
+}
+
+RunSummary run(Simulation& sim, const RunDef& def) {
+  Observer none;
+  return run(sim, def, none);
+}
+
+}  // namespace voidspan::dem

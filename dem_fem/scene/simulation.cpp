@@ -1,0 +1,194 @@
+// Facade implementation: stepping, the run loop, and read-only views for output code.
+#include "dem_fem/scene/simulation.h"
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/diagnostics/energy.h"
+#include "dem_fem/integrate/time_step.h"
+#include "dem_fem/scene/errors.h"
+#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/walls/wall_forces.h"
+
+namespace voidspan::dem {
+
+Simulation::Simulation() : state_(std::make_unique<SimulationState>()) {}
+Simulation::Simulation(std::unique_ptr<SimulationState> state) : state_(std::move(state)) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+void step(Simulation& sim) {
+  SimulationState& s = sim.state();
+  using Clock = std::chrono::steady_clock;
+  auto t0 = Clock::now();
+  for (Stage& st : s.stages.stages) {
+    st.fn(s);
+    const auto t1 = Clock::now();
+    st.seconds += std::chrono::duration<double>(t1 - t0).count();
+    ++st.calls;
+    t0 = t1;
+  }
+  ++s.step;
+  s.time += s.dt;
+}
+
+ParticleView particles(const Simulation& sim) {
+  const ParticleStore& p = sim.state().p;
+  return ParticleView{p.x, p.y, p.z, p.vx, p.vy, p.vz, p.wx, p.wy, p.wz, p.fx, p.fy, p.fz, p.radius,
+                      sim.state().cold.id, p.cluster, p.material};
+}
+
+ClusterView clusters(const Simulation& sim) {
+  const ClusterStore& c = sim.state().clusters;
+  return ClusterView{c.x, c.y, c.z, c.vx, c.vy, c.vz, c.wx, c.wy, c.wz, c.qw, c.qx, c.qy, c.qz, c.mass, c.id};
+}
+
+std::vector<ContactRecord> contacts(const Simulation& sim) {
+  const SimulationState& s = sim.state();
+  const ParticleStore& p = s.p;
+  std::vector<ContactRecord> out;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    if (s.pairs.state[k] == 0) continue;
+    const std::uint32_t i = s.pairs.i[k], j = s.pairs.j[k];
+    const double d[3] = {p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]};
+    const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    ContactRecord c;
+    c.id_a = s.cold.id[i];
+    c.id_b = s.cold.id[j];
+    c.overlap_m = p.radius[i] + p.radius[j] - r;
+    c.normal = {d[0] / r, d[1] / r, d[2] / r};
+    const double a = p.radius[i] - 0.5 * c.overlap_m;
+    c.point = {p.x[i] + a * c.normal[0], p.y[i] + a * c.normal[1], p.z[i] + a * c.normal[2]};
+    c.force = {s.pairs.fjx[k], s.pairs.fjy[k], s.pairs.fjz[k]};
+    c.sliding = s.pairs.state[k] == 2;
+    out.push_back(c);
+  }
+  const WallContactStore& wc = s.wall_contacts;
+  for (std::size_t k = 0; k < wc.size(); ++k) {
+    if (wc.state[k] == 0) continue;
+    const std::uint32_t i = wc.p[k], w = wc.w[k];
+    const auto& n = s.walls.normal[w];
+    const auto& pt = s.walls.point[w];
+    ContactRecord c;
+    c.id_a = s.cold.id[i];
+    c.wall = static_cast<std::int32_t>(w);
+    c.overlap_m = p.radius[i] - ((p.x[i] - pt[0]) * n[0] + (p.y[i] - pt[1]) * n[1] + (p.z[i] - pt[2]) * n[2]);
+    c.normal = {-n[0], -n[1], -n[2]};  // from the sphere (a) towards the wall
+    const double a = p.radius[i] - 0.5 * c.overlap_m;
+    c.point = {p.x[i] - a * n[0], p.y[i] - a * n[1], p.z[i] - a * n[2]};
+    c.force = {-wc.fx[k], -wc.fy[k], -wc.fz[k]};  // on the wall
+    c.sliding = wc.state[k] == 2;
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<WallState> walls(const Simulation& sim) {
+  const WallStore& w = sim.state().walls;
+  std::vector<WallState> out;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    WallState ws;
+    ws.name = w.name[k];
+    ws.point = {w.point[k][0], w.point[k][1], w.point[k][2]};
+    ws.normal = {w.normal[k][0], w.normal[k][1], w.normal[k][2]};
+    ws.velocity = {w.velocity[k][0], w.velocity[k][1], w.velocity[k][2]};
+    ws.force = {w.force[k][0], w.force[k][1], w.force[k][2]};
+    ws.contact_count = w.contact_count[k];
+    ws.stiffness_sum_N_per_m = w.stiffness_sum[k];
+    out.push_back(ws);
+  }
+  return out;
+}
+
+void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& v) {
+  SimulationState& s = sim.state();
+  if (index >= s.walls.size()) throw SceneError("set_wall_velocity: wall index " + std::to_string(index) + " out of range");
+  s.walls.velocity[index] = {v[0], v[1], v[2]};
+  // The wall stage list is fixed at build; a scene whose walls start at rest gets the
+  // move stage lazily the first time a wall is set in motion.
+  bool has_move = false;
+  for (const Stage& st : s.stages.stages) has_move = has_move || st.name == "walls_move";
+  if (!has_move) {
+    auto& L = s.stages.stages;
+    auto pos = L.end();
+    for (auto it = L.begin(); it != L.end(); ++it)
+      if (it->name == "domain") pos = it;
+    L.insert(pos, Stage{"walls_move", &walls_move_stage, 0.0, 0});
+  }
+}
+
+double EnergyLedger::residual() const {
+  return (work_gravity + work_walls) -
+         ((kinetic() - initial_kinetic) + (elastic_contact - initial_elastic) + friction_dissipation +
+          viscous_dissipation + local_damping_dissipation);
+}
+
+double EnergyLedger::relative_residual() const {
+  const double in = std::fabs(work_gravity) + std::fabs(work_walls);
+  const double out = std::fabs(kinetic() - initial_kinetic) + std::fabs(elastic_contact - initial_elastic) +
+                     friction_dissipation + viscous_dissipation + local_damping_dissipation;
+  const double scale = std::max(in, out);
+  return scale > 0 ? std::fabs(residual()) / scale : 0.0;
+}
+
+EnergyLedger energies(const Simulation& sim) { return compute_ledger(sim.state()); }
+double unbalanced_force_ratio(const Simulation& sim) { return compute_unbalanced_force_ratio(sim.state()); }
+double coordination_number(const Simulation& sim) { return compute_coordination_number(sim.state()); }
+std::int64_t contact_count(const Simulation& sim) { return count_touching_pairs(sim.state()); }
+std::int64_t step_count(const Simulation& sim) { return sim.state().step; }
+double time_s(const Simulation& sim) { return sim.state().time; }
+double time_step_s(const Simulation& sim) { return sim.state().dt; }
+
+TimeStepEstimate time_step_estimate(const Simulation& sim) {
+  TimeStepEstimate e = estimate_critical_time_step(sim.state());
+  e.chosen_s = sim.state().dt;
+  return e;
+}
+
+void set_time_step(Simulation& sim, double dt, bool allow_unstable) {
+  if (!(dt > 0)) throw SceneError("/time_step/dt_s: must be > 0");
+  if (!allow_unstable) {
+    const TimeStepEstimate e = estimate_critical_time_step(sim.state());
+    if (dt > e.critical_s) {
+      std::ostringstream os;
+      os << "/time_step/dt_s = " << dt << " s is above the stable limit " << e.critical_s << " s set by "
+         << (e.limiting_is_cluster ? "cluster" : "sphere") << " id " << e.limiting_id << " (material \""
+         << e.limiting_material << "\", " << e.limiting_dof << ")";
+      throw SceneError(os.str());
+    }
+  }
+  sim.state().dt = dt;
+}
+
+std::vector<StageTiming> stage_timings(const Simulation& sim) {
+  std::vector<StageTiming> out;
+  for (const Stage& st : sim.state().stages.stages) out.push_back({st.name, st.seconds, st.calls});
+  return out;
+}
+
+std::vector<std::string> stage_names(const Simulation& sim) {
+  std::vector<std::string> out;
+  for (const Stage& st : sim.state().stages.stages) out.push_back(st.name);
+  return out;
+}
+
+std::string format_stage_table(const std::vector<StageTiming>& t) {
+  double total = 0.0;
+  for (const auto& s : t) total += s.seconds;
+  std::ostringstream os;
+  os << std::left << std::setw(20) << "stage" << std::right << std::setw(12) << "seconds" << std::setw(8) << "%"
+     << std::setw(12) << "us/call" << '\n';
+  for (const auto& s : t)
+    os << std::left << std::setw(20) << s.name << std::right << std::fixed << std::setprecision(4) << std::setw(12)
+       << s.seconds << std::setprecision(1) << std::setw(8) << (total > 0 ? 100.0 * s.seconds / total : 0.0)
+       << std::setprecision(2) << std::setw(12) << (s.calls ? 1e6 * s.seconds / static_cast<double>(s.calls) : 0.0)
+       << '\n';
+  os << std::left << std::setw(20) << "total" << std::right << std::setprecision(4) << std::setw(12) << total << '\n';
+  return os.str();
+}
+
+}  // namespace voidspan::dem

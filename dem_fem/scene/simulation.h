@@ -1,0 +1,220 @@
+// Public facade of the DEM engine (namespace voidspan::dem). Output code, the CLI and
+// the calibrator use only this header; the stores behind it may change freely.
+//
+// How to use:
+//   SceneDef def = ...;                              // filled by cli/scene_config
+//   Simulation sim = build_simulation(def);          // SceneError (exit 2) on bad input;
+//                                                    // loads def.restart_from if set
+//   struct Writer : Observer {                       // attach VTU / CSV / progress writers
+//     void on_step(const Simulation& s) override {
+//       if (step_count(s) % 100 == 0) { ParticleView p = particles(s); ... }
+//     }
+//   } writer;
+//   try {
+//     RunSummary sum = run(sim, def.run, writer);    // or step(sim) in your own loop
+//   } catch (const SimulationFailure& e) {           // NaN/Inf, particle left the domain:
+//     // `sim` now holds the last good state (before the failing step): write it, exit 1.
+//   }
+//   std::cout << format_stage_table(stage_timings(sim));
+//
+// Views (ParticleView, ClusterView) are spans into the live stores: valid until the next
+// step/run/read_checkpoint call on the same Simulation. Order of entries is internal
+// (particles are spatially re-sorted now and then); use the `id` columns to identify
+// particles. Ids are assigned in scene order: sources in order, items in order, starting
+// at 0; a cluster's member spheres get consecutive sphere ids, the cluster its own id.
+// Units are SI throughout. Forces reported on walls are the forces particles exert on
+// the wall (a wall pushing particles up reports a downward force).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dem_fem/scene/scene_def.h"
+
+namespace voidspan::dem {
+
+struct SimulationState;  // internal: stores, stage list, ledger (simulation_state.h)
+
+/// Owns every store of one run and the stage list built once from the scene.
+/// Move-only; cheap to move.
+class Simulation {
+ public:
+  Simulation();
+  explicit Simulation(std::unique_ptr<SimulationState> state);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Engine-internal access (stages, tests of internals). Output code should not need it.
+  SimulationState& state() { return *state_; }
+  const SimulationState& state() const { return *state_; }
+
+ private:
+  std::unique_ptr<SimulationState> state_;
+};
+
+/// Builds the stores and the stage list from a validated scene. Throws SceneError naming
+/// the field (e.g. "/sources/0/diameter_min_m") for input that cannot be run: zero
+/// radius, negative stiffness, mu < 0, unknown material, unsatisfiable random cloud,
+/// dt above the stable limit, unreadable particle file, bad checkpoint.
+Simulation build_simulation(const SceneDef& def);
+
+/// Advances one time step. Throws SimulationFailure (state restored to the last good
+/// step) on NaN/Inf or a particle leaving the domain under policy "error".
+void step(Simulation& sim);
+
+/// Per-sphere state (member spheres of clusters included, with `cluster` >= 0).
+struct ParticleView {
+  std::span<const double> x, y, z;     ///< centre [m]
+  std::span<const double> vx, vy, vz;  ///< velocity [m/s] (at the last half step)
+  std::span<const double> wx, wy, wz;  ///< angular velocity [rad/s]
+  std::span<const double> fx, fy, fz;  ///< resultant contact + wall force of the last step [N]
+  std::span<const double> radius;      ///< [m]
+  std::span<const std::int64_t> id;    ///< stable sphere id
+  std::span<const std::int32_t> cluster;   ///< index into ClusterView, or -1 for a free sphere
+  std::span<const std::int32_t> material;  ///< index into SceneDef::materials
+  std::size_t size() const { return x.size(); }
+};
+ParticleView particles(const Simulation& sim);
+
+/// Per-cluster (rigid body) state; empty when the scene has no clusters.
+struct ClusterView {
+  std::span<const double> x, y, z;         ///< centroid of the union volume [m]
+  std::span<const double> vx, vy, vz;      ///< [m/s]
+  std::span<const double> wx, wy, wz;      ///< world angular velocity [rad/s]
+  std::span<const double> qw, qx, qy, qz;  ///< orientation, body -> world (unit quaternion)
+  std::span<const double> mass;            ///< [kg], from the exact union volume
+  std::span<const std::int64_t> id;        ///< stable cluster id
+  std::size_t size() const { return x.size(); }
+};
+ClusterView clusters(const Simulation& sim);
+
+/// One touching contact (copied out; call at output frequency, not every step).
+struct ContactRecord {
+  std::int64_t id_a = -1;    ///< sphere id of side a
+  std::int64_t id_b = -1;    ///< sphere id of side b, or -1 for a wall contact
+  std::int32_t wall = -1;    ///< wall index (see walls()) for a wall contact, else -1
+  Vec3d point{0, 0, 0};      ///< contact point [m]
+  Vec3d normal{0, 0, 1};     ///< unit normal from a towards b (for walls: wall -> particle reversed, a -> wall)
+  Vec3d force{0, 0, 0};      ///< force on b (on the wall for wall contacts) [N]; a gets -force
+  double overlap_m = 0.0;
+  bool sliding = false;      ///< Coulomb limit reached this step
+};
+std::vector<ContactRecord> contacts(const Simulation& sim);
+
+/// Wall state; box walls appear as six planes named "<name>.xmin" ... "<name>.zmax".
+struct WallState {
+  std::string name;
+  Vec3d point{0, 0, 0};     ///< current point on the plane [m]
+  Vec3d normal{0, 0, 1};    ///< unit normal into the domain
+  Vec3d velocity{0, 0, 0};  ///< prescribed velocity [m/s]
+  Vec3d force{0, 0, 0};     ///< force exerted by the particles on the wall, last step [N]
+  std::int64_t contact_count = 0;
+  double stiffness_sum_N_per_m = 0.0;  ///< sum of k_n over its contacts (servo gain)
+};
+std::vector<WallState> walls(const Simulation& sim);
+/// Prescribed velocity of wall `index` from the next step on (triaxial servo).
+void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& velocity_m_per_s);
+
+/// Energy bookkeeping since the start of the run (or the checkpointed run) [J].
+/// Balance (fem-dem §4.12): work_gravity + work_walls =
+///   (kinetic - kinetic_initial) + (elastic - elastic_initial) + friction + viscous + local_damping.
+struct EnergyLedger {
+  double kinetic_translational = 0.0;
+  double kinetic_rotational = 0.0;
+  double elastic_contact = 0.0;        ///< normal + tangential spring energy now
+  double friction_dissipation = 0.0;   ///< Coulomb slip, cumulative
+  double viscous_dissipation = 0.0;    ///< contact dashpots, cumulative
+  double local_damping_dissipation = 0.0;  ///< Cundall local damping, cumulative
+  double work_gravity = 0.0;           ///< cumulative
+  double work_walls = 0.0;             ///< work of moving walls on the particles, cumulative
+  double initial_kinetic = 0.0;        ///< kinetic + ... at step 0 of the run
+  double initial_elastic = 0.0;
+  double kinetic() const { return kinetic_translational + kinetic_rotational; }
+  /// Input - (stored change + dissipation); 0 for a perfect ledger.
+  double residual() const;
+  /// |residual| / max(|work_gravity| + |work_walls|, stored + dissipated), 0 if nothing happened.
+  double relative_residual() const;
+};
+EnergyLedger energies(const Simulation& sim);
+
+/// yade's unbalancedForce: mean |resultant force (incl. gravity) on free bodies| /
+/// mean |contact force| (fem-dem §3.4); 0 when there are no contacts.
+double unbalanced_force_ratio(const Simulation& sim);
+/// Z = 2 N_c / N_b over bodies (clusters count once, wall contacts excluded) (§3.7).
+double coordination_number(const Simulation& sim);
+std::int64_t contact_count(const Simulation& sim);  ///< touching particle-particle contacts
+
+std::int64_t step_count(const Simulation& sim);
+double time_s(const Simulation& sim);
+double time_step_s(const Simulation& sim);
+
+/// Stability estimate for the current contact network (fem-dem §3.3, yade
+/// GlobalStiffnessTimeStepper): dt_crit = sqrt(2) min_body sqrt(m/K) over translational
+/// and rotational axes, with at least one contact of the body's own k_n assumed.
+struct TimeStepEstimate {
+  double critical_s = 0.0;          ///< stable limit
+  double chosen_s = 0.0;            ///< time step in use
+  std::int64_t limiting_id = -1;    ///< sphere or cluster id that sets critical_s
+  bool limiting_is_cluster = false;
+  std::string limiting_material;
+  std::string limiting_dof;         ///< "translation" or "rotation"
+};
+TimeStepEstimate time_step_estimate(const Simulation& sim);
+/// Changes dt. Above the stable limit: SceneError unless allow_unstable (stability tests).
+void set_time_step(Simulation& sim, double dt_s, bool allow_unstable = false);
+
+struct StageTiming {
+  std::string name;
+  double seconds = 0.0;
+  std::int64_t calls = 0;
+};
+/// Wall-clock seconds per stage since build, in stage-list order.
+std::vector<StageTiming> stage_timings(const Simulation& sim);
+/// Names of the stages built for this scene, in execution order.
+std::vector<std::string> stage_names(const Simulation& sim);
+std::string format_stage_table(const std::vector<StageTiming>& timings);
+
+enum class StopReason { steps, time, unbalanced_force, max_steps };
+
+struct RunSummary {
+  std::int64_t steps_run = 0;
+  std::int64_t final_step = 0;
+  double simulated_time_s = 0.0;
+  double wall_seconds = 0.0;
+  double particle_steps_per_s = 0.0;  ///< spheres x steps / wall seconds
+  StopReason reason = StopReason::steps;
+  double final_unbalanced_force_ratio = 0.0;
+  EnergyLedger energies;
+  std::vector<StageTiming> timings;
+  std::vector<std::string> warnings;  ///< leave-domain warnings/removals, naming ids and step
+};
+
+/// Callbacks of run(). on_step is called after every completed step (cheap to ignore).
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual void on_start(const Simulation&) {}
+  virtual void on_step(const Simulation&) {}
+  virtual void on_warning(const Simulation&, const std::string& /*message*/) {}
+  virtual void on_finish(const Simulation&, const RunSummary&) {}
+};
+
+/// Runs until the RunDef criterion (steps, time_s, or unbalanced force ratio with
+/// max_steps as guard); with none given, runs 0 steps.
+RunSummary run(Simulation& sim, const RunDef& def, Observer& observer);
+RunSummary run(Simulation& sim, const RunDef& def);
+
+/// Binary checkpoint: magic, format version, full state incl. contact history and step
+/// counter, FNV-1a checksum. Restart + N steps is bitwise identical to an uninterrupted run.
+void write_checkpoint(const Simulation& sim, const std::string& path);
+/// Restores a checkpoint into a simulation built from the same scene. SceneError on a
+/// missing, truncated, foreign or mismatching file.
+void read_checkpoint(Simulation& sim, const std::string& path);
+
+}  // namespace voidspan::dem

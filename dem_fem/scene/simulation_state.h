@@ -1,0 +1,68 @@
+// Everything one run owns, behind the Simulation facade. Stages are free functions
+// over this state; each reads only the stores it needs.
+#pragma once
+
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dem_fem/clusters/cluster_store.h"
+#include "dem_fem/contacts/material_table.h"
+#include "dem_fem/contacts/pair_store.h"
+#include "dem_fem/neighbors/neighbor_state.h"
+#include "dem_fem/particles/particle_store.h"
+#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/scene/simulation.h"
+#include "dem_fem/scene/stage_list.h"
+#include "dem_fem/walls/wall_store.h"
+
+namespace voidspan::dem {
+
+/// Cumulative energy terms updated by the stages (only when the ledger is on).
+struct EnergyAccumulators {
+  double friction = 0.0, viscous = 0.0, local_damping = 0.0, gravity = 0.0, walls = 0.0;
+  double initial_kinetic = 0.0, initial_elastic = 0.0;
+};
+
+/// Fixed-size blocks of particles for reductions: partial sums per block, then summed
+/// in block order, so results do not depend on the thread count.
+inline constexpr std::size_t kReduceBlock = 512;
+
+struct SimulationState {
+  SceneDef def;  // the resolved scene (material names, run options)
+  MaterialTable materials;
+  ParticleStore p;
+  ParticleColdStore cold;
+  SphereRanges ranges;
+  ClusterStore clusters;
+  PairStore pairs;
+  WallStore walls;
+  WallContactStore wall_contacts;
+  NeighborState neighbors;
+  StageList stages;
+  EnergyAccumulators energy;
+  bool ledger = true;
+
+  double dt = 0.0;
+  std::int64_t step = 0;
+  double time = 0.0;
+  int threads = 1;
+  // Loops over fewer items run serially: thread wake-up and barriers cost more than the
+  // work. Results do not depend on it (fixed-order sums and block reductions).
+  std::size_t parallel_min = 2048;
+  double gx = 0.0, gy = 0.0, gz = 0.0;
+  double local_alpha = 0.0;
+  double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
+  DomainDef::LeavePolicy leave_policy = DomainDef::LeavePolicy::error;
+  TimeStepEstimate dt_estimate;
+  bool left_domain = false;  // set by the integrators, handled by the domain stage
+  std::vector<std::string> warnings;
+  std::set<std::int64_t> warned_ids;  // leave policy "warn": each sphere once
+  std::size_t warnings_reported = 0;  // how many run() already passed to the observer
+
+  // Per-block partial sums (scratch for deterministic reductions).
+  std::vector<double> block_scratch;
+};
+
+}  // namespace voidspan::dem

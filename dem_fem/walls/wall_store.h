@@ -1,0 +1,28 @@
+// Planar walls (boxes are expanded into six planes at build time). Each plane has a
+// point, an inward unit normal, a material and a prescribed velocity; the force the
+// particles exert on it is summed every step in a fixed order (deterministic).
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace voidspan::dem {
+
+struct WallStore {
+  std::vector<std::string> name;
+  std::vector<std::array<double, 3>> point, normal, velocity, force;
+  std::vector<std::int32_t> material;
+  std::vector<std::int64_t> contact_count;
+  std::vector<double> stiffness_sum;
+  std::vector<std::array<double, 3>> point_at_rebuild;  // for the Verlet skin criterion
+
+  std::size_t size() const { return name.size(); }
+  bool any_moving() const {
+    for (const auto& v : velocity)
+      if (v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0) return true;
+    return false;
+  }
+};
+
+}  // namespace voidspan::dem

@@ -1,0 +1,118 @@
+# CLI tests of `voidspan design` / `voidspan check` on design configs, through the real
+# executable: every design example, the outputs of --out, the --json document, sweeps,
+# and invalid input (exit 2, the message names the field). Included from CMakeLists.txt.
+set(D ${CMAKE_CURRENT_BINARY_DIR}/design_out)
+set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
+set(paper ${PROJECT_SOURCE_DIR}/data/examples/paper_sinkhole_design.json)
+
+# Keys the --json document of one method must hold (issue 2 section 2).
+set(result_keys q_kPa q0_kPa sag_m T_H_kN_per_m edge_angle_deg T_max_kN_per_m T_anchor_kN_per_m
+    strain_max strain_centre strain_anchor edge_displacement_left_m edge_displacement_right_m
+    surface_settlement_m status checks assumptions inputs/fill/height_m)
+foreach(side left right)
+  foreach(k regime mobilised_length_m free_end_displacement_m pullout_safety_factor)
+    list(APPEND result_keys ${side}/${k})
+  endforeach()
+endforeach()
+
+# Every design example runs (exit 0) with all its outputs, and validates with `check`.
+file(GLOB design_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/*design*.json)
+foreach(f ${design_examples})
+  get_filename_component(stem ${f} NAME_WE)
+  set(o ${D}/example_${stem})
+  voidspan_cli_test(design_example_${stem} EXIT 0 CLEAN ${o} ARGS design ${f} --out ${o} --json
+                    KEYS voidspan_version inputs/kind
+                    FILES ${o}/result.json ${o}/resolved_config.json ${o}/report.md)
+  voidspan_cli_test(design_check_${stem} EXIT 0 ARGS check ${f} OUT "\"kind\": \"design\"" "\"voidspan_version\"")
+endforeach()
+
+# The bundled example: every output file, the keys of --json, the reference sag of
+# analytical-methods.md section 9 (f = 0.209529 m) and the infinite right anchorage as null.
+set(o ${D}/paper)
+voidspan_cli_test(design_paper_outputs EXIT 0 CLEAN ${o} ARGS design ${paper} --out ${o} --json
+                  KEYS ${result_keys}
+                  RANGE sag_m=0.2094:0.2096 T_max_kN_per_m=17.43:17.46 strain_max=0.01585:0.01587
+                  EQUAL status=ok method=briancon_villard left/regime=elasto-plastic
+                        right/pullout_safety_factor_note=infinite right/pullout_safety_factor= inputs/anchorage/right_length_m=
+                  FILES ${o}/result.json ${o}/resolved_config.json ${o}/report.md
+                        ${o}/profile_briancon_villard.csv ${o}/profile_briancon_villard.gp
+                        ${o}/profile_briancon_villard.svg ${o}/profile_briancon_villard.png
+                  FILE_REGEX "${o}/profile_briancon_villard.csv=^x_m,strain,tension_kN_per_m,horizontal_displacement_m,sag_m"
+                             "${o}/resolved_config.json=\"voidspan_version\": \"[0-9]"
+                             "${o}/report.md=### Checks.*rupture_uls.*## Files"
+                             "${o}/report.md=### Assumptions and switches used..- method")
+voidspan_cli_test(design_paper_summary EXIT 0 ARGS design ${paper} OUT "sag_m +0.2095" "status +ok" "left.regime +elasto-plastic")
+voidspan_cli_test(design_all_methods EXIT 0 ARGS design ${PROJECT_SOURCE_DIR}/data/examples/all_methods_design.json --json
+                  KEYS briancon_villard/sag_m fixed_ends/sag_m giroud/sag_m bs8006/sag_m inputs/method
+                  EQUAL method=all rafael_inverse/status=ok
+                  RANGE fixed_ends/T_max_kN_per_m=21.1:21.2 rafael_inverse/required_stiffness_kN_per_m=9650:9670)
+voidspan_cli_test(design_without_gnuplot EXIT 0 CLEAN ${D}/no_gnuplot ENV VOIDSPAN_GNUPLOT=/nonexistent/gnuplot
+                  ARGS design ${paper} --out ${D}/no_gnuplot ERR "warning: gnuplot not found"
+                  FILES ${D}/no_gnuplot/result.json ${D}/no_gnuplot/report.md ${D}/no_gnuplot/profile_briancon_villard.csv
+                  ABSENT ${D}/no_gnuplot/profile_briancon_villard.svg ${D}/no_gnuplot/profile_briancon_villard.png)
+voidspan_cli_test(design_out_not_writable EXIT 1 ARGS design ${paper} --out /dev/null/out ERR "cannot create the output folder")
+
+# Anchorage failure is a result, not an input error: exit 0, status in the output, a warning.
+voidspan_cli_test(design_anchorage_failure EXIT 0 ARGS design ${BAD}/anchorage_too_short.json --json
+                  EQUAL status=anchorage_failure left/regime=sliding ERR "warning: briancon_villard: anchorage_failure")
+
+# Design charts.
+set(o ${D}/sweep)
+voidspan_cli_test(sweep_two_parameters EXIT 0 CLEAN ${o}
+                  ARGS design ${paper} --out ${o} --json --sweep cavity.width_m=1:4:20 --sweep fill.height_m=0.3:1:5
+                  EQUAL points=100 designs=100
+                  FILES ${o}/sweep.csv ${o}/resolved_config.json ${o}/chart_sag_m.svg ${o}/chart_sag_m.png
+                        ${o}/chart_T_max_kN_per_m.svg ${o}/chart_strain_max.png ${o}/chart_surface_settlement_m.gp
+                  FILE_REGEX "${o}/sweep.csv=^cavity.width_m,fill.height_m,method,status,left_regime,right_regime,")
+voidspan_cli_test(sweep_all_methods EXIT 0 CLEAN ${D}/sweep_all
+                  ARGS design ${PROJECT_SOURCE_DIR}/data/examples/all_methods_design.json --out ${D}/sweep_all
+                       --sweep sheet.stiffness_kN_per_m=200:5000:12 --chart T_max_kN_per_m
+                  OUT "sweep: 60 designs"
+                  FILES ${D}/sweep_all/chart_T_max_kN_per_m_briancon_villard.svg ${D}/sweep_all/chart_T_max_kN_per_m_giroud.png)
+voidspan_cli_test(sweep_unknown_param EXIT 2 CLEAN ${D}/sweep_bad ARGS design ${paper} --out ${D}/sweep_bad --sweep cavity.widht_m=1:4:5
+                  ERR "--sweep cavity.widht_m: is not a field of the config \\(did you mean cavity.width_m\\?\\)"
+                  ABSENT ${D}/sweep_bad)
+voidspan_cli_test(sweep_invalid_value EXIT 2 CLEAN ${D}/sweep_bad ARGS design ${paper} --out ${D}/sweep_bad
+                  --sweep fill.friction_angle_deg=30:95:3
+                  ERR "fill.friction_angle_deg=95" "/fill/friction_angle_deg: must be in \\(0, 90\\) deg, got 95"
+                  ABSENT ${D}/sweep_bad)
+voidspan_cli_test(sweep_bad_spec EXIT 2 ARGS design ${paper} --out ${D}/sweep_bad --sweep cavity.width_m=1:4
+                  ERR "expected PARAM=LO:HI:N")
+voidspan_cli_test(sweep_needs_out EXIT 2 ARGS design ${paper} --sweep cavity.width_m=1:4:3 ERR "--sweep needs --out")
+voidspan_cli_test(sweep_bad_chart EXIT 2 ARGS design ${paper} --out ${D}/sweep_bad --sweep cavity.width_m=1:4:3 --chart sag
+                  ERR "--chart sag: not an output column \\(did you mean sag_m\\?\\)")
+
+# Help, version, command line.
+voidspan_cli_test(cli_help EXIT 0 ARGS --help OUT "design" "check" "Exit codes")
+voidspan_cli_test(cli_design_help EXIT 0 ARGS design --help OUT "--sweep" "--out" "--json" "result.json" "Exit codes")
+voidspan_cli_test(cli_version EXIT 0 ARGS --version OUT "voidspan [0-9]+\\.[0-9]+\\.[0-9]+")
+voidspan_cli_test(cli_unknown_option EXIT 2 ARGS design ${paper} --bogus)
+voidspan_cli_test(cli_missing_file EXIT 2 ARGS design ${BAD}/no_such_file.json ERR "cannot open the file")
+voidspan_cli_test(cli_scene_to_design EXIT 2 ARGS design ${CMAKE_CURRENT_SOURCE_DIR}/scenes/good_two_spheres.json
+                  ERR "/kind: must be \"design\" for the design command")
+
+# Invalid design configs: `design` and `check` both exit 2 and name the field.
+function(voidspan_bad_design name)
+  foreach(cmd design check)
+    voidspan_cli_test(${cmd}_bad_${name} EXIT 2 ARGS ${cmd} ${BAD}/${name}.json ERR ${ARGN})
+  endforeach()
+endfunction()
+voidspan_bad_design(unknown_key "/colour: unknown key")
+voidspan_bad_design(typo_did_you_mean "/fill/heigth_m: unknown key \\(did you mean \"height_m\"\\?\\)"
+                    "/fill/height_m: is required")
+voidspan_bad_design(wrong_type "/cavity/width_m: must be a number in m, got a string \"2\"")
+voidspan_bad_design(negative_stiffness "/sheet/stiffness_kN_per_m: must be a finite number > 0 kN/m, got -1100")
+voidspan_bad_design(angle_out_of_range "/fill/friction_angle_deg: must be in \\(0, 90\\) deg, got 95")
+voidspan_bad_design(missing_required "4 errors" "/sheet: is required" "/interfaces/mobilisation_displacement_m: is required"
+                    "/anchorage/right_length_m: is required .*null for an infinite anchorage")
+voidspan_bad_design(bad_choice "/cavity/shape: .*got \"strp\" \\(did you mean \"strip\"\\?\\)"
+                    "/arching/K: .*\\(did you mean \"rankine_active\"\\?\\)")
+voidspan_bad_design(rafael_without_settlement "/checks/allowed_settlement_m: is required when /method is \"rafael_inverse\"")
+voidspan_bad_design(several_errors "4 errors" "/fill/expansion_coefficient: must be in .1, 2.. got 0.9"
+                    "/interfaces/lower_friction_angle_deg" "/anchorage/left_length_m: .*got 0" "/options/edge_friction")
+voidspan_bad_design(malformed "malformed.json:3:1: malformed JSON")
+voidspan_bad_design(empty "empty.json: file is empty")
+voidspan_bad_design(huge_number "/fill/height_m: number 1e999 is out of range")
+voidspan_bad_design(nan_literal "malformed JSON.*/fill/unit_weight_kN_per_m3")
+voidspan_bad_design(not_an_object "a config must be a JSON object, got an array")
+voidspan_bad_design(deep_nesting "nesting deeper than 32 levels")

@@ -1,0 +1,136 @@
+// Checkpoint/restart and determinism (issue 3, point 3 and 5): a run of 2N steps equals
+// N steps + checkpoint + restart + N steps bitwise (contact history included), 1 and 2
+// threads give bitwise identical states (fixed-order gathers and block reductions), and
+// truncated / foreign checkpoint files are input errors. The oracle is the state
+// itself, compared array by array.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "dem_fem/scene/errors.h"
+#include "dem_fem/scene/simulation_state.h"
+#include "validation/dem/dem_scene_helpers.h"
+
+namespace voidspan::dem {
+namespace {
+
+using namespace test;
+constexpr int kSteps = 1500;  // crosses several rebuilds and spatial sorts
+
+std::string temp_path(const char* name) { return std::string(::testing::TempDir()) + name; }
+
+template <class T>
+bool same(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+void expect_identical(const SimulationState& a, const SimulationState& b) {
+  ASSERT_EQ(a.step, b.step);
+  EXPECT_TRUE(same(a.p.x, b.p.x) && same(a.p.y, b.p.y) && same(a.p.z, b.p.z)) << "positions";
+  EXPECT_TRUE(same(a.p.vx, b.p.vx) && same(a.p.vy, b.p.vy) && same(a.p.vz, b.p.vz)) << "velocities";
+  EXPECT_TRUE(same(a.p.wx, b.p.wx) && same(a.p.wy, b.p.wy) && same(a.p.wz, b.p.wz)) << "spins";
+  EXPECT_TRUE(same(a.cold.id, b.cold.id)) << "order";
+  EXPECT_TRUE(same(a.pairs.i, b.pairs.i) && same(a.pairs.j, b.pairs.j)) << "pair list";
+  EXPECT_TRUE(same(a.pairs.xix, b.pairs.xix) && same(a.pairs.xiy, b.pairs.xiy) && same(a.pairs.xiz, b.pairs.xiz))
+      << "pair history";
+  EXPECT_TRUE(same(a.wall_contacts.xix, b.wall_contacts.xix) && same(a.wall_contacts.xiz, b.wall_contacts.xiz))
+      << "wall history";
+  EXPECT_TRUE(same(a.clusters.qw, b.clusters.qw) && same(a.clusters.Lx, b.clusters.Lx)) << "clusters";
+  EXPECT_EQ(std::memcmp(&a.energy, &b.energy, sizeof a.energy), 0) << "ledger";
+}
+
+SceneDef mixed_scene(int threads) {
+  SceneDef d = settling_bed(120, 11, 0.1, true);
+  ParticleSourceDef c = d.sources[0];
+  c.clusters = true;
+  c.count = 30;
+  c.seed = 12;
+  d.sources.push_back(c);
+  d.neighbors.sort_every_rebuilds = 3;  // exercise the spatial sort + history permutation
+  d.threads = threads;
+  return d;
+}
+
+void steps(Simulation& sim, int n) {
+  for (int k = 0; k < n; ++k) step(sim);
+}
+
+TEST(Restart, CheckpointRestartIsBitwiseIdentical) {
+  const std::string path = temp_path("voidspan_dem_restart.ckpt");
+  Simulation full = build_simulation(mixed_scene(1));
+  steps(full, 2 * kSteps);
+
+  Simulation first = build_simulation(mixed_scene(1));
+  steps(first, kSteps);
+  write_checkpoint(first, path);
+  SceneDef again = mixed_scene(1);
+  again.restart_from = path;
+  Simulation resumed = build_simulation(again);
+  EXPECT_EQ(step_count(resumed), kSteps);
+  steps(resumed, kSteps);
+  expect_identical(full.state(), resumed.state());
+  EXPECT_GT(full.state().neighbors.builds, 2) << "the run must cross neighbour rebuilds";
+  std::remove(path.c_str());
+}
+
+TEST(Restart, TruncatedOrForeignFilesAreInputErrors) {
+  const std::string path = temp_path("voidspan_dem_bad.ckpt");
+  Simulation sim = build_simulation(mixed_scene(1));
+  steps(sim, 10);
+  write_checkpoint(sim, path);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  auto expect_error = [&](const std::string& content, const char* what) {
+    { std::ofstream(path, std::ios::binary | std::ios::trunc) << content; }
+    try {
+      read_checkpoint(sim, path);
+      ADD_FAILURE() << "expected SceneError for " << what;
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  expect_error(bytes.substr(0, bytes.size() / 2), "truncated");
+  expect_error("P3\n2 2\n255\n", "not a voidspan DEM checkpoint");
+  std::string flipped = bytes;
+  flipped[flipped.size() / 2] ^= 0x40;
+  expect_error(flipped, "checksum");
+  std::remove(path.c_str());
+}
+
+TEST(Determinism, OneAndTwoThreadsAreBitwiseIdentical) {
+  Simulation a = build_simulation(mixed_scene(1));
+  Simulation b = build_simulation(mixed_scene(2));
+  b.state().parallel_min = 0;  // really split these small loops between the threads
+  steps(a, kSteps / 3);
+  steps(b, kSteps / 3);
+  expect_identical(a.state(), b.state());
+}
+
+TEST(ContactHistory, SurvivesNeighbourRebuilds) {
+  // Forcing a rebuild before every step must not change anything: the merge carries
+  // every spring over, and sums run in the same order.
+  SceneDef d = settling_bed(100, 21, 0.0, false);
+  d.neighbors.sort_every_rebuilds = 0;
+  Simulation a = build_simulation(d);
+  Simulation b = build_simulation(d);
+  bool any_spring = false;
+  for (int k = 0; k < 2 * kSteps; ++k) {
+    step(a);
+    b.state().neighbors.rebuild_requested = true;
+    step(b);
+    const auto& pa = a.state().pairs;
+    for (std::size_t q = 0; q < pa.size(); ++q) any_spring = any_spring || pa.xix[q] != 0.0;
+  }
+  EXPECT_TRUE(any_spring);
+  EXPECT_TRUE(same(a.state().p.x, b.state().p.x) && same(a.state().p.vz, b.state().p.vz));
+  EXPECT_TRUE(same(a.state().p.wx, b.state().p.wx));
+}
+
+}  // namespace
+}  // namespace voidspan::dem

@@ -1,0 +1,93 @@
+// Small scene builders shared by the DEM tests (explicit sphere/cluster lists, no files).
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/scene/simulation.h"
+
+namespace voidspan::dem::test {
+
+inline MaterialDef material(double kn, double kt, double mu, double density = 2650.0) {
+  MaterialDef m;
+  m.normal_stiffness_N_per_m = kn;
+  m.tangential_stiffness_N_per_m = kt;
+  m.friction_coefficient = mu;
+  m.density_kg_per_m3 = density;
+  return m;
+}
+
+inline ParticleSourceDef::Item item(Vec3d pos, double d, Vec3d v = {0, 0, 0}, Vec3d w = {0, 0, 0}, Vec3d axis = {0, 0, 1}) {
+  ParticleSourceDef::Item it;
+  it.position = pos;
+  it.diameter_m = d;
+  it.velocity = v;
+  it.angular_velocity = w;
+  it.axis = axis;
+  return it;
+}
+
+inline ParticleSourceDef list_source(std::vector<ParticleSourceDef::Item> items, bool clusters = false,
+                                     Mobility mob = Mobility::free) {
+  ParticleSourceDef s;
+  s.kind = ParticleSourceDef::Kind::list;
+  s.items = std::move(items);
+  s.clusters = clusters;
+  s.mobility = mob;
+  return s;
+}
+
+inline WallDef plane(Vec3d point, Vec3d normal, const char* name = "plane") {
+  WallDef w;
+  w.kind = WallDef::Kind::plane;
+  w.point = point;
+  w.normal = normal;
+  w.name = name;
+  return w;
+}
+
+inline WallDef box(Vec3d lo, Vec3d hi) {
+  WallDef w;
+  w.kind = WallDef::Kind::box;
+  w.box_min = lo;
+  w.box_max = hi;
+  w.name = "box";
+  return w;
+}
+
+/// Zero gravity, one material, the given sources and walls.
+inline SceneDef scene(const MaterialDef& m, std::vector<ParticleSourceDef> src, std::vector<WallDef> walls = {}) {
+  SceneDef d;
+  d.materials = {m};
+  d.sources = std::move(src);
+  d.walls = std::move(walls);
+  d.gravity_m_per_s2 = {0, 0, 0};
+  return d;
+}
+
+/// A settling bed: seeded random cloud of spheres in a box with gravity and friction.
+inline SceneDef settling_bed(int count, std::uint64_t seed, double alpha, bool viscous) {
+  MaterialDef m = material(1e5, 5e4, 0.5);
+  if (viscous) {
+    m.viscous.mode = ViscousDampingDef::Mode::ratio;
+    m.viscous.normal = 0.3;
+    m.viscous.tangential = 0.1;
+  }
+  ParticleSourceDef s;
+  s.kind = ParticleSourceDef::Kind::random_cloud;
+  s.seed = seed;
+  s.count = count;
+  s.box_min = {0, 0, 0};
+  s.box_max = {0.12, 0.12, 0.3};
+  s.diameter_min_m = 0.012;
+  s.diameter_max_m = 0.02;
+  SceneDef d = scene(m, {s}, {box({0, 0, 0}, {0.12, 0.12, 0.3})});
+  d.gravity_m_per_s2 = {0, 0, -9.81};
+  d.damping.local_alpha = alpha;
+  return d;
+}
+
+inline double norm(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+}  // namespace voidspan::dem::test
