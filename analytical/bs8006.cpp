@@ -16,7 +16,7 @@ Bs8006Result bs8006_design(const Bs8006Input& in) {
   auto h = [&](double e) { return in.stiffness_N_per_m * e - bs8006_tension(in.lambda, in.load_Pa, in.width_m, e); };
   double lo = 1e-3, hi = 1e-3;
   for (int i = 0; i < 200 && h(lo) > 0.0; ++i) lo *= 0.5;
-  expand_upper(h, hi, true);
+  if (h(lo) > 0.0 || !expand_upper(h, hi, true)) return r;  // no bracket: not converged
   const RootResult root = find_root(h, lo, hi, RootTolerance{1e-17, 1e-15, 200});
   r.strain = root.x;
   r.iterations = root.iterations;

@@ -204,6 +204,8 @@ void run_briancon_villard(const DesignInput& in, DesignResult& r) {
     b.left.length_m.reset();
     b.right.length_m.reset();
     r.T_anchor_N_per_m = solve_briancon_villard(b).T_A;
+    for (AnchorSideResult* side : {&r.left, &r.right})
+      side->pullout_safety_factor = side->capacity_N_per_m / r.T_anchor_N_per_m;
     a.push_back("anchorage failure: no equilibrium, membrane quantities left at 0; pull-out demand T_A = " +
                 num(r.T_anchor_N_per_m) + " N/m from the same design with unlimited anchorages");
     return;
@@ -303,6 +305,7 @@ DesignResult run_design(const DesignInput& in) {
     case Method::bs8006: run_bs8006(in, r); break;
     case Method::rafael_inverse: run_rafael(in, r); break;
   }
+  if (!r.converged && r.status_reason.empty()) r.status_reason = "main root not bracketed or not converged";
   const double H = in.fill.height_m, D = in.cavity.width_m;
   const SettlementRule rule = in.method == Method::rafael_inverse
                                   ? (in.cavity.shape == CavityShape::circular ? SettlementRule::axisym_parabolic

@@ -18,7 +18,7 @@ FixedEndsResult solve_fixed_ends(const ParabolaInput& in) {
   };
   double lo = 1e-3 * L, hi = 0.5 * L;
   for (int i = 0; i < 200 && g(lo) >= 0.0; ++i) lo *= 0.5;
-  expand_upper(g, hi, true);
+  if (g(lo) >= 0.0 || !expand_upper(g, hi, true)) return r;  // no bracket: not converged
   const RootResult root = find_root(g, lo, hi, RootTolerance{1e-15, 1e-15, 200});
   r.sag_m = root.x;
   r.iterations = root.iterations;

@@ -19,7 +19,8 @@ GiroudResult giroud_design(const GiroudInput& in) {
   }
   if (h(0.5) < 0.0) return r;
   double lo = 0.25;
-  while (h(lo) > 0.0) lo *= 0.5;
+  for (int i = 0; i < 200 && h(lo) > 0.0; ++i) lo *= 0.5;
+  if (h(lo) > 0.0) return r;
   const RootResult root = find_root(h, lo, 0.5, RootTolerance{1e-16, 1e-15, 200});
   r.solved = root.converged;
   r.iterations = root.iterations;

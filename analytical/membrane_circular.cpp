@@ -29,7 +29,8 @@ RootResult giroud_y_over_b_from_strain(double strain) {
   // Start below the small-sag estimate eps ~ (8/3) t^2 and halve until eps(lo) < eps.
   auto h = [&](double t) { return giroud_strain(t) - strain; };
   double lo = 0.5 * std::sqrt(3.0 * strain / 8.0);
-  while (h(lo) > 0.0) lo *= 0.5;
+  for (int i = 0; i < 200 && h(lo) > 0.0; ++i) lo *= 0.5;
+  if (h(lo) > 0.0) return {};
   return find_root(h, lo, 0.5, RootTolerance{1e-16, 1e-15, 200});
 }
 

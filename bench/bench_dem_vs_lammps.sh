@@ -7,7 +7,7 @@
 #
 #   bench/bench_dem_vs_lammps.sh [BUILD_DIR]     (default build/; needs a Release build)
 #
-# Installs lammps and openmpi-bin with apt-get when they are missing (needs root).
+# Installs lammps, openmpi-bin and jq with apt-get when they are missing (needs root).
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -27,16 +27,16 @@ KE_FACTOR=2.0
 need_pkgs=()
 command -v lmp >/dev/null || need_pkgs+=(lammps)
 command -v mpirun >/dev/null || need_pkgs+=(openmpi-bin)
+command -v jq >/dev/null || need_pkgs+=(jq)  # reads voidspan's --json summary
 if ((${#need_pkgs[@]})); then
   echo "installing ${need_pkgs[*]} ..." >&2
   apt-get update -qq && apt-get install -y -qq "${need_pkgs[@]}" >/dev/null
 fi
-command -v jq >/dev/null || { echo "jq is needed to read voidspan's --json summary" >&2; exit 2; }
 
 cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -1)
-echo "machine: $(nproc) cores, ${cpu:-unknown CPU}, $(uname -sr)"
-echo "voidspan: $($VOIDSPAN --version)   LAMMPS: $(lmp -h | sed -n 's/^Large-scale Atomic.*- //p;/^LAMMPS (/p' | head -1)"
-echo "case: $N_SPHERES spheres, $STEPS steps of 1e-5 s (scratch: $WORK)"
+echo "machine: $(nproc) cores, ${cpu:-unknown CPU}, $(uname -sr); load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "voidspan: $($VOIDSPAN --version)   LAMMPS: $(lmp -h | sed -n 's/^Large-scale Atomic[^-]*- //p' | head -1)"
+echo "case: $N_SPHERES spheres, $STEPS steps of 1e-5 s; clusters: data/examples/bench_clusters_10000.json (scratch: $WORK)"
 echo
 
 # --- LAMMPS ---------------------------------------------------------------------------
@@ -102,6 +102,7 @@ verdict=$(awk -v vc="$v_contacts" -v lc="$l1_contacts" -v vk="$v_ke" -v lk="$l1_
 echo "physics (voidspan 1 thread vs LAMMPS 1 rank): $verdict"
 echo "max z: voidspan $v_zmax m, LAMMPS $l1_zmax m; threads agree: contacts $(field spheres_2 contacts) (2 threads) vs $v_contacts (1 thread)"
 echo
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg) (other jobs on the machine slow the 2-thread runs most)"
 stage_table() { grep -v -e '^voidspan: ' "$WORK/$1.err" || true; }
 echo "voidspan stage costs, spheres, 1 thread:"
 stage_table spheres_1

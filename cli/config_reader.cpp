@@ -1,5 +1,7 @@
 #include "config_reader.h"
 
+#include "json_position.h"
+
 #include <algorithm>
 #include <cmath>
 #include <charconv>
@@ -368,74 +370,6 @@ void ObjectReader::finish() {
   }
 }
 
-namespace {
-
-/// Byte offset -> "line:column" for messages.
-std::string line_col(const std::string& text, std::size_t byte) {
-  std::size_t line = 1, col = 1;
-  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') { ++line; col = 1; } else { ++col; }
-  }
-  return std::to_string(line) + ":" + std::to_string(col);
-}
-
-/// SAX handler that only tracks the JSON pointer of the value being parsed, so that
-/// a parse error can be reported at a field.
-class PointerTracker : public nlohmann::json_sax<Json> {
- public:
-  std::string error_pointer, error_token;
-  std::size_t error_position = 0;
-
-  bool null() override { return value(); }
-  bool boolean(bool) override { return value(); }
-  bool number_integer(number_integer_t) override { return value(); }
-  bool number_unsigned(number_unsigned_t) override { return value(); }
-  bool number_float(number_float_t, const string_t&) override { return value(); }
-  bool string(string_t&) override { return value(); }
-  bool binary(binary_t&) override { return value(); }
-  bool start_object(std::size_t) override { return open(false); }
-  bool key(string_t& k) override {
-    stack_.back().key = k;
-    return true;
-  }
-  bool end_object() override { return close(); }
-  bool start_array(std::size_t) override { return open(true); }
-  bool end_array() override { return close(); }
-  bool parse_error(std::size_t position, const std::string& last_token,
-                   const nlohmann::detail::exception&) override {
-    // An object frame without a key: the error sits between members, name the object.
-    for (const auto& f : stack_)
-      if (f.array || !f.key.empty()) error_pointer += "/" + (f.array ? std::to_string(f.index) : f.key);
-    error_token = last_token;
-    error_position = position;
-    return false;
-  }
-
- private:
-  struct Frame {
-    bool array;
-    std::string key;
-    std::size_t index;
-  };
-  bool value() {
-    if (stack_.empty()) return true;
-    if (stack_.back().array) ++stack_.back().index;
-    else stack_.back().key.clear();
-    return true;
-  }
-  bool open(bool array) {
-    stack_.push_back({array, "", 0});
-    return true;
-  }
-  bool close() {
-    stack_.pop_back();
-    return value();
-  }
-  std::vector<Frame> stack_;
-};
-
-}  // namespace
-
 Json parse_json_text(const std::string& text, const std::string& source, const JsonLimits& limits) {
   if (text.size() > limits.max_bytes) {
     throw InputError(source + ": file is " + std::to_string(text.size()) + " bytes, above the " +
@@ -459,17 +393,15 @@ Json parse_json_text(const std::string& text, const std::string& source, const J
     std::string what = e.what();
     const auto pos = what.find("syntax error");
     if (pos != std::string::npos) what = what.substr(pos);
-    PointerTracker where;  // the field being read when the syntax broke, if any
-    Json::sax_parse(text, &where);
-    if (!where.error_pointer.empty()) what += " (in " + where.error_pointer + ")";
+    const JsonErrorSite where = locate_json_error(text);  // the field being read, if any
+    if (!where.pointer.empty()) what += " (in " + where.pointer + ")";
     throw InputError(source + ":" + line_col(text, e.byte) + ": malformed JSON: " + what);
   } catch (const nlohmann::json::out_of_range&) {
     // A number beyond double range (1e999): name the field, the DOM parser cannot.
-    PointerTracker where;
-    Json::sax_parse(text, &where);
-    throw InputError(source + ":" + line_col(text, where.error_position) + ": " +
-                     (where.error_pointer.empty() ? std::string("(document)") : where.error_pointer) +
-                     ": number " + where.error_token + " is out of range (must be a finite number)");
+    const JsonErrorSite where = locate_json_error(text);
+    throw InputError(source + ":" + line_col(text, where.position) + ": " +
+                     (where.pointer.empty() ? std::string("(document)") : where.pointer) + ": number " +
+                     where.token + " is out of range (must be a finite number)");
   }
   if (too_deep) {
     throw InputError(source + ": nesting deeper than " + std::to_string(limits.max_depth) + " levels");

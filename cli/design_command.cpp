@@ -51,15 +51,19 @@ std::vector<std::string> write_design_files(const DesignOptions& o, const Design
   std::vector<PlotJob> plots;
   files.add("result.json", dump(doc));
   files.add("resolved_config.json", dump(cfg.resolved));
+  const std::string prefix = cfg.title.empty() ? std::string() : cfg.title + ": ";
+  const double width = cfg.runs.front().cavity.width_m;
+  std::vector<ProfileSeries> all;
   for (const auto& r : results) {
     if (r.profile.x_m.empty()) continue;  // no equilibrium: nothing to draw
     const std::string stem = std::string("profile_") + an::to_string(r.method);
     files.add(stem + ".csv", profile_csv(r.profile));
-    const std::string title = (cfg.title.empty() ? std::string() : cfg.title + ": ") + an::to_string(r.method) +
-                              " (" + an::to_string(r.status) + ")";
-    plots.push_back(profile_plot_job(stem, stem + ".csv", title, cfg.runs.front().cavity.width_m));
-    files.add(plots.back().script_name, plots.back().script);
+    all.push_back({stem + ".csv", an::to_string(r.method)});
+    plots.push_back(profile_plot_job(stem, {all.back()},
+                                     prefix + an::to_string(r.method) + " (" + an::to_string(r.status) + ")", width));
   }
+  if (all.size() > 1) plots.push_back(profile_plot_job("profile_compare", all, prefix + "all methods", width));
+  for (const auto& p : plots) files.add(p.script_name, p.script);
   std::vector<std::string> names = files.names();
   names.emplace_back("report.md");
   for (const auto& p : plots) names.insert(names.end(), p.outputs.begin(), p.outputs.end());
@@ -157,7 +161,8 @@ The config (JSON; docs/config-design.md lists every key, unit, rule and default)
 Unknown keys, wrong types and out-of-range values are all reported together.
 
 Outputs of --out DIR (written only when the run succeeded; each file atomically):
-  result.json, resolved_config.json, report.md, profile_<method>.csv (+ .gp, .svg, .png)
+  result.json, resolved_config.json, report.md, profile_<method>.csv (+ .gp, .svg, .png),
+  profile_compare.* when several methods ran
   with --sweep: resolved_config.json, sweep.csv, chart_<key>[_<method>].gp/.svg/.png
 Plots need gnuplot (gnuplot-nox); without it they are skipped with a warning.
 

@@ -60,23 +60,23 @@ const std::vector<ScalarField>& design_scalar_fields() {
       {"overburden_kPa", [](const R& r) { return r.overburden_Pa * kN; }},
       {"tau_max_kPa", [](const R& r) { return r.tau_max_Pa * kN; }},
       {"T_p_kN_per_m", [](const R& r) { return r.T_p_N_per_m * kN; }},
-      {"sag_m", [](const R& r) { return r.sag_m; }},
-      {"T_H_kN_per_m", [](const R& r) { return r.T_H_N_per_m * kN; }},
-      {"edge_angle_deg", [](const R& r) { return r.edge_angle_rad * kDegPerRad; }},
-      {"T_max_kN_per_m", [](const R& r) { return r.T_max_N_per_m * kN; }},
-      {"T_anchor_kN_per_m", [](const R& r) { return r.T_anchor_N_per_m * kN; }},
+      {"sag_m", [](const R& r) { return r.sag_m; }, FieldKind::equilibrium},
+      {"T_H_kN_per_m", [](const R& r) { return r.T_H_N_per_m * kN; }, FieldKind::equilibrium},
+      {"edge_angle_deg", [](const R& r) { return r.edge_angle_rad * kDegPerRad; }, FieldKind::equilibrium},
+      {"T_max_kN_per_m", [](const R& r) { return r.T_max_N_per_m * kN; }, FieldKind::equilibrium},
+      {"T_anchor_kN_per_m", [](const R& r) { return r.T_anchor_N_per_m * kN; }, FieldKind::equilibrium},
       {"edge_friction_coefficient", [](const R& r) { return r.edge_friction_coefficient; }},
-      {"arc_length_m", [](const R& r) { return r.arc_length_m; }},
-      {"unstretched_length_m", [](const R& r) { return r.unstretched_length_m; }},
-      {"strain_max", [](const R& r) { return r.strain_max; }},
-      {"strain_centre", [](const R& r) { return r.strain_centre; }},
-      {"strain_anchor", [](const R& r) { return r.strain_anchor; }},
-      {"edge_displacement_left_m", [](const R& r) { return r.left.edge_displacement_m; }},
-      {"edge_displacement_right_m", [](const R& r) { return r.right.edge_displacement_m; }},
-      {"surface_settlement_m", [](const R& r) { return r.surface_settlement_m; }},
-      {"settlement_plane_parabolic_m", [](const R& r) { return r.settlement_plane_parabolic_m; }},
-      {"settlement_axisym_parabolic_m", [](const R& r) { return r.settlement_axisym_parabolic_m; }},
-      {"settlement_plane_uniform_m", [](const R& r) { return r.settlement_plane_uniform_m; }},
+      {"arc_length_m", [](const R& r) { return r.arc_length_m; }, FieldKind::equilibrium},
+      {"unstretched_length_m", [](const R& r) { return r.unstretched_length_m; }, FieldKind::equilibrium},
+      {"strain_max", [](const R& r) { return r.strain_max; }, FieldKind::equilibrium},
+      {"strain_centre", [](const R& r) { return r.strain_centre; }, FieldKind::equilibrium},
+      {"strain_anchor", [](const R& r) { return r.strain_anchor; }, FieldKind::equilibrium},
+      {"edge_displacement_left_m", [](const R& r) { return r.left.edge_displacement_m; }, FieldKind::equilibrium},
+      {"edge_displacement_right_m", [](const R& r) { return r.right.edge_displacement_m; }, FieldKind::equilibrium},
+      {"surface_settlement_m", [](const R& r) { return r.surface_settlement_m; }, FieldKind::equilibrium},
+      {"settlement_plane_parabolic_m", [](const R& r) { return r.settlement_plane_parabolic_m; }, FieldKind::equilibrium},
+      {"settlement_axisym_parabolic_m", [](const R& r) { return r.settlement_axisym_parabolic_m; }, FieldKind::equilibrium},
+      {"settlement_plane_uniform_m", [](const R& r) { return r.settlement_plane_uniform_m; }, FieldKind::equilibrium},
       {"surface_trough_width_m", [](const R& r) { return r.surface_trough_width_m; }},
       {"required_stiffness_kN_per_m",
        [](const R& r) { return r.required_stiffness_N_per_m ? *r.required_stiffness_N_per_m * kN : kNotApplicable; }},
@@ -84,7 +84,7 @@ const std::vector<ScalarField>& design_scalar_fields() {
       // 0 in the result means no tensile strength was given: not applicable.
       {"design_strength_kN_per_m",
        [](const R& r) { return r.design_strength_N_per_m > 0 ? r.design_strength_N_per_m * kN : kNotApplicable; }},
-      {"root_iterations", [](const R& r) { return static_cast<double>(r.root_iterations); }, true},
+      {"root_iterations", [](const R& r) { return static_cast<double>(r.root_iterations); }, FieldKind::count},
   };
   return fields;
 }
@@ -102,6 +102,11 @@ const std::vector<SideField>& side_scalar_fields() {
       {"sliding_m", [](const S& s) { return s.sliding_m; }},
   };
   return fields;
+}
+
+double field_value(const ScalarField& f, const an::DesignResult& r) {
+  const bool no_state = f.kind == FieldKind::equilibrium && r.status == an::Status::anchorage_failure;
+  return no_state ? kNotApplicable : f.get(r);
 }
 
 double side_value(const SideField& f, const an::AnchorSideResult& s) {
@@ -123,8 +128,8 @@ Json design_result_json(const an::DesignResult& r) {
   o["status"] = an::to_string(r.status);
   o["status_reason"] = r.status_reason;
   for (const auto& f : design_scalar_fields()) {
-    if (f.integer) o[f.key] = static_cast<long long>(f.get(r));
-    else put_number(o, f.key, f.get(r));
+    if (f.kind == FieldKind::count) o[f.key] = static_cast<long long>(f.get(r));
+    else put_number(o, f.key, field_value(f, r));
   }
   o["left"] = side_json(r.left);
   o["right"] = side_json(r.right);
@@ -167,7 +172,7 @@ std::string design_summary_text(const DesignConfig& cfg, const std::vector<an::D
   for (const auto& f : design_scalar_fields()) {
     if (std::find(kRows.begin(), kRows.end(), f.key) == kRows.end()) continue;
     out << pad(f.key, kLabel);
-    for (const auto& r : results) out << pad(cell(f.get(r)), kCol);
+    for (const auto& r : results) out << pad(cell(field_value(f, r)), kCol);
     out << "\n";
   }
   for (const char* side : {"left", "right"}) {

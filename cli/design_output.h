@@ -14,11 +14,17 @@
 
 namespace voidspan::cli {
 
+enum class FieldKind {
+  value,
+  count,        ///< written as a JSON integer
+  equilibrium,  ///< a state of the sheet: meaningless when no equilibrium exists
+};
+
 /// A scalar output in output units. NaN = not applicable, +-inf = infinite.
 struct ScalarField {
   const char* key;
   double (*get)(const analytical::DesignResult&);
-  bool integer = false;  ///< a count: written as a JSON integer
+  FieldKind kind = FieldKind::value;
 };
 struct SideField {
   const char* key;
@@ -26,6 +32,9 @@ struct SideField {
 };
 const std::vector<ScalarField>& design_scalar_fields();
 const std::vector<SideField>& side_scalar_fields();
+/// A field's value; NaN (not applicable) for a state of the sheet when the status is
+/// anchorage_failure (there is no sheet state to report).
+double field_value(const ScalarField& f, const analytical::DesignResult& r);
 /// A side field's value; NaN (not applicable) when the method has no anchorage model.
 double side_value(const SideField& f, const analytical::AnchorSideResult& s);
 

@@ -12,21 +12,22 @@ int main(int argc, char** argv) {
                "voidspan"};
   app.set_version_flag("--version", version_string());
   app.require_subcommand(1);
-  app.footer(
-      "\nCommands:\n"
-      "  design CONFIG.json [--out DIR] [--json] [--sweep PARAM=LO:HI:N ...]\n"
-      "      analytical design of the geosynthetic sheet (Briancon-Villard, fixed ends, Giroud,\n"
-      "      BS 8006, RAFAEL-style inverse design, or all); design --help for the details\n"
-      "  check CONFIG.json   validate a config of any kind and print it with defaults filled in\n"
-      "  simulate SCENE.json FEM-DEM simulation of a scene\n"
-      "Configs are strict JSON: unknown keys, wrong types and out-of-range values are reported\n"
-      "together, each with its JSON pointer. See README.md and docs/config-design.md.\n"
-      "Exit codes: 0 success, 1 runtime failure, 2 invalid input.");
 
   Action action;
   add_design_command(app, action);
   add_simulate_command(app, action);
   add_check_command(app, action);
+  // After the subcommands: CLI11 copies the footer into subcommands created later.
+  app.footer(
+      "\nCommands:\n"
+      "  design CONFIG.json [--out DIR] [--json] [--sweep PARAM=LO:HI:N ...]\n"
+      "      analytical design of the geosynthetic sheet (Briancon-Villard, fixed ends, Giroud,\n"
+      "      BS 8006, RAFAEL-style inverse design, or all); see: voidspan design --help\n"
+      "  check CONFIG.json   validate a config of any kind and print it with defaults filled in\n"
+      "  simulate SCENE.json FEM-DEM simulation of a scene\n"
+      "Configs are strict JSON: unknown keys, wrong types and out-of-range values are reported\n"
+      "together, each with its JSON pointer. See README.md and docs/config-design.md.\n"
+      "Exit codes: 0 success, 1 runtime failure, 2 invalid input.");
 
   try {
     app.parse(argc, argv);

@@ -107,23 +107,30 @@ int run_program(const std::string& program, const std::vector<std::string>& args
 
 }  // namespace
 
-PlotJob profile_plot_job(const std::string& stem, const std::string& csv_name,
+PlotJob profile_plot_job(const std::string& stem, const std::vector<ProfileSeries>& series,
                          const std::string& title, double cavity_width_m) {
+  std::string files, labels;
+  for (const auto& s : series) {
+    files += (files.empty() ? "" : " ") + s.csv_name;
+    labels += (labels.empty() ? "" : " ") + s.label;
+  }
   std::ostringstream pre;
-  pre << "set datafile separator ','\nset grid\nset key off\nhalf = " << format_number(cavity_width_m / 2)
+  pre << "set datafile separator ','\nset grid\n"
+      << (series.size() > 1 ? "set key top right\n" : "set key off\n") << "half = " << format_number(cavity_width_m / 2)
       << "\nset arrow 1 from -half, graph 0 to -half, graph 1 nohead dt 2 lc rgb 'gray40'\n"
       << "set arrow 2 from half, graph 0 to half, graph 1 nohead dt 2 lc rgb 'gray40'\n"
-      << "data = " << quoted(csv_name) << "\n";
+      << "files = " << quoted(files) << "\nlabels = " << quoted(labels) << "\n";
   // Columns of profile_csv(): x_m, strain, tension_kN_per_m, horizontal_displacement_m, sag_m.
+  const auto panel = [](const char* ylabel, const char* column) {
+    return std::string("set ylabel '") + ylabel + "'\nplot for [i=1:words(files)] word(files, i) skip 1 using 1:" +
+           column + " with linespoints pt 7 ps 0.4 lw 1.5 title word(labels, i)\n";
+  };
   std::ostringstream body;
   body << "set multiplot layout 2,2 title " << quoted(title) << "\n"
        << "set xlabel 'x from the cavity centre (m)'\n"
-       << "set ylabel 'strain (%)'\nplot data skip 1 using 1:($2*100) with linespoints pt 7 ps 0.4 lw 1.5\n"
-       << "set ylabel 'tension (kN/m)'\nplot data skip 1 using 1:3 with linespoints pt 7 ps 0.4 lw 1.5\n"
-       << "set ylabel 'horizontal displacement along +x (mm)'\n"
-       << "plot data skip 1 using 1:($4*1000) with linespoints pt 7 ps 0.4 lw 1.5\n"
-       << "set ylabel 'sag (m, downwards)'\nset yrange [*:*] reverse\n"
-       << "plot data skip 1 using 1:5 with linespoints pt 7 ps 0.4 lw 1.5\n"
+       << panel("strain (%)", "($2*100)") << panel("tension (kN/m)", "3")
+       << panel("horizontal displacement along +x (mm)", "($4*1000)")
+       << "set yrange [*:*] reverse\n" << panel("sag (m, downwards)", "5")
        << "set yrange [*:*] noreverse\nunset multiplot\n";
   return make_job(stem, pre.str(), body.str());
 }

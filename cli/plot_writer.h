@@ -19,9 +19,15 @@ struct PlotJob {
   std::vector<std::string> outputs;  ///< images it writes (svg + png)
 };
 
-/// Four panels (strain, tension, horizontal displacement, sag) of a profile CSV
-/// with the columns written by profile_csv(); dashed lines mark the cavity edges.
-PlotJob profile_plot_job(const std::string& stem, const std::string& csv_name,
+/// One curve: a profile CSV with the columns written by profile_csv().
+struct ProfileSeries {
+  std::string csv_name;
+  std::string label;  ///< legend entry (the legend is shown for several series)
+};
+
+/// Four panels (strain, tension, horizontal displacement, sag), one curve per series;
+/// dashed lines mark the cavity edges. Labels must not contain spaces.
+PlotJob profile_plot_job(const std::string& stem, const std::vector<ProfileSeries>& series,
                          const std::string& title, double cavity_width_m);
 
 struct ChartLine {

@@ -35,7 +35,7 @@ void method_section(std::ostringstream& out, const an::DesignResult& r) {
   for (const auto& a : r.assumptions) out << "- " << a << "\n";
 
   out << "\n### Results\n\n| output | value |\n|---|---|\n";
-  for (const auto& f : design_scalar_fields()) out << "| " << f.key << " | " << num(f.get(r)) << " |\n";
+  for (const auto& f : design_scalar_fields()) out << "| " << f.key << " | " << num(field_value(f, r)) << " |\n";
 
   out << "\n### Anchorages\n\n| side | regime";
   for (const auto& f : side_scalar_fields()) out << " | " << f.key;
@@ -75,7 +75,8 @@ std::string design_report_md(const DesignConfig& cfg, const std::string& source,
          "config; the analytical methods work in SI).\n\n```json\n"
       << cfg.resolved.dump(2) << "\n```\n\n";
   for (const auto& r : results) method_section(out, r);
-  out << "## Files\n\n";
+  out << "## Files\n\nThe .svg and .png plots are drawn by gnuplot when it is installed; the .gp "
+         "scripts redraw them (`gnuplot NAME.gp` in this folder).\n\n";
   for (const auto& f : files) out << "- `" << f << "`\n";
   return out.str();
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "dem_fem/scene/errors.h"
 #include "scene_config_util.h"
 
 namespace voidspan::cli {
@@ -51,6 +52,28 @@ std::optional<dem::Vec3d> vec3(ObjectReader& r, const std::string& key, const st
   if (!ok) return std::nullopt;
   r.resolved()[key] = out;
   return out;
+}
+
+void for_each_object(ObjectReader& parent, const std::string& key, bool required,
+                     const std::string& empty_rule,
+                     const std::function<void(ObjectReader&, std::size_t)>& read) {
+  const auto items = parent.array(key, required);
+  Json& slot = parent.resolved()[key];
+  slot = Json::array();
+  const std::string ptr = parent.child_pointer(key);
+  if (!empty_rule.empty() && items.empty() && parent.present(key) && parent.raw(key)->is_array())
+    parent.errors().add(ptr, empty_rule);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    slot.push_back(Json::object());
+    const std::string eptr = ptr + "/" + std::to_string(i);
+    if (!items[i]->is_object()) {
+      parent.errors().add(eptr, "must be an object, got " + items[i]->dump());
+      continue;
+    }
+    ObjectReader r(items[i], eptr, parent.errors(), slot.back());
+    read(r, i);
+    r.finish();
+  }
 }
 
 bool check_box(ConfigErrors& errors, const std::string& pointer, const dem::Vec3d& min,
@@ -125,19 +148,7 @@ dem::ViscousDampingDef read_viscous(ObjectReader r) {
 
 std::vector<dem::MaterialDef> read_materials(ObjectReader& root, std::vector<std::string>& names) {
   std::vector<dem::MaterialDef> out;
-  const auto items = root.array("materials", true);
-  Json& slot = root.resolved()["materials"];
-  slot = Json::array();
-  if (root.present("materials") && items.empty() && root.raw("materials")->is_array())
-    root.errors().add("/materials", "must list at least one material");
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const std::string ptr = "/materials/" + std::to_string(i);
-    slot.push_back(Json::object());
-    if (!items[i]->is_object()) {
-      root.errors().add(ptr, "must be an object, got " + items[i]->dump());
-      continue;
-    }
-    ObjectReader r(items[i], ptr, root.errors(), slot.back());
+  for_each_object(root, "materials", true, "must list at least one material", [&](ObjectReader& r, std::size_t) {
     dem::MaterialDef m;
     m.name = r.string("name");
     if (std::find(names.begin(), names.end(), m.name) != names.end())
@@ -149,26 +160,15 @@ std::vector<dem::MaterialDef> read_materials(ObjectReader& root, std::vector<std
         r.number("tangential_stiffness_N_per_m", "N/m", NumberRule::non_negative());
     m.friction_coefficient = r.number("friction_coefficient", "", NumberRule::non_negative());
     m.viscous = read_viscous(r.object("viscous_damping", false));
-    r.finish();
     out.push_back(m);
-  }
+  });
   return out;
 }
 
 std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::string>& materials) {
   std::vector<dem::WallDef> out;
-  const auto items = root.array("walls", false);
-  Json& slot = root.resolved()["walls"];
-  slot = Json::array();
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const std::string ptr = "/walls/" + std::to_string(i);
-    slot.push_back(Json::object());
-    if (!items[i]->is_object()) {
-      root.errors().add(ptr, "must be an object, got " + items[i]->dump());
-      continue;
-    }
-    ObjectReader r(items[i], ptr, root.errors(), slot.back());
+  for_each_object(root, "walls", false, "", [&](ObjectReader& r, std::size_t i) {
     dem::WallDef w;
     const std::string kind = r.choice("kind", {"plane", "box"});
     w.name = r.string("name", "wall" + std::to_string(i));
@@ -194,14 +194,13 @@ std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::
       w.kind = dem::WallDef::Kind::box;
       auto lo = vec3(r, "min_m", "m", any, std::nullopt);
       auto hi = vec3(r, "max_m", "m", any, std::nullopt);
-      if (lo && hi && check_box(r.errors(), ptr, *lo, *hi)) {
+      if (lo && hi && check_box(r.errors(), r.pointer(), *lo, *hi)) {
         w.box_min = *lo;
         w.box_max = *hi;
       }
     }
-    r.finish();
     out.push_back(w);
-  }
+  });
   return out;
 }
 
@@ -309,8 +308,19 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
   return cfg;
 }
 
+dem::Simulation build_scene(const dem::SceneDef& def, const std::string& source) {
+  try {
+    return dem::build_simulation(def);
+  } catch (const dem::SceneError& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
+
 Json resolve_scene_config_json(const Json& doc, const std::string& source) {
-  return read_scene_config(doc, source).resolved;
+  SceneConfig cfg = read_scene_config(doc, source);
+  // `check` promises a scene that runs: build it so the engine's checks apply too.
+  build_scene(cfg.def, source);
+  return cfg.resolved;
 }
 
 }  // namespace voidspan::cli

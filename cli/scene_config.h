@@ -6,12 +6,32 @@
 // name, inverted box, impossible generator request) is collected with its JSON
 // pointer, value, unit and rule, and all are thrown together as one InputError.
 // Relative file paths inside the scene resolve against the scene file's directory.
+//
+// Keys (defaults in brackets; `voidspan check SCENE.json` prints them all resolved):
+//   kind "scene", description, threads [1], restart_from [null], gravity_m_per_s2 [0,0,-9.81]
+//   materials[]: name, density_kg_per_m3, normal_stiffness_N_per_m,
+//       tangential_stiffness_N_per_m, friction_coefficient, viscous_damping {mode: none |
+//       ratio (normal_ratio, tangential_ratio) | restitution (restitution_coefficient) |
+//       rate (normal_rate_per_s, tangential_rate_per_s)}
+//   sources[]: kind file (path) | random_cloud (seed, count, box_min_m, box_max_m,
+//       diameter_min_m, diameter_max_m, max_attempts_per_particle) | lattice (origin_m,
+//       counts, spacing_m, diameter_m) | list (items[]: position_m, diameter_m,
+//       velocity_m_per_s, angular_velocity_rad_per_s, axis); material [first], mobility
+//       [free], shape [sphere] | cluster (cluster_shape {offsets_D, radii_D})
+//   walls[]: kind plane (point_m, normal) | box (min_m, max_m); name, material, velocity_m_per_s
+//   time_step {dt_s | safety_factor [0.2]}, damping {local_alpha [0]}
+//   run {exactly one of steps, time_s, unbalanced_force_ratio; max_steps [1e7]}
+//   domain {min_m, max_m [automatic], leave_policy [error] | warn | remove}
+//   neighbors {skin_m [0 = automatic], sort_every_rebuilds [50]}
+//   output {directory, vtu_every_steps, csv_every_steps, checkpoint_every_steps [0 = none],
+//       contacts_in_vtu [true]}
 #pragma once
 
 #include <string>
 
 #include "config_reader.h"
 #include "dem_fem/scene/scene_def.h"
+#include "dem_fem/scene/simulation.h"
 
 namespace voidspan::cli {
 
@@ -23,5 +43,10 @@ struct SceneConfig {
 /// `source` is the scene file's path (messages name it; relative paths resolve
 /// against its directory). Throws InputError listing every problem.
 SceneConfig read_scene_config(const Json& doc, const std::string& source);
+
+/// Builds the engine for a read scene. The engine's own checks (stable time step,
+/// particle file contents, random cloud placement, checkpoint) fail as InputError
+/// naming `source` and the field, like the reader's.
+dem::Simulation build_scene(const dem::SceneDef& def, const std::string& source);
 
 }  // namespace voidspan::cli

@@ -150,20 +150,8 @@ void read_lattice(ObjectReader& r, const ShapeExtent& shape, dem::ParticleSource
 }
 
 void read_list(ObjectReader& r, dem::ParticleSourceDef& s) {
-  const auto items = r.array("items", true);
-  Json& slot = r.resolved()["items"];
-  slot = Json::array();
-  if (r.present("items") && items.empty() && r.raw("items")->is_array())
-    r.errors().add(r.child_pointer("items"), "must list at least one particle");
   const auto any = NumberRule::any();
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const std::string ptr = r.child_pointer("items") + "/" + std::to_string(i);
-    slot.push_back(Json::object());
-    if (!items[i]->is_object()) {
-      r.errors().add(ptr, "must be an object, got " + items[i]->dump());
-      continue;
-    }
-    ObjectReader ir(items[i], ptr, r.errors(), slot.back());
+  for_each_object(r, "items", true, "must list at least one particle", [&](ObjectReader& ir, std::size_t) {
     dem::ParticleSourceDef::Item item;
     if (auto p = vec3(ir, "position_m", "m", any, std::nullopt)) item.position = *p;
     item.diameter_m = ir.number("diameter_m", "m", NumberRule::positive());
@@ -175,9 +163,8 @@ void read_list(ObjectReader& r, dem::ParticleSourceDef& s) {
         ir.errors().add(ir.child_pointer("axis"), "must be a non-zero direction");
       item.axis = *a;
     }
-    ir.finish();
     s.items.push_back(item);
-  }
+  });
 }
 
 }  // namespace
@@ -185,19 +172,8 @@ void read_list(ObjectReader& r, dem::ParticleSourceDef& s) {
 void read_sources(ObjectReader& root, const std::vector<std::string>& material_names,
                   const std::string& base_dir, bool allow_empty,
                   std::vector<dem::ParticleSourceDef>& out) {
-  const auto items = root.array("sources", !allow_empty);
-  Json& slot = root.resolved()["sources"];
-  slot = Json::array();
-  if (!allow_empty && root.present("sources") && items.empty() && root.raw("sources")->is_array())
-    root.errors().add("/sources", "must list at least one particle source (or give restart_from)");
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    const std::string ptr = "/sources/" + std::to_string(i);
-    slot.push_back(Json::object());
-    if (!items[i]->is_object()) {
-      root.errors().add(ptr, "must be an object, got " + items[i]->dump());
-      continue;
-    }
-    ObjectReader r(items[i], ptr, root.errors(), slot.back());
+  const std::string empty_rule = allow_empty ? "" : "must list at least one particle source (or give restart_from)";
+  for_each_object(root, "sources", !allow_empty, empty_rule, [&](ObjectReader& r, std::size_t) {
     dem::ParticleSourceDef s;
     const std::string kind = r.choice("kind", {"file", "random_cloud", "lattice", "list"});
     s.material = material_ref(r, material_names);
@@ -227,9 +203,8 @@ void read_sources(ObjectReader& root, const std::vector<std::string>& material_n
       s.kind = dem::ParticleSourceDef::Kind::list;
       read_list(r, s);
     }
-    r.finish();
     out.push_back(std::move(s));
-  }
+  });
 }
 
 }  // namespace voidspan::cli::scene_detail

@@ -2,6 +2,7 @@
 // scene_config_sources.cpp): 3-vectors, material look-ups and scene-relative paths.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,13 @@ namespace voidspan::cli::scene_detail {
 /// Absent or null: `fallback`, or a "required" error when there is none.
 std::optional<dem::Vec3d> vec3(ObjectReader& r, const std::string& key, const std::string& unit,
                                const NumberRule& rule, std::optional<dem::Vec3d> fallback);
+
+/// Reads `key` as an array of objects, calling `read` with a reader for each element
+/// (whose resolved copy lands in the same array of the resolved config). Non-object
+/// elements are reported; `empty_rule` (when not empty) reports an empty array.
+void for_each_object(ObjectReader& parent, const std::string& key, bool required,
+                     const std::string& empty_rule,
+                     const std::function<void(ObjectReader&, std::size_t)>& read);
 
 /// Reports `pointer` unless every component of min is strictly below max.
 bool check_box(ConfigErrors& errors, const std::string& pointer, const dem::Vec3d& min,

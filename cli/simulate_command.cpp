@@ -102,12 +102,7 @@ int simulate(const SimulateOptions& opt) {
   apply_overrides(opt, cfg);
   const dem::SceneDef& def = cfg.def;
   const std::string& dir = def.output.directory;
-  dem::Simulation sim;
-  try {
-    sim = dem::build_simulation(def);
-  } catch (const dem::SceneError& e) {
-    throw InputError(opt.scene + ": " + e.what());
-  }
+  dem::Simulation sim = build_scene(def, opt.scene);
   // Only a scene that builds gets an output directory: invalid input leaves no files.
   fs::create_directories(dir);
   {

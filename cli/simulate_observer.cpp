@@ -16,8 +16,8 @@ SimulateObserver::SimulateObserver(const dem::SceneDef& def, const std::string& 
 
 dem::io::Box SimulateObserver::drawing_box(const dem::Simulation& s) const {
   if (def_.domain.min && def_.domain.max) return {*def_.domain.min, *def_.domain.max};
-  // No explicit domain: the bounding box of the particles, box walls and wall points,
-  // enlarged by 5 % so that walls on its faces are still drawn.
+  // No explicit domain: the bounding box of the particles, box walls and wall points.
+  // Walls lying on its faces are still drawn (clip_plane_to_box keeps on-face corners).
   dem::Vec3d lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
   auto grow = [&](const dem::Vec3d& a, double r) {
     for (int i = 0; i < 3; ++i) lo[i] = std::min(lo[i], a[i] - r), hi[i] = std::max(hi[i], a[i] + r);
@@ -30,7 +30,9 @@ dem::io::Box SimulateObserver::drawing_box(const dem::Simulation& s) const {
   }
   if (lo[0] > hi[0]) return {};
   for (int i = 0; i < 3; ++i) {
-    const double pad = 0.05 * std::max(hi[i] - lo[i], 1e-3);
+    // A flat extent (one layer of particles on one plane) would draw walls as segments.
+    constexpr double kMinExtent_m = 1e-3;
+    const double pad = std::max(0.0, 0.5 * (kMinExtent_m - (hi[i] - lo[i])));
     lo[i] -= pad, hi[i] += pad;
   }
   return {lo, hi};

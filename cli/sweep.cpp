@@ -62,7 +62,7 @@ std::vector<double> numeric_values(const an::DesignResult& r) {
   double min_margin = std::numeric_limits<double>::quiet_NaN();
   for (const auto& c : r.checks) min_margin = std::isnan(min_margin) ? c.margin : std::min(min_margin, c.margin);
   v.push_back(min_margin);
-  for (const auto& f : design_scalar_fields()) v.push_back(f.get(r));
+  for (const auto& f : design_scalar_fields()) v.push_back(field_value(f, r));
   for (const auto* side : {&r.left, &r.right})
     for (const auto& f : side_scalar_fields()) v.push_back(side_value(f, *side));
   return v;
@@ -213,6 +213,10 @@ std::vector<PlotJob> sweep_chart_jobs(const SweepResult& s, const std::vector<st
         if (r.method != m || !std::isfinite(r.values[col])) continue;
         lines[two ? r.index[1] : 0].points.emplace_back(s.axes[0].values[r.index[0]], r.values[col]);
       }
+      // Lines without a single value (every design of them failed) would only make
+      // gnuplot complain; a chart without any line is not drawn.
+      std::erase_if(lines, [](const ChartLine& l) { return l.points.empty(); });
+      if (lines.empty()) continue;
       std::string stem = "chart_" + key;
       std::string what = key;
       if (methods.size() > 1) {

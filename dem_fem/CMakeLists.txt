@@ -5,6 +5,10 @@ if(VOIDSPAN_DEM_SOURCES)
   add_library(voidspan_dem_fem STATIC ${VOIDSPAN_DEM_SOURCES})
   target_include_directories(voidspan_dem_fem PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(voidspan_dem_fem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE voidspan_warnings)
+  # Value-safe flags that let the contact loops vectorise: sqrt need not set errno and
+  # selects may evaluate both sides (no FP traps are enabled anyway). Unlike -ffast-math
+  # they change no result bit.
+  target_compile_options(voidspan_dem_fem PRIVATE -fno-math-errno -fno-trapping-math)
 else()
   add_library(voidspan_dem_fem INTERFACE)
   target_include_directories(voidspan_dem_fem INTERFACE ${PROJECT_SOURCE_DIR})

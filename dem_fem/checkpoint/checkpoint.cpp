@@ -91,7 +91,7 @@ void describe(Archive& a, SimulationState& s) {
   a.vec(s.pairs.xiy);
   a.vec(s.pairs.xiz);
   a.vec(s.pairs.state);
-  for (auto* v : {&s.pairs.fjx, &s.pairs.fjy, &s.pairs.fjz, &s.pairs.tjx, &s.pairs.tjy, &s.pairs.tjz}) a.vec(*v);
+  a.vec(s.pairs.jside);  // last step's j-side forces (outputs read them)
   a.vec(s.wall_contacts.p);
   a.vec(s.wall_contacts.w);
   for (auto* v : {&s.wall_contacts.xix, &s.wall_contacts.xiy, &s.wall_contacts.xiz, &s.wall_contacts.fx,
@@ -161,8 +161,9 @@ void read_checkpoint(Simulation& sim, const std::string& path) {
                      std::to_string(s.materials.count) + " and " + std::to_string(s.walls.size()));
   describe(a, s);
   if (!a.done()) throw SceneError("/restart_from: \"" + path + "\" has trailing payload bytes (corrupt file)");
-  build_i_offsets(s.pairs, s.p.size());
-  build_j_side(s.pairs, s.p.size());
+  std::vector<JSide> jside = std::move(s.pairs.jside);
+  build_pair_derived(s.pairs, s.p);  // slots and m_eff are derived deterministically
+  s.pairs.jside = std::move(jside);
   s.dt_estimate.chosen_s = s.dt;
 }
 

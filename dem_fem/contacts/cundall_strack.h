@@ -4,6 +4,7 @@
 // instantiation once (no per-contact branch on a mode, no virtual call).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 #include "dem_fem/contacts/material_table.h"
@@ -43,18 +44,19 @@ inline ContactForce cundall_strack(const PairParams& pp, const ContactKinematics
   const double vn = k.vx * k.nx + k.vy * k.ny + k.vz * k.nz;
   const double vtx = k.vx - vn * k.nx, vty = k.vy - vn * k.ny, vtz = k.vz - vn * k.nz;
 
+  // Rotation by projection and rescaling to the old length: with t = (xi.n)^2/|xi|^2
+  // the factor is 1/sqrt(1 - t) = 1 + t/2 + 3t^2/8 + O(t^3); t is the squared tilt of
+  // the contact plane in one step (< 1e-6 even for fast rolling), so the series is exact
+  // to round-off and keeps the division off the critical path (1/|xi|^2 depends only
+  // on the stored history).
+  const double old2 = xix * xix + xiy * xiy + xiz * xiz;
+  const double inv_old2 = 1.0 / std::max(old2, 1e-300);  // old2 = 0 implies xin = 0, t = 0
   const double xin = xix * k.nx + xiy * k.ny + xiz * k.nz;
-  if (xin != 0.0) {
-    const double old2 = xix * xix + xiy * xiy + xiz * xiz;
-    xix -= xin * k.nx;
-    xiy -= xin * k.ny;
-    xiz -= xin * k.nz;
-    const double new2 = xix * xix + xiy * xiy + xiz * xiz;
-    const double s = new2 > 0.0 ? std::sqrt(old2 / new2) : 0.0;
-    xix *= s;
-    xiy *= s;
-    xiz *= s;
-  }
+  const double t = xin * xin * inv_old2;
+  const double scale = 1.0 + t * (0.5 + 0.375 * t);
+  xix = (xix - xin * k.nx) * scale;
+  xiy = (xiy - xin * k.ny) * scale;
+  xiz = (xiz - xin * k.nz) * scale;
   [[maybe_unused]] const double rot2 = Ledger ? xix * xix + xiy * xiy + xiz * xiz : 0.0;
   xix += vtx * dt;
   xiy += vty * dt;
@@ -62,7 +64,7 @@ inline ContactForce cundall_strack(const PairParams& pp, const ContactKinematics
 
   double cn = 0.0, ct = 0.0;
   if constexpr (Viscous) {
-    cn = k.m_eff * pp.gamma_n;
+    cn = k.m_eff * pp.gamma_n;  // m_eff precomputed per pair at the Verlet build
     ct = k.m_eff * pp.gamma_t;
     if constexpr (Zeta) {
       cn += 2.0 * pp.zeta_n * std::sqrt(k.m_eff * pp.kn);
@@ -75,27 +77,22 @@ inline ContactForce cundall_strack(const PairParams& pp, const ContactKinematics
   double ftz = -pp.kt * xiz - ct * vtz;
   const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
   const double cap = pp.mu * std::fabs(fn);
-  bool sliding = false;
-  if (ft2 > cap * cap) {
-    sliding = true;
-    const double s = cap / std::sqrt(ft2);
-    ftx *= s;
-    fty *= s;
-    ftz *= s;
-    if (pp.kt > 0.0) {
-      const double inv_kt = 1.0 / pp.kt;
-      xix = -(ftx + ct * vtx) * inv_kt;
-      xiy = -(fty + ct * vty) * inv_kt;
-      xiz = -(ftz + ct * vtz) * inv_kt;
-    } else {
-      xix = xiy = xiz = 0.0;
-    }
-    if constexpr (Ledger) {
-      // While slipping, all tangential work not stored in the spring is heat:
-      // -F_t.v_t dt - (E_spring,new - E_spring,rotated) (the dashpot's share included).
-      diss.friction += -(ftx * vtx + fty * vty + ftz * vtz) * dt -
-                       0.5 * pp.kt * ((xix * xix + xiy * xiy + xiz * xiz) - rot2);
-    }
+  // Branch-free slip (selects, no jumps) so the same law runs in the vectorised pair
+  // loop; the unselected lane's cap/sqrt(0) is discarded.
+  const bool sliding = ft2 > cap * cap;
+  const double sc = sliding ? cap / std::sqrt(std::max(ft2, 1e-300)) : 1.0;
+  ftx *= sc;
+  fty *= sc;
+  ftz *= sc;
+  xix = sliding ? -(ftx + ct * vtx) * pp.inv_kt : xix;
+  xiy = sliding ? -(fty + ct * vty) * pp.inv_kt : xiy;
+  xiz = sliding ? -(ftz + ct * vtz) * pp.inv_kt : xiz;
+  if constexpr (Ledger) {
+    // While slipping, all tangential work not stored in the spring is heat:
+    // -F_t.v_t dt - (E_spring,new - E_spring,rotated) (the dashpot's share included).
+    const double slip_heat = -(ftx * vtx + fty * vty + ftz * vtz) * dt -
+                             0.5 * pp.kt * ((xix * xix + xiy * xiy + xiz * xiz) - rot2);
+    diss.friction += sliding ? slip_heat : 0.0;
   }
   if constexpr (Ledger && Viscous) {
     diss.viscous += (cn * vn * vn + (sliding ? 0.0 : ct * (vtx * vtx + vty * vty + vtz * vtz))) * dt;

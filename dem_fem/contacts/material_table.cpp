@@ -46,6 +46,7 @@ MaterialTable make_material_table(const std::vector<MaterialDef>& materials) {
       p.kn = series(pa.kn, pb.kn);
       p.kt = series(pa.kt, pb.kt);
       p.mu = std::min(pa.mu, pb.mu);
+      p.inv_kt = p.kt > 0.0 ? 1.0 / p.kt : 0.0;
       p.gamma_n = 0.5 * (pa.gamma_n + pb.gamma_n);
       p.gamma_t = 0.5 * (pa.gamma_t + pb.gamma_t);
       p.zeta_n = 0.5 * (pa.zeta_n + pb.zeta_n);

@@ -14,6 +14,7 @@ namespace voidspan::dem {
 /// fem-dem §3.4) with one formula; unused terms are 0.
 struct PairParams {
   double kn = 0.0, kt = 0.0, mu = 0.0;
+  double inv_kt = 0.0;  // 1/k_t, 0 when k_t = 0 (slip resets the spring to 0)
   double gamma_n = 0.0, gamma_t = 0.0;  // [1/s]
   double zeta_n = 0.0, zeta_t = 0.0;    // [-]
 };

@@ -9,12 +9,25 @@ void build_i_offsets(PairStore& ps, std::size_t n) {
 }
 
 void build_j_side(PairStore& ps, std::size_t n) {
+  ps.cross.resize(ps.size());
   ps.j_begin.assign(n + 1, 0);
-  for (std::size_t k = 0; k < ps.size(); ++k) ++ps.j_begin[ps.j[k] + 1];
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    ps.cross[k] = ps.i[k] / kScatterBlock != ps.j[k] / kScatterBlock ? 1 : 0;
+    if (ps.cross[k]) ++ps.j_begin[ps.j[k] + 1];
+  }
   for (std::size_t i = 0; i < n; ++i) ps.j_begin[i + 1] += ps.j_begin[i];
   std::vector<std::uint32_t> fill(ps.j_begin.begin(), ps.j_begin.end() - 1);
-  ps.j_pairs.resize(ps.size());
-  for (std::size_t k = 0; k < ps.size(); ++k) ps.j_pairs[fill[ps.j[k]]++] = static_cast<std::uint32_t>(k);
+  ps.j_pairs.resize(ps.j_begin[n]);
+  for (std::size_t k = 0; k < ps.size(); ++k)
+    if (ps.cross[k]) ps.j_pairs[fill[ps.j[k]]++] = static_cast<std::uint32_t>(k);
+  ps.jside.resize(ps.size());
+}
+
+void build_pair_derived(PairStore& ps, const ParticleStore& p) {
+  build_i_offsets(ps, p.size());
+  build_j_side(ps, p.size());
+  ps.m_eff.resize(ps.size());
+  for (std::size_t k = 0; k < ps.size(); ++k) ps.m_eff[k] = 1.0 / (p.inv_mass[ps.i[k]] + p.inv_mass[ps.j[k]]);
 }
 
 }  // namespace voidspan::dem

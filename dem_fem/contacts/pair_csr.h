@@ -5,10 +5,13 @@
 #include <cstddef>
 
 #include "dem_fem/contacts/pair_store.h"
+#include "dem_fem/particles/particle_store.h"
 
 namespace voidspan::dem {
 
 void build_i_offsets(PairStore& ps, std::size_t spheres);
 void build_j_side(PairStore& ps, std::size_t spheres);
+/// Everything derived from the (i, j) lists and the particles: both CSRs and m_eff.
+void build_pair_derived(PairStore& ps, const ParticleStore& p);
 
 }  // namespace voidspan::dem

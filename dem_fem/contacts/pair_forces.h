@@ -1,7 +1,8 @@
 // Sphere-sphere contact stages: "pair_forces" evaluates every pair of the Verlet half
-// list (parallel over i, i-side sums kept in registers and written once, j-side results
-// stored per pair) and "pair_gather" adds the j-side results to each sphere in the fixed
-// j_pairs order. Together they give bitwise the same forces for any thread count.
+// list, parallel over fixed scatter blocks of spheres (pair_store.h): i-side sums in
+// registers, j-side results added directly when j is in the same block, left per pair
+// otherwise; "pair_gather" adds the cross-block results to each sphere in ascending pair
+// order. Together they give bitwise the same forces for any thread count.
 #pragma once
 
 #include "dem_fem/scene/stage_list.h"

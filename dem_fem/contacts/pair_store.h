@@ -9,22 +9,40 @@
 
 namespace voidspan::dem {
 
+/// Force and torque a pair applies to its j sphere this step (zero while apart), one
+/// cache line per pair in pair order, so the kernel writes it sequentially.
+struct alignas(64) JSide {
+  double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, pad0 = 0, pad1 = 0;
+};
+
+/// Spheres are grouped in fixed scatter blocks of kScatterBlock indices (independent of
+/// the thread count). A pair whose i and j share a block adds its j-side result straight
+/// into the j sphere (the block is owned by one thread); a cross-block pair leaves it in
+/// `jside` for the gather, which adds the cross pairs of each sphere in ascending pair
+/// order. Every sphere thus sums the same terms in the same order for any thread count.
+inline constexpr std::size_t kScatterBlock = 1024;
+
 struct PairStore {
   std::vector<std::uint32_t> i, j;
-  std::vector<double> xix, xiy, xiz;                 // tangential spring displacement
-  std::vector<double> fjx, fjy, fjz, tjx, tjy, tjz;  // force / torque on j this step
-  std::vector<std::uint8_t> state;                   // 0 apart, 1 touching, 2 sliding
+  std::vector<double> xix, xiy, xiz;  // tangential spring displacement
+  std::vector<double> m_eff;          // m_i m_j / (m_i + m_j), derived at each build
+  std::vector<std::uint8_t> state;    // 0 apart, 1 touching, 2 sliding
+  std::vector<std::uint8_t> cross;    // 1: i and j in different scatter blocks
   std::vector<std::uint32_t> i_begin;  // pairs of i: i_begin[i] .. i_begin[i+1]
-  std::vector<std::uint32_t> j_begin;  // j-side: j_pairs[j_begin[p] .. j_begin[p+1]]
+  std::vector<std::uint32_t> j_begin;  // cross pairs of sphere p as j: j_pairs[j_begin[p] .. j_begin[p+1]]
   std::vector<std::uint32_t> j_pairs;
+  std::vector<JSide> jside;            // per pair
 
   std::size_t size() const { return i.size(); }
+  const JSide& on_j(std::size_t k) const { return jside[k]; }
 
   /// Resizes the per-pair arrays (not the CSR offsets).
   void resize(std::size_t n) {
-    for (auto* a : {&i, &j, &j_pairs}) a->assign(n, 0u);
-    for (auto* a : {&xix, &xiy, &xiz, &fjx, &fjy, &fjz, &tjx, &tjy, &tjz}) a->assign(n, 0.0);
+    for (auto* a : {&i, &j}) a->assign(n, 0u);
+    for (auto* a : {&xix, &xiy, &xiz, &m_eff}) a->assign(n, 0.0);
+    jside.assign(n, JSide{});
     state.assign(n, 0);
+    cross.assign(n, 0);
   }
 };
 

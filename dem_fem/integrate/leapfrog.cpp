@@ -20,69 +20,88 @@ inline double local_damp(double f, double v, double alpha) {
 
 enum class Dofs { all, translation, vertical };
 
-struct BlockSums {
-  double gravity = 0.0, damping = 0.0;
-  double max_disp2 = 0.0;
-  bool outside = false;
-};
+
+/// One translational DOF: damped force, kick, drift; ledger terms accumulated.
+template <bool Damped, bool Ledger>
+inline void advance(double f_contact, double m, double im, double g, double dt, double alpha, double& v, double& x,
+                    BlockSums& bs) {
+  double f = f_contact + m * g;
+  const double v_old = v;
+  if constexpr (Damped) f = local_damp(f, v_old, alpha);
+  v = v_old + dt * f * im;
+  x += dt * v;
+  if constexpr (Ledger) {
+    bs.gravity += m * g * v * dt;
+    if constexpr (Damped) bs.damping += (f_contact + m * g - f) * 0.5 * (v_old + v) * dt;
+  }
+}
+
+template <bool Damped, bool Ledger>
+inline void spin(double t_contact, double ii, double dt, double alpha, double& w, BlockSums& bs) {
+  double t = t_contact;
+  const double w_old = w;
+  if constexpr (Damped) t = local_damp(t, w_old, alpha);
+  w = w_old + dt * t * ii;
+  if constexpr (Ledger && Damped) bs.damping += (t_contact - t) * 0.5 * (w_old + w) * dt;
+}
 
 template <Dofs D, bool Damped, bool Ledger>
 void integrate_range(SimulationState& s, std::size_t first, std::size_t last, BlockSums& out) {
   ParticleStore& p = s.p;
   const NeighborState& nb = s.neighbors;
-  const double dt = s.dt, alpha = s.local_alpha;
-  const double g[3] = {s.gx, s.gy, s.gz};
-  const double lo[3] = {s.domain_min[0], s.domain_min[1], s.domain_min[2]};
-  const double hi[3] = {s.domain_max[0], s.domain_max[1], s.domain_max[2]};
-  double* const xs[3] = {p.x.data(), p.y.data(), p.z.data()};
-  double* const vs[3] = {p.vx.data(), p.vy.data(), p.vz.data()};
-  const double* const fs[3] = {p.fx.data(), p.fy.data(), p.fz.data()};
-  const double* const x0[3] = {nb.x0.data(), nb.y0.data(), nb.z0.data()};
-  double* const ws[3] = {p.wx.data(), p.wy.data(), p.wz.data()};
-  const double* const ts[3] = {p.tx.data(), p.ty.data(), p.tz.data()};
+  const double dt = s.dt, alpha = s.local_alpha, gx = s.gx, gy = s.gy, gz = s.gz;
+  const double lo0 = s.domain_min[0], lo1 = s.domain_min[1], lo2 = s.domain_min[2];
+  const double hi0 = s.domain_max[0], hi1 = s.domain_max[1], hi2 = s.domain_max[2];
+  double* __restrict x = p.x.data();
+  double* __restrict y = p.y.data();
+  double* __restrict z = p.z.data();
+  double* __restrict vx = p.vx.data();
+  double* __restrict vy = p.vy.data();
+  double* __restrict vz = p.vz.data();
+  double* __restrict wx = p.wx.data();
+  double* __restrict wy = p.wy.data();
+  double* __restrict wz = p.wz.data();
+  const double* __restrict fx = p.fx.data();
+  const double* __restrict fy = p.fy.data();
+  const double* __restrict fz = p.fz.data();
+  const double* __restrict tx = p.tx.data();
+  const double* __restrict ty = p.ty.data();
+  const double* __restrict tz = p.tz.data();
+  const double* __restrict im_ = p.inv_mass.data();
+  const double* __restrict ii_ = p.inv_inertia.data();
+  const double* __restrict x0 = nb.x0.data();
+  const double* __restrict y0 = nb.y0.data();
+  const double* __restrict z0 = nb.z0.data();
   const long b0 = static_cast<long>(first / kReduceBlock), b1 = static_cast<long>((last + kReduceBlock - 1) / kReduceBlock);
   const long nblk = std::max(0L, b1 - b0);
-  std::vector<BlockSums> blocks(static_cast<std::size_t>(nblk));
+  std::vector<BlockSums>& blocks = s.integrate_blocks;
+  blocks.assign(static_cast<std::size_t>(nblk), BlockSums{});
 #pragma omp parallel for schedule(static) num_threads(s.threads) if ((last - first) >= s.parallel_min)
   for (long b = 0; b < nblk; ++b) {
     BlockSums bs;
     const std::size_t i0 = std::max(first, static_cast<std::size_t>(b0 + b) * kReduceBlock);
     const std::size_t i1 = std::min(last, static_cast<std::size_t>(b0 + b + 1) * kReduceBlock);
-    constexpr int a0 = D == Dofs::vertical ? 2 : 0;
+    double max_d2 = 0.0;
+    bool outside = false;
     for (std::size_t i = i0; i < i1; ++i) {
-      const double im = p.inv_mass[i];
-      const double m = 1.0 / im;
-      double d2 = 0.0;
-      for (int a = a0; a < 3; ++a) {
-        double f = fs[a][i] + m * g[a];
-        const double v_old = vs[a][i];
-        if constexpr (Damped) f = local_damp(f, v_old, alpha);
-        const double v_new = v_old + dt * f * im;
-        vs[a][i] = v_new;
-        xs[a][i] += dt * v_new;
-        if constexpr (Ledger) {
-          bs.gravity += m * g[a] * v_new * dt;
-          if constexpr (Damped) bs.damping += (fs[a][i] + m * g[a] - f) * 0.5 * (v_old + v_new) * dt;
-        }
+      const double im = im_[i], m = 1.0 / im;
+      if constexpr (D != Dofs::vertical) {
+        advance<Damped, Ledger>(fx[i], m, im, gx, dt, alpha, vx[i], x[i], bs);
+        advance<Damped, Ledger>(fy[i], m, im, gy, dt, alpha, vy[i], y[i], bs);
       }
-      for (int a = 0; a < 3; ++a) {
-        const double d = xs[a][i] - x0[a][i];
-        d2 += d * d;
-        bs.outside = bs.outside || !(xs[a][i] >= lo[a] && xs[a][i] <= hi[a]);
-      }
-      bs.max_disp2 = std::max(bs.max_disp2, d2);
+      advance<Damped, Ledger>(fz[i], m, im, gz, dt, alpha, vz[i], z[i], bs);
       if constexpr (D == Dofs::all) {
-        const double ii = p.inv_inertia[i];
-        for (int a = 0; a < 3; ++a) {
-          double t = ts[a][i];
-          const double w_old = ws[a][i];
-          if constexpr (Damped) t = local_damp(t, w_old, alpha);
-          const double w_new = w_old + dt * t * ii;
-          ws[a][i] = w_new;
-          if constexpr (Ledger && Damped) bs.damping += (ts[a][i] - t) * 0.5 * (w_old + w_new) * dt;
-        }
+        const double ii = ii_[i];
+        spin<Damped, Ledger>(tx[i], ii, dt, alpha, wx[i], bs);
+        spin<Damped, Ledger>(ty[i], ii, dt, alpha, wy[i], bs);
+        spin<Damped, Ledger>(tz[i], ii, dt, alpha, wz[i], bs);
       }
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+      max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+      outside |= !(x[i] >= lo0 && x[i] <= hi0 && y[i] >= lo1 && y[i] <= hi1 && z[i] >= lo2 && z[i] <= hi2);
     }
+    bs.max_disp2 = max_d2;
+    bs.outside = outside;
     blocks[static_cast<std::size_t>(b)] = bs;
   }
   for (const BlockSums& bs : blocks) {
@@ -121,14 +140,7 @@ StageFn select_sphere_integrate_stage(bool local_damping, bool ledger) {
 
 void check_finite_stage(SimulationState& s) {
   const ParticleStore& p = s.p;
-  const long n = static_cast<long>(p.size());
-  bool bad = false;
-#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(|| : bad) if (p.size() >= s.parallel_min)
-  for (long il = 0; il < n; ++il) {
-    const auto i = static_cast<std::size_t>(il);
-    bad = bad || !std::isfinite(p.fx[i] + p.fy[i] + p.fz[i] + p.tx[i] + p.ty[i] + p.tz[i]);
-  }
-  if (!bad) return;
+  if (!s.nonfinite) return;
   std::ostringstream os;
   os << "non-finite force or torque at step " << s.step << " on sphere id(s)";
   int listed = 0;

@@ -30,7 +30,7 @@ void put(std::ostream& os, std::int64_t v) { os << v; }
 /// One <DataArray>: `value(i, c)` gives component c of tuple i.
 struct Array {
   std::string name;
-  std::string type;  // "Float64" or "Int64"
+  std::string type;  // "Float64", "Int64" or "UInt8" (cell types, as VTK writes them)
   int components = 1;
   std::function<void(std::ostream&, std::size_t, int)> value;
 };
@@ -82,7 +82,7 @@ void write_grid(const std::string& path, const Grid& g) {
               static_cast<std::size_t>(end));
     put_array(os, {"offsets", "Int64", 1, [&](std::ostream& o, std::size_t i, int) { put(o, offsets[i]); }},
               offsets.size());
-    put_array(os, {"types", "Int64", 1,
+    put_array(os, {"types", "UInt8", 1,
                    [&](std::ostream& o, std::size_t, int) { put(o, static_cast<std::int64_t>(g.cell_type)); }},
               offsets.size());
     os << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";

@@ -78,7 +78,7 @@ void build_pairs(SimulationState& s, const CellGrid& g, PairStore& old) {
     }
   }
 
-  build_j_side(ps, n);
+  build_pair_derived(ps, s.p);
 }
 
 }  // namespace

@@ -167,7 +167,6 @@ void add_plane(WallStore& w, const std::string& name, std::int32_t mat, const Ve
   w.force.push_back({0, 0, 0});
   w.material.push_back(mat);
   w.contact_count.push_back(0);
-  w.stiffness_sum.push_back(0.0);
   w.point_at_rebuild.push_back({pt[0], pt[1], pt[2]});
 }
 

@@ -63,7 +63,7 @@ std::vector<ContactRecord> contacts(const Simulation& sim) {
     c.normal = {d[0] / r, d[1] / r, d[2] / r};
     const double a = p.radius[i] - 0.5 * c.overlap_m;
     c.point = {p.x[i] + a * c.normal[0], p.y[i] + a * c.normal[1], p.z[i] + a * c.normal[2]};
-    c.force = {s.pairs.fjx[k], s.pairs.fjy[k], s.pairs.fjz[k]};
+    c.force = {s.pairs.on_j(k).fx, s.pairs.on_j(k).fy, s.pairs.on_j(k).fz};
     c.sliding = s.pairs.state[k] == 2;
     out.push_back(c);
   }
@@ -98,9 +98,15 @@ std::vector<WallState> walls(const Simulation& sim) {
     ws.velocity = {w.velocity[k][0], w.velocity[k][1], w.velocity[k][2]};
     ws.force = {w.force[k][0], w.force[k][1], w.force[k][2]};
     ws.contact_count = w.contact_count[k];
-    ws.stiffness_sum_N_per_m = w.stiffness_sum[k];
     out.push_back(ws);
   }
+  // Servo gain sum k_n over touching contacts, on demand (not needed by the step).
+  const SimulationState& s = sim.state();
+  const WallContactStore& wc = s.wall_contacts;
+  for (std::size_t k = 0; k < wc.size(); ++k)
+    if (wc.state[k] != 0)
+      out[wc.w[k]].stiffness_sum_N_per_m +=
+          s.materials.get(static_cast<std::size_t>(w.material[wc.w[k]]), static_cast<std::size_t>(s.p.material[wc.p[k]])).kn;
   return out;
 }
 

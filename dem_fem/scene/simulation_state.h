@@ -25,6 +25,13 @@ struct EnergyAccumulators {
   double initial_kinetic = 0.0, initial_elastic = 0.0;
 };
 
+/// Partial sums of one block of the integrators.
+struct BlockSums {
+  double gravity = 0.0, damping = 0.0;
+  double max_disp2 = 0.0;
+  bool outside = false;
+};
+
 /// Fixed-size blocks of particles for reductions: partial sums per block, then summed
 /// in block order, so results do not depend on the thread count.
 inline constexpr std::size_t kReduceBlock = 512;
@@ -56,13 +63,15 @@ struct SimulationState {
   double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
   DomainDef::LeavePolicy leave_policy = DomainDef::LeavePolicy::error;
   TimeStepEstimate dt_estimate;
-  bool left_domain = false;  // set by the integrators, handled by the domain stage
+  bool left_domain = false;
+  bool nonfinite = false;  // a force/torque was NaN/Inf this step (set by the gather)  // set by the integrators, handled by the domain stage
   std::vector<std::string> warnings;
   std::set<std::int64_t> warned_ids;  // leave policy "warn": each sphere once
   std::size_t warnings_reported = 0;  // how many run() already passed to the observer
 
   // Per-block partial sums (scratch for deterministic reductions).
   std::vector<double> block_scratch;
+  std::vector<BlockSums> integrate_blocks;
 };
 
 }  // namespace voidspan::dem

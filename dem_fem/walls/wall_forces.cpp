@@ -59,26 +59,28 @@ void wall_forces_stage(SimulationState& s) {
   for (std::size_t w = 0; w < ws.size(); ++w) {
     ws.force[w] = {0.0, 0.0, 0.0};
     ws.contact_count[w] = 0;
-    ws.stiffness_sum[w] = 0.0;
   }
+  // Serial, in contact order: deterministic sums per sphere and per wall.
   double work = 0.0;
+  const std::uint8_t* __restrict st = wc.state.data();
   for (std::size_t k = 0; k < wc.size(); ++k) {
-    if (wc.state[k] == 0) continue;
+    if (st[k] == 0) continue;
     const std::uint32_t i = wc.p[k], w = wc.w[k];
-    p.fx[i] += wc.fx[k];
-    p.fy[i] += wc.fy[k];
-    p.fz[i] += wc.fz[k];
+    const double fx = wc.fx[k], fy = wc.fy[k], fz = wc.fz[k];
+    p.fx[i] += fx;
+    p.fy[i] += fy;
+    p.fz[i] += fz;
     p.tx[i] += wc.tx[k];
     p.ty[i] += wc.ty[k];
     p.tz[i] += wc.tz[k];
-    ws.force[w][0] -= wc.fx[k];
-    ws.force[w][1] -= wc.fy[k];
-    ws.force[w][2] -= wc.fz[k];
+    auto& F = ws.force[w];
+    F[0] -= fx;
+    F[1] -= fy;
+    F[2] -= fz;
     ++ws.contact_count[w];
-    ws.stiffness_sum[w] += s.materials.get(static_cast<std::size_t>(ws.material[w]), static_cast<std::size_t>(p.material[i])).kn;
-    const auto& V = ws.velocity[w];
-    work += (wc.fx[k] * V[0] + wc.fy[k] * V[1] + wc.fz[k] * V[2]) * dt;
     if constexpr (Ledger) {
+      const auto& V = ws.velocity[w];
+      work += (fx * V[0] + fy * V[1] + fz * V[2]) * dt;
       friction += wc.diss_friction[k];
       viscous += wc.diss_viscous[k];
     }

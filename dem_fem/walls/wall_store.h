@@ -14,7 +14,6 @@ struct WallStore {
   std::vector<std::array<double, 3>> point, normal, velocity, force;
   std::vector<std::int32_t> material;
   std::vector<std::int64_t> contact_count;
-  std::vector<double> stiffness_sum;
   std::vector<std::array<double, 3>> point_at_rebuild;  // for the Verlet skin criterion
 
   std::size_t size() const { return name.size(); }

@@ -42,7 +42,9 @@ voidspan_cli_test(design_paper_outputs EXIT 0 CLEAN ${o} ARGS design ${paper} --
                              "${o}/report.md=### Checks.*rupture_uls.*## Files"
                              "${o}/report.md=### Assumptions and switches used..- method")
 voidspan_cli_test(design_paper_summary EXIT 0 ARGS design ${paper} OUT "sag_m +0.2095" "status +ok" "left.regime +elasto-plastic")
-voidspan_cli_test(design_all_methods EXIT 0 ARGS design ${PROJECT_SOURCE_DIR}/data/examples/all_methods_design.json --json
+voidspan_cli_test(design_all_methods EXIT 0 CLEAN ${D}/all
+                  ARGS design ${PROJECT_SOURCE_DIR}/data/examples/all_methods_design.json --json --out ${D}/all
+                  FILES ${D}/all/profile_compare.svg ${D}/all/profile_giroud.csv ${D}/all/profile_rafael_inverse.png
                   KEYS briancon_villard/sag_m fixed_ends/sag_m giroud/sag_m bs8006/sag_m inputs/method
                   EQUAL method=all rafael_inverse/status=ok
                   RANGE fixed_ends/T_max_kN_per_m=21.1:21.2 rafael_inverse/required_stiffness_kN_per_m=9650:9670)
@@ -54,7 +56,7 @@ voidspan_cli_test(design_out_not_writable EXIT 1 ARGS design ${paper} --out /dev
 
 # Anchorage failure is a result, not an input error: exit 0, status in the output, a warning.
 voidspan_cli_test(design_anchorage_failure EXIT 0 ARGS design ${BAD}/anchorage_too_short.json --json
-                  EQUAL status=anchorage_failure left/regime=sliding ERR "warning: briancon_villard: anchorage_failure")
+                  EQUAL status=anchorage_failure left/regime=sliding sag_m= sag_m_note=not\ applicable ERR "warning: briancon_villard: anchorage_failure")
 
 # Design charts.
 set(o ${D}/sweep)

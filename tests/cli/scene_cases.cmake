@@ -33,12 +33,22 @@ voidspan_scene_test(summary_json EXIT 0 ARGS simulate ${s}/good_two_spheres.json
 voidspan_scene_test(steps_override EXIT 0 ARGS simulate ${s}/good_two_spheres.json --out ${VOIDSPAN_SCENE_OUT}/steps_override --json --steps 20 --threads 2
                     OUT "\"steps\": 20" "\"threads\": 2" FILES ${VOIDSPAN_SCENE_OUT}/steps_override/resolved_config.json)
 
+# Output files: VTU series with real times in the .pvd, CSV header with units, resolved config.
+set(o ${VOIDSPAN_SCENE_OUT}/outputs_written)
+voidspan_scene_test(outputs_written EXIT 0 ARGS simulate ${PROJECT_SOURCE_DIR}/data/examples/settle_small_scene.json --out ${o} --steps 1000
+                    FILES ${o}/vtu/particles.pvd ${o}/vtu/contacts.pvd ${o}/vtu/walls.pvd ${o}/vtu/particles_0000001000.vtu
+                    FILE_REGEX "${o}/vtu/particles.pvd=<DataSet timestep=\"0\.0[0-9]+\" group=\"\" part=\"0\" file=\"particles_0000001000.vtu\"/>"
+                               "${o}/vtu/particles_0000001000.vtu=<Piece NumberOfPoints=\"300\" NumberOfCells=\"300\">"
+                               "${o}/time_series.csv=^step,time_s,kinetic_energy_J,elastic_energy_J,friction_dissipation_J,damping_dissipation_J,gravity_work_J,wall_work_J,unbalanced_force_ratio,coordination_number,contacts,wall_box.xmin_force_x_N"
+                               "${o}/resolved_config.json=\"version\": \"voidspan [0-9]")
+
 # Bad input: exit 2, the message names the field.
 voidspan_scene_test(bad_unknown_key EXIT 2 ARGS simulate ${s}/bad_unknown_key.json ERR "/time_step/dt: unknown key \\(did you mean \"dt_s\"\\?\\)")
 voidspan_scene_test(bad_negative_stiffness EXIT 2 ARGS simulate ${s}/bad_negative_stiffness.json ERR "/materials/0/normal_stiffness_N_per_m: .*> 0 N/m, got -1")
 voidspan_scene_test(bad_negative_friction EXIT 2 ARGS simulate ${s}/bad_negative_friction.json ERR "/materials/0/friction_coefficient: .*>= 0, got -0.1")
 voidspan_scene_test(bad_zero_radius EXIT 2 ARGS simulate ${s}/bad_zero_radius.json ERR "/sources/0/items/0/diameter_m: .*> 0 m, got 0")
 voidspan_scene_test(bad_dt_too_large EXIT 2 ARGS simulate ${s}/bad_dt_too_large.json ERR "/time_step/dt_s")
+voidspan_scene_test(check_runs_engine_checks EXIT 2 ARGS check ${s}/bad_dt_too_large.json ERR "/time_step/dt_s = 0.01 s is above the stable limit")
 voidspan_scene_test(bad_unknown_material EXIT 2 ARGS simulate ${s}/bad_unknown_material.json ERR "/walls/0/material: .*did you mean \"sand\"")
 voidspan_scene_test(bad_inverted_box EXIT 2 ARGS simulate ${s}/bad_inverted_box.json ERR "/domain: box minimum must be below its maximum along x")
 voidspan_scene_test(bad_two_run_criteria EXIT 2 ARGS simulate ${s}/bad_two_run_criteria.json ERR "/run: must give exactly one of")
@@ -54,7 +64,7 @@ voidspan_scene_test(bad_threads_option EXIT 2 ARGS simulate ${s}/good_two_sphere
 # Runtime failures: exit 1, the message names the step (and the last good state is written).
 voidspan_scene_test(fail_runaway EXIT 1 ARGS simulate ${s}/fail_runaway.json --out ${VOIDSPAN_SCENE_OUT}/fail_runaway
                     ERR "simulation failed: .*step" "last good state")
-voidspan_scene_test(fail_overflow_nan EXIT 1 ARGS simulate ${s}/fail_overflow_nan.json --out ${VOIDSPAN_SCENE_OUT}/fail_overflow_nan
+voidspan_scene_test(fail_coincident_nan EXIT 1 ARGS simulate ${s}/fail_coincident_nan.json --out ${VOIDSPAN_SCENE_OUT}/fail_coincident_nan
                     ERR "simulation failed: .*step")
 
 add_test(NAME scene_checkpoint_round_trip

@@ -12,6 +12,8 @@
 namespace voidspan::analytical {
 namespace {
 
+using test::kRoundoff;
+
 bool mentions(const DesignResult& r, const std::string& word) {
   return std::any_of(r.assumptions.begin(), r.assumptions.end(),
                      [&](const std::string& a) { return a.find(word) != std::string::npos; });
@@ -29,7 +31,7 @@ TEST(RunDesign, EveryRegimeThroughThePublicApi) {
   EXPECT_EQ(s.left.regime, Regime::sliding);
   EXPECT_GT(s.left.sliding_m, 0.0);
   EXPECT_NEAR(s.left.edge_displacement_m - s.left.sliding_m,
-              0.005 + s.tau_max_Pa * 1.0 / (2.0 * 1.1e6), 1e-15);  // U at capacity + slip
+              0.005 + s.tau_max_Pa * 1.0 / (2.0 * 1.1e6), kRoundoff);  // U at capacity + slip
   EXPECT_FALSE(s.status_reason.empty());
   in.anchorage.left_length_m = 0.2;
   DesignResult f;
@@ -44,6 +46,7 @@ TEST(RunDesign, EveryRegimeThroughThePublicApi) {
   DesignInput unlimited = in;
   unlimited.anchorage.left_length_m.reset();
   EXPECT_DOUBLE_EQ(pull->value, run_design(unlimited).T_anchor_N_per_m);
+  EXPECT_LT(f.left.pullout_safety_factor, 1.0);
   // Capacity reachable, but only with a rigid slip longer than the anchorage: pulled out.
   in.anchorage.left_length_m = 0.4;
   const DesignResult p = run_design(in);
@@ -59,7 +62,7 @@ TEST(RunDesign, LoadFactorsApplyToGammaAndSurcharge) {
   in.checks.load_factor_fill = 1.3;
   in.checks.load_factor_surcharge = 1.5;
   const DesignResult r = run_design(in);
-  EXPECT_NEAR(r.q0_Pa, 1.3 * 8500.0 + 1.5 * 10e3, 1e-9);
+  EXPECT_NEAR(r.q0_Pa / (1.3 * 8500.0 + 1.5 * 10e3), 1.0, kRoundoff);
   TerzaghiInput t;
   t.friction_angle_rad = in.fill.friction_angle_rad;
   t.unit_weight_N_per_m3 = 1.3 * 17e3;
@@ -72,7 +75,7 @@ TEST(RunDesign, CircularCavityUsesAxisymmetricLoadAndStripMembrane) {
   DesignInput in = test::worked_case();
   in.cavity.shape = CavityShape::circular;
   const DesignResult r = run_design(in);
-  EXPECT_NEAR(r.q_Pa / 1e3, 5.4509, 5e-5);  // §1 table, axisymmetric K = 1
+  EXPECT_NEAR(r.q_Pa / 1e3, 5.4509, 0.5e-4);  // §1 table (axisymmetric, K = 1): half a unit of the last digit
   EXPECT_TRUE(mentions(r, "plane-strain strip"));
   EXPECT_TRUE(mentions(r, "axisymmetric"));
 }
@@ -87,7 +90,7 @@ TEST(RunDesign, AssumptionsStateTheSwitches) {
   for (const char* w : {"both", "uniform_TH", "plane_uniform", "jaky", "Gauss-Legendre", "U0"})
     EXPECT_TRUE(mentions(r, w)) << w;
   EXPECT_NEAR(r.edge_friction_coefficient, std::tan(in.interfaces.upper_friction_angle_rad) +
-                                               std::tan(in.interfaces.lower_friction_angle_rad), 1e-15);
+                                               std::tan(in.interfaces.lower_friction_angle_rad), kRoundoff);
   EXPECT_EQ(r.surface_settlement_m, r.settlement_plane_uniform_m);
 }
 
@@ -99,7 +102,7 @@ TEST(RunDesign, EdgeFrictionLowersAnchorTension) {
   in.options.edge_friction = EdgeFriction::value;
   in.options.edge_friction_value = 0.3;
   const DesignResult v = run_design(in);
-  EXPECT_NEAR(v.T_anchor_N_per_m / v.T_max_N_per_m, std::exp(-0.3 * v.edge_angle_rad), 1e-15);
+  EXPECT_NEAR(v.T_anchor_N_per_m / v.T_max_N_per_m, std::exp(-0.3 * v.edge_angle_rad), kRoundoff);
 }
 
 TEST(RunDesign, MethodsBracketBrianconVillard) {

@@ -13,6 +13,9 @@
 namespace voidspan::analytical {
 namespace {
 
+using test::kRoundoff;
+using test::kSolved;
+
 // Algebraic identities: only rounding separates the two sides.
 constexpr double kIdentityTol = 1e-14;
 
@@ -55,7 +58,7 @@ TEST(Giroud, SelfConsistentStripAndCircle) {
     const GiroudInput in{shape, 2.0, 6741.88, 1.1e6};
     const GiroudResult r = giroud_design(in);
     ASSERT_TRUE(r.solved);
-    EXPECT_NEAR(r.tension_N_per_m / (in.stiffness_N_per_m * r.strain), 1.0, 1e-12);  // T = J eps
+    EXPECT_NEAR(r.tension_N_per_m / (in.stiffness_N_per_m * r.strain), 1.0, kSolved);  // T = J eps
     EXPECT_NEAR(r.strain, giroud_strain(r.sag_m / 2.0), kIdentityTol);
     EXPECT_DOUBLE_EQ(r.lever_m, shape == CavityShape::strip ? 2.0 : 1.0);
   }
@@ -79,8 +82,8 @@ TEST(Bs8006, CircularSettlementUsesSquaredWidthRatio) {
 TEST(Anchorage, DecayInsideThePlasticZone) {
   const AnchorageParams p{1.1e6, 8871.09238, 0.005, std::nullopt};
   const AnchorageResult r = anchorage_response(p, 200.0 * 6985.05606);
-  EXPECT_NEAR(r.decay_length, 0.99 * r.T_A / p.tau_max_Pa, 1e-12);
-  EXPECT_NEAR(anchorage_state_at(p, r, r.decay_length).T / (0.01 * r.T_A), 1.0, 1e-12);
+  EXPECT_NEAR(r.decay_length / (0.99 * r.T_A / p.tau_max_Pa), 1.0, kRoundoff);
+  EXPECT_NEAR(anchorage_state_at(p, r, r.decay_length).T / (0.01 * r.T_A), 1.0, kSolved);
 }
 
 }  // namespace

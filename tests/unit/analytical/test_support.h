@@ -8,6 +8,13 @@
 
 namespace voidspan::analytical::test {
 
+/// Rounding only: a few ulps on O(1) (or relative) quantities after a handful of
+/// floating-point operations, including absolute lengths of order 1 m.
+constexpr double kRoundoff = 1e-14;
+/// Values that pass through a Brent root (x-tolerance 1e-15) or a chain of
+/// transcendental functions: the root tolerance times a condition number up to ~1e3.
+constexpr double kSolved = 1e-12;
+
 inline double deg(double d) { return d * std::numbers::pi / 180.0; }
 
 /// The worked case of analytical-methods.md §8-§9 (Villard et al. 2009, §3.4).

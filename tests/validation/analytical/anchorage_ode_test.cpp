@@ -6,6 +6,7 @@
 
 #include "analytical/anchorage.h"
 #include "numerical_routes.h"
+#include "unit/analytical/test_support.h"
 
 namespace voidspan::analytical {
 namespace {
@@ -72,15 +73,15 @@ TEST(AnchorageCapacity, SlidingStateIsTheFullyPlasticState) {
   const AnchorageResult r = anchorage_response(p, 2.0 * kTau * LG);
   EXPECT_EQ(r.regime, Regime::sliding);
   EXPECT_DOUBLE_EQ(r.T_A, kTau * LG);
-  EXPECT_NEAR(r.U / (kU0 + kTau * LG * LG / (2.0 * kJ)), 1.0, 1e-15);
-  EXPECT_NEAR(r.u_end / kU0, 1.0, 1e-15);
+  EXPECT_NEAR(r.U / (kU0 + kTau * LG * LG / (2.0 * kJ)), 1.0, test::kRoundoff);
+  EXPECT_NEAR(r.u_end / kU0, 1.0, test::kRoundoff);
   EXPECT_DOUBLE_EQ(r.plastic_length, LG);
   // Continuity across the elasto-plastic / sliding boundary. Near capacity
   // T_cap - T_A ~ tau lambda^2 L_e^3 / 3 and U_cap - U ~ tau L_e^2 / (2J), so a relative
   // step of 1e-15 in T_A moves U by ~1e-10 relative (cube-root sensitivity, not error).
   const AnchorageResult below = anchorage_response(p, kTau * LG * (1.0 - 1e-15));
   EXPECT_EQ(below.regime, Regime::elasto_plastic);
-  EXPECT_NEAR(below.U / r.U, 1.0, 1e-9);
+  EXPECT_NEAR(below.U / r.U, 1.0, kOdeTol);
 }
 
 // Elastic / elasto-plastic boundary T_A = T_p tanh(lambda LG): U is continuous.
@@ -92,7 +93,7 @@ TEST(AnchorageCapacity, ContinuousAtTheElasticLimit) {
   const AnchorageResult b = anchorage_response(p, T_el * (1.0 + 1e-13));
   EXPECT_EQ(a.regime, Regime::elastic);
   EXPECT_EQ(b.regime, Regime::elasto_plastic);
-  EXPECT_NEAR(a.U / b.U, 1.0, 1e-10);
+  EXPECT_NEAR(a.U / b.U, 1.0, test::kSolved);  // 2e-13 apart in T_A
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ namespace {
 
 // Identities that hold exactly in real arithmetic: only rounding separates the sides.
 constexpr double kIdentityTol = 1e-14;
+// physics.md: limits reproduced to ~1e-9 relative.
+constexpr double kLimitTol = 1e-9;
 
 BVInput worked_bv() {
   BVInput b;
@@ -43,7 +45,7 @@ TEST(Limits, RigidAnchorageGivesFixedEnds) {
     EXPECT_LT(gap, prev_gap * 0.05) << "stiffening x" << stiffen;
     prev_gap = gap;
   }
-  EXPECT_LT(prev_gap, 1e-9);
+  EXPECT_LT(prev_gap, kLimitTol);
 }
 
 // BS 8006 with lambda = 1 is the parabolic T_max at the small-sag strain (8/3)(y/D)^2.
@@ -70,12 +72,12 @@ TEST(Limits, GiroudSmallSagAndBranches) {
   for (double t : {1e-2, 1e-3, 1e-4}) {
     EXPECT_NEAR(giroud_strain(t) / (8.0 / 3.0 * t * t), 1.0, 10.0 * t * t) << "y/b = " << t;
     const RootResult inv = giroud_y_over_b_from_strain(giroud_strain(t));
-    EXPECT_NEAR(inv.x / t, 1.0, 1e-12);
+    EXPECT_NEAR(inv.x / t, 1.0, test::kSolved);
   }
   // Just inside the series branch; the direct form loses ~eps/strain = 3e-13 to cancellation.
   const double omega = 1.0 / (2.0 * 0.0499999);
   const double z = 1.0 / (2.0 * omega);
-  EXPECT_NEAR(giroud_strain_from_omega(omega) / (std::asin(z) / z - 1.0), 1.0, 1e-12);
+  EXPECT_NEAR(giroud_strain_from_omega(omega) / (std::asin(z) / z - 1.0), 1.0, test::kSolved);
 }
 
 // K tan(phi) -> 0: Terzaghi tends to the full overburden gamma H + q_s with error
@@ -108,7 +110,7 @@ TEST(Limits, SlidingCarriesCapacity) {
   EXPECT_NEAR(r.T_A / (b.left.tau_max_Pa * 1.0), 1.0, kIdentityTol * 10);
   EXPECT_GT(r.sliding_left_m, 0.0);
   EXPECT_EQ(r.sliding_right_m, 0.0);
-  EXPECT_NEAR(r.membrane.unstretched_length - 2.0 - r.left.U - r.right.U - r.sliding_left_m, 0.0, 1e-15);
+  EXPECT_NEAR(r.membrane.unstretched_length - 2.0 - r.left.U - r.right.U - r.sliding_left_m, 0.0, kIdentityTol);
   // The pinned sag is larger than with a long anchorage (less tension, more sag).
   EXPECT_GT(r.sag_m, solve_briancon_villard(worked_bv()).sag_m);
 }

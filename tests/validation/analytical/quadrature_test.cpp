@@ -44,6 +44,22 @@ INSTANTIATE_TEST_SUITE_P(Shapes, S0VsAdaptive,
                                            Shape{5.0, 30e3, 1.5, 2e5},          // deep, soft
                                            Shape{1.0, 1e3, 0.5, 5e4}));         // semicircle-deep
 
+// §2.1 "closed form (substitution t = sinh u)": with k x = sinh u, s = cosh u,
+// S0 = (2/k) int_0^U cosh^2 u / (1 + b cosh u) du, b = T_H/J, U = asinh(kL/2), and
+// cosh^2/(1 + b cosh) = cosh/b - 1/b^2 + (1/b^2)/(1 + b cosh), whose last integral is
+// 2/sqrt(1-b^2) atanh(sqrt((1-b)/(1+b)) tanh(U/2)) for b < 1.
+// The 1/b^2 terms cancel: ~1/b^2 ulps are lost, so the tolerance is 10 eps / b^2.
+TEST(S0ClosedForm, SinhSubstitution) {
+  for (const Shape s : {Shape{2.0, 6741.88, 0.2095, 1.1e6}, Shape{5.0, 30e3, 1.5, 2e5}, Shape{1.0, 1e3, 0.5, 5e4}}) {
+    const double k = 8.0 * s.f / (s.L * s.L), b = s.q * s.L * s.L / (8.0 * s.f) / s.J;
+    const double U = std::asinh(0.5 * k * s.L);
+    const double I = 2.0 / std::sqrt(1.0 - b * b) * std::atanh(std::sqrt((1.0 - b) / (1.0 + b)) * std::tanh(0.5 * U));
+    const double closed = 2.0 / k * (std::sinh(U) / b - U / (b * b) + I / (b * b));
+    const double gl = parabola({s.L, s.q, s.f, s.J, CavityStrain::local, 64}).unstretched_length;
+    EXPECT_NEAR(gl / closed, 1.0, 10.0 * 2.2e-16 / (b * b)) << "b = " << b;
+  }
+}
+
 // Fewer Gauss-Legendre points converge towards the 64-point value (the option is live).
 TEST(S0GaussLegendre, ConvergesWithPoints) {
   ParabolaInput in{2.0, 6741.88, 0.2095, 1.1e6, CavityStrain::local, 64};

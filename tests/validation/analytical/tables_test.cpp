@@ -84,7 +84,7 @@ TEST_P(Bs8006Table, MatchesSection3) {
   EXPECT_DIGITS(bs8006_tension(1.0, r.q_Pa, 2.0, 0.05) / 1e3, row.T5_kN, 5);
   ASSERT_TRUE(r.bond_length_m.has_value());
   // With unit factors L_b = T / tau_max: the rigid-plastic length that carries T.
-  EXPECT_NEAR(*r.bond_length_m * r.tau_max_Pa / r.T_max_N_per_m, 1.0, 1e-14);
+  EXPECT_NEAR(*r.bond_length_m * r.tau_max_Pa / r.T_max_N_per_m, 1.0, test::kRoundoff);
 }
 
 INSTANTIATE_TEST_SUITE_P(Section3, Bs8006Table,
@@ -108,12 +108,12 @@ TEST_P(RafaelTable, MatchesSection5) {
   in.checks.allowed_settlement_m = 0.05;
   const DesignResult r = run_design(in);
   EXPECT_DOUBLE_EQ(r.q_Pa, 8500.0);
-  EXPECT_NEAR(r.sag_m, row.f, 1e-15);  // exact decimal: f = d_s + c H (Ce - 1)
+  EXPECT_NEAR(r.sag_m, row.f, test::kRoundoff);  // exact decimal: f = d_s + c H (Ce - 1)
   EXPECT_DIGITS(r.strain_max, row.strain, row.strain_digits);
   EXPECT_DIGITS(r.T_max_N_per_m / 1e3, row.T_kN, 4);
   ASSERT_TRUE(r.required_stiffness_N_per_m.has_value());
   EXPECT_DIGITS(*r.required_stiffness_N_per_m / 1e3, row.J_kN, 4);
-  EXPECT_NEAR(r.surface_settlement_m, 0.05, 1e-15);  // the inverse returns its input
+  EXPECT_NEAR(r.surface_settlement_m, 0.05, test::kRoundoff);  // the inverse returns its input
 }
 
 INSTANTIATE_TEST_SUITE_P(Section5, RafaelTable,

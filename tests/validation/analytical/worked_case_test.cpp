@@ -53,7 +53,7 @@ TEST_F(WorkedCase, Membrane) {
   expect_digits(r_.strain_max, 0.015858, 5, "eps_max");
   expect_digits(r_.strain_centre, 0.014626, 5, "eps_centre");
   expect_digits(r_.strain_anchor, 0.013179, 5, "eps_anchor");
-  EXPECT_NEAR(r_.compatibility_residual_m, 0.0, 1e-14);
+  EXPECT_NEAR(r_.compatibility_residual_m, 0.0, test::kRoundoff);
 }
 
 TEST_F(WorkedCase, Anchorages) {
@@ -86,9 +86,9 @@ TEST(WorkedCaseOtherMethods, GiroudAndFixedEnds) {
   const DesignResult fe = run_design(in);
   expect_digits(fe.sag_m, 0.16823, 5, "fixed-end f");
   expect_digits(fe.T_max_N_per_m, 21.1e3, 3, "fixed-end T_max");
-  EXPECT_NEAR(fe.unstretched_length_m, 2.0, 1e-14);  // S0(f) = L, tolerance = root tolerance
+  EXPECT_NEAR(fe.unstretched_length_m, 2.0, test::kRoundoff);  // S0(f) = L at the root
   // §12: BV's sag about 25 % larger than the fixed-end sag.
-  EXPECT_NEAR(run_design(test::worked_case()).sag_m / fe.sag_m, 1.25, 0.005);
+  EXPECT_NEAR(run_design(test::worked_case()).sag_m / fe.sag_m, 1.25, 0.005);  // "about 25 %": 1.245
 }
 
 }  // namespace
