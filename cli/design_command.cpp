@@ -143,6 +143,7 @@ int run_grid(const DesignOptions& o, const DesignConfig& cfg) {
 int run_design_command(const DesignOptions& o) {
   if (!o.charts.empty() && o.sweeps.empty()) throw InputError("--chart only applies with --sweep");
   const DesignConfig cfg = read_design_config(load_json_file(o.config), o.config);
+  print_warnings(cfg.warnings);
   return o.sweeps.empty() ? run_single(o, cfg) : run_grid(o, cfg);
 }
 

@@ -182,6 +182,28 @@ void read_checks(ObjectReader r, an::ChecksDef& c) {
   r.finish();
 }
 
+/// Cheap cross-field sanity: combinations that are valid but rarely meant.
+std::vector<std::string> config_warnings(const an::DesignInput& in) {
+  std::vector<std::string> w;
+  const bool circular = in.cavity.shape == an::CavityShape::circular;
+  const bool plane_rule = in.options.settlement_rule != an::SettlementRule::axisym_parabolic;
+  if (circular == plane_rule) {
+    w.emplace_back(std::string("/options/settlement_rule: a ") + (circular ? "plane" : "axisymmetric") +
+                   " rule with a " + (circular ? "circular" : "strip") + " cavity");
+  }
+  if (!circular && in.checks.bs8006_lambda != 1.0)
+    w.emplace_back("/checks/bs8006_lambda: BS 8006 uses lambda = 1 for long (strip) voids");
+  const an::ChecksDef& c = in.checks;
+  const bool iso_set = c.rf_creep != 1 || c.rf_installation != 1 || c.rf_weathering != 1 || c.rf_chemical != 1;
+  const bool ebgeo_set = c.a1 != 1 || c.a2 != 1 || c.a3 != 1 || c.a4 != 1 || c.a5 != 1;
+  if (c.strength_scheme == an::StrengthScheme::ebgeo ? iso_set : ebgeo_set) {
+    w.emplace_back(std::string("/checks/strength_scheme: is ") +
+                   (c.strength_scheme == an::StrengthScheme::ebgeo ? "\"ebgeo\"; the rf_* factors are ignored"
+                                                                   : "\"iso_tr_20432\"; the ebgeo_a* factors are ignored"));
+  }
+  return w;
+}
+
 }  // namespace
 
 std::vector<std::string> design_method_names() {
@@ -227,6 +249,7 @@ DesignConfig read_design_config(const Json& doc, const std::string& source) {
                "the inverse design starts from, m, > 0)");
   }
   errors.throw_if_any(source);
+  cfg.warnings = config_warnings(in);
 
   for (auto m : kMethods) {
     if (cfg.method_name != "all" && cfg.method_name != an::to_string(m)) continue;

@@ -20,6 +20,8 @@ struct DesignConfig {
   /// methods that apply to the config; the others are listed in `skipped`.
   std::vector<analytical::DesignInput> runs;
   std::vector<std::string> skipped;  ///< "rafael_inverse: needs /checks/allowed_settlement_m"
+  /// Valid but suspicious combinations ("/options/settlement_rule: ... circular cavity").
+  std::vector<std::string> warnings;
   Json resolved;                     ///< the config with defaults filled in (config units)
 };
 

@@ -151,6 +151,7 @@ Json design_document_json(const DesignConfig& cfg, const std::vector<an::DesignR
   } else {
     for (const auto& r : results) doc.update(design_result_json(r));
   }
+  if (!cfg.warnings.empty()) doc["config_warnings"] = cfg.warnings;
   doc["inputs"] = cfg.resolved;
   return doc;
 }

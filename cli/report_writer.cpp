@@ -71,6 +71,7 @@ std::string design_report_md(const DesignConfig& cfg, const std::string& source,
   out << "- voidspan " << kVersion << "\n- config: `" << source << "`\n- method: `" << cfg.method_name
       << "`\n";
   for (const auto& s : cfg.skipped) out << "- skipped: " << s << "\n";
+  for (const auto& w : cfg.warnings) out << "- **config warning**: " << w << "\n";
   out << "\nEvery input below is the value used, defaults included (engineering units as in the "
          "config; the analytical methods work in SI).\n\n```json\n"
       << cfg.resolved.dump(2) << "\n```\n\n";

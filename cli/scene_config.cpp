@@ -194,7 +194,7 @@ std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::
       w.kind = dem::WallDef::Kind::box;
       auto lo = vec3(r, "min_m", "m", any, std::nullopt);
       auto hi = vec3(r, "max_m", "m", any, std::nullopt);
-      if (lo && hi && check_box(r.errors(), r.pointer(), *lo, *hi)) {
+      if (lo && hi && check_box(r.errors(), r.child_pointer("max_m"), *lo, *hi)) {
         w.box_min = *lo;
         w.box_max = *hi;
       }
@@ -236,7 +236,7 @@ void read_domain(ObjectReader r, dem::DomainDef& d) {
   d.max = r.present("max_m") ? vec3(r, "max_m", "m", any, std::nullopt) : std::nullopt;
   if (r.present("min_m") != r.present("max_m"))
     r.errors().add(r.pointer(), "give both \"min_m\" and \"max_m\" or neither (automatic domain)");
-  if (d.min && d.max) check_box(r.errors(), r.pointer(), *d.min, *d.max);
+  if (d.min && d.max) check_box(r.errors(), r.child_pointer("max_m"), *d.min, *d.max);
   if (!d.min) r.resolved()["min_m"] = nullptr;
   if (!d.max) r.resolved()["max_m"] = nullptr;
   const std::string policy = r.choice("leave_policy", {"error", "warn", "remove"}, "error");

@@ -74,7 +74,9 @@ ShapeExtent read_cluster_shape(ObjectReader r, dem::ClusterShapeDef& shape) {
 }
 
 void read_file_source(ObjectReader& r, const std::string& base_dir, dem::ParticleSourceDef& s) {
+  const bool present = r.present("path");
   const std::string given = r.string("path");
+  if (present && given.empty()) r.errors().add(r.child_pointer("path"), "must name a particle file, got \"\"");
   if (given.empty()) return;
   s.path = scene_path(r.errors(), r.child_pointer("path"), base_dir, given, true);
   r.resolved()["path"] = s.path;
@@ -101,12 +103,13 @@ void read_random_cloud(ObjectReader& r, const ShapeExtent& shape, dem::ParticleS
   s.diameter_max_m = r.number("diameter_max_m", "m", NumberRule::positive(), s.diameter_min_m);
   s.max_attempts_per_particle =
       static_cast<int>(r.integer("max_attempts_per_particle", NumberRule::count(1), 1000));
+  const bool box_ok = lo && hi && check_box(r.errors(), r.child_pointer("box_max_m"), *lo, *hi);
   if (s.diameter_max_m < s.diameter_min_m) {
     r.errors().add(r.child_pointer("diameter_max_m"), "must be >= diameter_min_m = " +
                    format_number(s.diameter_min_m) + " m, got " + format_number(s.diameter_max_m));
     return;
   }
-  if (!lo || !hi || !check_box(r.errors(), r.pointer(), *lo, *hi)) return;
+  if (!box_ok) return;
   s.box_min = *lo;
   s.box_max = *hi;
   if (!(s.count > 0 && s.diameter_min_m > 0)) return;

@@ -5,10 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "commands.h"
+#include "dem_fem/io/atomic_file.h"
 #include "dem_fem/scene/errors.h"
 #include "dem_fem/scene/simulation.h"
 #include "scene_config.h"
@@ -108,7 +108,8 @@ int simulate(const SimulateOptions& opt) {
   {
     Json resolved = cfg.resolved;
     resolved["version"] = version_string();
-    std::ofstream(fs::path(dir) / "resolved_config.json") << resolved.dump(2) << '\n';
+    dem::io::write_file_atomically((fs::path(dir) / "resolved_config.json").string(),
+                                   [&](std::ostream& os) { os << resolved.dump(2) << '\n'; });
   }
   SimulateObserver observer(def, dir, planned_steps(def.run, dem::time_step_s(sim)), isatty(STDERR_FILENO) == 1);
   dem::RunSummary summary;

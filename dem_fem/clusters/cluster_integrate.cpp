@@ -46,13 +46,8 @@ double place_members(SimulationState& s, std::size_t c, bool& outside) {
   return max_d2;
 }
 
-struct ClusterSums {
-  double gravity = 0.0, damping = 0.0, max_d2 = 0.0;
-  bool outside = false;
-};
-
 template <bool Damped, bool Ledger>
-void integrate_one(SimulationState& s, std::size_t c, ClusterSums& sums) {
+void integrate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
   ClusterStore& cs = s.clusters;
   const double dt = s.dt, alpha = s.local_alpha;
   const auto mob = static_cast<Mobility>(cs.mobility[c]);
@@ -114,28 +109,29 @@ void integrate_one(SimulationState& s, std::size_t c, ClusterSums& sums) {
         sums.damping += (T0[a] - T[a]) * 0.5 * (w_old[a] + w_new[a]) * dt;
     }
   }
-  sums.max_d2 = std::max(sums.max_d2, place_members(s, c, sums.outside));
+  sums.max_disp2 = std::max(sums.max_disp2, place_members(s, c, sums.outside));
 }
 
 template <bool Damped, bool Ledger>
 void cluster_integrate_stage(SimulationState& s) {
   const std::size_t n = s.clusters.size();
   const std::size_t nblocks = (n + kReduceBlock - 1) / kReduceBlock;
-  std::vector<ClusterSums> blocks(nblocks);
+  std::vector<BlockSums>& blocks = s.integrate_blocks;  // reused: no allocation per step
+  blocks.assign(nblocks, BlockSums{});
   const long nb = static_cast<long>(nblocks);
 #pragma omp parallel for schedule(static) num_threads(s.threads) if (static_cast<std::size_t>(n) >= s.parallel_min)
   for (long b = 0; b < nb; ++b) {
-    ClusterSums sums;
+    BlockSums sums;
     const std::size_t c0 = static_cast<std::size_t>(b) * kReduceBlock, c1 = std::min(n, c0 + kReduceBlock);
     for (std::size_t c = c0; c < c1; ++c) integrate_one<Damped, Ledger>(s, c, sums);
     blocks[static_cast<std::size_t>(b)] = sums;
   }
-  for (const ClusterSums& cs : blocks) {
+  for (const BlockSums& cs : blocks) {
     if constexpr (Ledger) {
       s.energy.gravity += cs.gravity;
       s.energy.local_damping += cs.damping;
     }
-    s.neighbors.max_disp2 = std::max(s.neighbors.max_disp2, cs.max_d2);
+    s.neighbors.max_disp2 = std::max(s.neighbors.max_disp2, cs.max_disp2);
     s.left_domain = s.left_domain || cs.outside;
   }
 }

@@ -31,6 +31,7 @@ void pair_forces_stage(SimulationState& s) {
   const double* __restrict wz = p.wz.data();
   const double* __restrict rad = p.radius.data();
   const std::int32_t* __restrict mat = p.material.data();
+  const std::uint32_t* __restrict pi = ps.i.data();
   const std::uint32_t* __restrict pj = ps.j.data();
   const std::uint32_t* __restrict ib = ps.i_begin.data();
   double* __restrict xix = ps.xix.data();
@@ -60,129 +61,83 @@ void pair_forces_stage(SimulationState& s) {
     std::fill(tx + i0, tx + i1, 0.0);
     std::fill(ty + i0, ty + i1, 0.0);
     std::fill(tz + i0, tz + i1, 0.0);
-    for (std::size_t i = i0; i < i1; ++i) {
-      double Fx = 0, Fy = 0, Fz = 0, Tx = 0, Ty = 0, Tz = 0;
-      const double xi_ = x[i], yi_ = y[i], zi_ = z[i], ri = rad[i];
-      // Two passes per chunk of partners: a branch-free overlap test that lists the
-      // touching pairs, then the law on those only (no mispredicted branch per pair).
-      constexpr std::uint32_t kChunk = 32;
-      std::uint32_t touching[kChunk];
-      for (std::uint32_t k0 = ib[i]; k0 < ib[i + 1]; k0 += kChunk) {
-        const std::uint32_t k1 = std::min(ib[i + 1], k0 + kChunk);
-        std::uint32_t nt = 0;
-        for (std::uint32_t k = k0; k < k1; ++k) {
-          const std::uint32_t j = pj[k];
-          const double dx = x[j] - xi_, dy = y[j] - yi_, dz = z[j] - zi_;
-          const double rs = ri + rad[j];
-          const bool t = dx * dx + dy * dy + dz * dz < rs * rs;
-          touching[nt] = k;
-          nt += t ? 1u : 0u;
-          if (!t && st[k] != 0) {  // contact just opened: the spring is released
-            st[k] = 0;
-            xix[k] = xiy[k] = xiz[k] = 0.0;
-            js[k] = JSide{};
-          }
-        }
-        // Pack the touching pairs' inputs into lanes, apply the law in a vectorisable
-        // loop (same IEEE operations as scalar code, so the same bits), then unpack in
-        // pair order (the i-side sums keep their order).
-        alignas(64) double dxl[kChunk], dyl[kChunk], dzl[kChunk], rjl[kChunk], dvx[kChunk], dvy[kChunk], dvz[kChunk];
-        alignas(64) double wjx[kChunk], wjy[kChunk], wjz[kChunk], hx[kChunk], hy[kChunk], hz[kChunk], mel[kChunk];
-        alignas(64) double ofx[kChunk], ofy[kChunk], ofz[kChunk], ocx[kChunk], ocy[kChunk], ocz[kChunk];
-        alignas(64) double oai[kChunk], oaj[kChunk];
-        alignas(64) double osl[kChunk];
-        const PairParams* ppl[kChunk];
-        for (std::uint32_t q = 0; q < nt; ++q) {
-          const std::uint32_t k = touching[q], j = pj[k];
-          dxl[q] = x[j] - xi_;
-          dyl[q] = y[j] - yi_;
-          dzl[q] = z[j] - zi_;
-          rjl[q] = rad[j];
-          dvx[q] = vx[j] - vx[i];
-          dvy[q] = vy[j] - vy[i];
-          dvz[q] = vz[j] - vz[i];
-          wjx[q] = wx[j];
-          wjy[q] = wy[j];
-          wjz[q] = wz[j];
-          hx[q] = xix[k];
-          hy[q] = xiy[k];
-          hz[q] = xiz[k];
-          mel[q] = Viscous ? meff[k] : 0.0;
-          if constexpr (!Single) ppl[q] = &mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
-        }
-        const double wix = wx[i], wiy = wy[i], wiz = wz[i];
-        double fric = 0.0, visc = 0.0;
-#pragma omp simd reduction(+ : fric, visc)
-        for (std::uint32_t q = 0; q < nt; ++q) {
-          const double r = std::sqrt(dxl[q] * dxl[q] + dyl[q] * dyl[q] + dzl[q] * dzl[q]);
-          const double inv_r = 1.0 / r;
-          ContactKinematics kin;
-          kin.nx = dxl[q] * inv_r;
-          kin.ny = dyl[q] * inv_r;
-          kin.nz = dzl[q] * inv_r;
-          kin.delta = ri + rjl[q] - r;
-          // Lever arms to the contact point x_c = x_i + (R_i - delta/2) n (fem-dem §3.1).
-          const double ai = ri - 0.5 * kin.delta, aj = rjl[q] - 0.5 * kin.delta;
-          const double sx = ai * wix + aj * wjx[q], sy = ai * wiy + aj * wjy[q], sz = ai * wiz + aj * wjz[q];
-          // v_rel = v_j + w_j x (-a_j n) - v_i - w_i x (a_i n) = v_j - v_i - (a_i w_i + a_j w_j) x n
-          kin.vx = dvx[q] - (sy * kin.nz - sz * kin.ny);
-          kin.vy = dvy[q] - (sz * kin.nx - sx * kin.nz);
-          kin.vz = dvz[q] - (sx * kin.ny - sy * kin.nx);
-          kin.m_eff = mel[q];
-          const PairParams& pp = Single ? single : *ppl[q];
-          ContactDissipation d;
-          const ContactForce f = cundall_strack<Viscous, Zeta, Ledger>(pp, kin, dt, hx[q], hy[q], hz[q], d);
-          fric += d.friction;
-          visc += d.viscous;
-          osl[q] = f.sliding ? 2.0 : 1.0;
-          // Torques -a (n x F_t) on both sides (x_c - x_j = -a_j n, force -F on i).
-          ocx[q] = kin.ny * f.ftz - kin.nz * f.fty;
-          ocy[q] = kin.nz * f.ftx - kin.nx * f.ftz;
-          ocz[q] = kin.nx * f.fty - kin.ny * f.ftx;
-          ofx[q] = f.fx;
-          ofy[q] = f.fy;
-          ofz[q] = f.fz;
-          oai[q] = ai;
-          oaj[q] = aj;
-        }
-        diss.friction += fric;
-        diss.viscous += visc;
-        for (std::uint32_t q = 0; q < nt; ++q) {
-          const std::uint32_t k = touching[q];
-          xix[k] = hx[q];
-          xiy[k] = hy[q];
-          xiz[k] = hz[q];
-          st[k] = osl[q] > 1.5 ? 2 : 1;
-          JSide& o = js[k];
-          o.fx = ofx[q];
-          o.fy = ofy[q];
-          o.fz = ofz[q];
-          o.tx = -oaj[q] * ocx[q];
-          o.ty = -oaj[q] * ocy[q];
-          o.tz = -oaj[q] * ocz[q];
-          if (!cross[k]) {  // j in this block: owned by this thread, add in pair order
-            const std::uint32_t j = pj[k];
-            fx[j] += o.fx;
-            fy[j] += o.fy;
-            fz[j] += o.fz;
-            tx[j] += o.tx;
-            ty[j] += o.ty;
-            tz[j] += o.tz;
-          }
-          Fx -= ofx[q];
-          Fy -= ofy[q];
-          Fz -= ofz[q];
-          Tx -= oai[q] * ocx[q];
-          Ty -= oai[q] * ocy[q];
-          Tz -= oai[q] * ocz[q];
+    // Pairs of the block in chunks: a branch-free overlap test lists the touching pairs
+    // (no mispredicted branch per pair), then the law runs on those in pair order.
+    constexpr std::uint32_t kChunk = 64;
+    alignas(64) std::uint32_t touching[kChunk];
+    alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk], g2[kChunk];  // geometry of pass 1
+    const std::uint32_t kb = ib[i0], ke = ib[i1];
+    for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
+      const std::uint32_t k1 = std::min(ke, k0 + kChunk);
+      std::uint32_t nt = 0;
+      for (std::uint32_t k = k0; k < k1; ++k) {
+        const std::uint32_t i = pi[k], j = pj[k];
+        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+        const double rs = rad[i] + rad[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        const bool t = r2 < rs * rs;
+        touching[nt] = k;
+        gx[nt] = dx;
+        gy[nt] = dy;
+        gz[nt] = dz;
+        g2[nt] = r2;
+        nt += t ? 1u : 0u;
+        if (!t && st[k] != 0) {  // contact just opened: the spring is released
+          st[k] = 0;
+          xix[k] = xiy[k] = xiz[k] = 0.0;
+          js[k] = JSide{};
         }
       }
-      fx[i] += Fx;  // in-block j-side sum so far (all from i' < i) + own i-side sum
-      fy[i] += Fy;
-      fz[i] += Fz;
-      tx[i] += Tx;
-      ty[i] += Ty;
-      tz[i] += Tz;
+      for (std::uint32_t q = 0; q < nt; ++q) {
+        const std::uint32_t k = touching[q], i = pi[k], j = pj[k];
+        const double dx = gx[q], dy = gy[q], dz = gz[q];
+        const double r = std::sqrt(g2[q]);
+        const double inv_r = 1.0 / r;
+        ContactKinematics kin;
+        kin.nx = dx * inv_r;
+        kin.ny = dy * inv_r;
+        kin.nz = dz * inv_r;
+        kin.delta = rad[i] + rad[j] - r;
+        // Lever arms to the contact point x_c = x_i + (R_i - delta/2) n (fem-dem §3.1).
+        const double ai = rad[i] - 0.5 * kin.delta, aj = rad[j] - 0.5 * kin.delta;
+        const double sx = ai * wx[i] + aj * wx[j], sy = ai * wy[i] + aj * wy[j], sz = ai * wz[i] + aj * wz[j];
+        // v_rel = v_j + w_j x (-a_j n) - v_i - w_i x (a_i n) = v_j - v_i - (a_i w_i + a_j w_j) x n
+        kin.vx = vx[j] - vx[i] - (sy * kin.nz - sz * kin.ny);
+        kin.vy = vy[j] - vy[i] - (sz * kin.nx - sx * kin.nz);
+        kin.vz = vz[j] - vz[i] - (sx * kin.ny - sy * kin.nx);
+        kin.m_eff = Viscous ? meff[k] : 0.0;
+        const PairParams& pp = Single ? single : mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
+        const ContactForce f = cundall_strack<Viscous, Zeta, Ledger>(pp, kin, dt, xix[k], xiy[k], xiz[k], diss);
+        st[k] = f.sliding ? 2 : 1;
+        // Torques -a (n x F_t) on both sides (x_c - x_j = -a_j n, force -F on i).
+        const double cx = kin.ny * f.ftz - kin.nz * f.fty;
+        const double cy = kin.nz * f.ftx - kin.nx * f.ftz;
+        const double cz = kin.nx * f.fty - kin.ny * f.ftx;
+        // Sphere i receives, in this order: the in-block j-side terms of pairs (i' < i, i)
+        // (all earlier in the sorted list), then its own pairs; cross-block terms are added
+        // by the gather. The same order for any thread count.
+        JSide& o = js[k];
+        o.fx = f.fx;
+        o.fy = f.fy;
+        o.fz = f.fz;
+        o.tx = -aj * cx;
+        o.ty = -aj * cy;
+        o.tz = -aj * cz;
+        fx[i] -= f.fx;
+        fy[i] -= f.fy;
+        fz[i] -= f.fz;
+        tx[i] -= ai * cx;
+        ty[i] -= ai * cy;
+        tz[i] -= ai * cz;
+        if (!cross[k]) {  // j in this block: owned by this thread
+          fx[j] += o.fx;
+          fy[j] += o.fy;
+          fz[j] += o.fz;
+          tx[j] += o.tx;
+          ty[j] += o.ty;
+          tz[j] += o.tz;
+        }
+      }
     }
     if constexpr (Ledger) {
       blk[2 * b] = diss.friction;

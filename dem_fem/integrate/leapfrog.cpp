@@ -21,18 +21,22 @@ inline double local_damp(double f, double v, double alpha) {
 enum class Dofs { all, translation, vertical };
 
 
-/// One translational DOF: damped force, kick, drift; ledger terms accumulated.
+/// One translational DOF: kick, drift, ledger terms. Written with the acceleration
+/// a = F/m + g, so Cundall damping of the total force, F - alpha |F| sign(v), becomes
+/// a - alpha |a| sign(v) and the step needs no mass (no division per sphere).
 template <bool Damped, bool Ledger>
-inline void advance(double f_contact, double m, double im, double g, double dt, double alpha, double& v, double& x,
+inline void advance(double f_contact, double im, double g, double dt, double alpha, double& v, double& x,
                     BlockSums& bs) {
-  double f = f_contact + m * g;
+  const double a_free = f_contact * im + g;
+  double a = a_free;
   const double v_old = v;
-  if constexpr (Damped) f = local_damp(f, v_old, alpha);
-  v = v_old + dt * f * im;
+  if constexpr (Damped) a = local_damp(a, v_old, alpha);
+  v = v_old + dt * a;
   x += dt * v;
   if constexpr (Ledger) {
+    const double m = 1.0 / im;
     bs.gravity += m * g * v * dt;
-    if constexpr (Damped) bs.damping += (f_contact + m * g - f) * 0.5 * (v_old + v) * dt;
+    if constexpr (Damped) bs.damping += m * (a_free - a) * 0.5 * (v_old + v) * dt;
   }
 }
 
@@ -84,12 +88,12 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
     double max_d2 = 0.0;
     bool outside = false;
     for (std::size_t i = i0; i < i1; ++i) {
-      const double im = im_[i], m = 1.0 / im;
+      const double im = im_[i];
       if constexpr (D != Dofs::vertical) {
-        advance<Damped, Ledger>(fx[i], m, im, gx, dt, alpha, vx[i], x[i], bs);
-        advance<Damped, Ledger>(fy[i], m, im, gy, dt, alpha, vy[i], y[i], bs);
+        advance<Damped, Ledger>(fx[i], im, gx, dt, alpha, vx[i], x[i], bs);
+        advance<Damped, Ledger>(fy[i], im, gy, dt, alpha, vy[i], y[i], bs);
       }
-      advance<Damped, Ledger>(fz[i], m, im, gz, dt, alpha, vz[i], z[i], bs);
+      advance<Damped, Ledger>(fz[i], im, gz, dt, alpha, vz[i], z[i], bs);
       if constexpr (D == Dofs::all) {
         const double ii = ii_[i];
         spin<Damped, Ledger>(tx[i], ii, dt, alpha, wx[i], bs);
@@ -151,6 +155,7 @@ void check_finite_stage(SimulationState& s) {
     }
   }
   os << "; the state of step " << s.step << " (before the failing update) is kept";
+  s.nonfinite = false;
   throw SimulationFailure(os.str());
 }
 

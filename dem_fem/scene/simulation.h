@@ -13,7 +13,9 @@
 //   try {
 //     RunSummary sum = run(sim, def.run, writer);    // or step(sim) in your own loop
 //   } catch (const SimulationFailure& e) {           // NaN/Inf, particle left the domain:
-//     // `sim` now holds the last good state (before the failing step): write it, exit 1.
+//     // NaN/Inf: `sim` holds the last good positions/velocities (the failing step is
+//     // detected before integration; only its contact-history update has happened).
+//     // Leaving the domain: the state after the step. Write it, exit 1.
 //   }
 //   std::cout << format_stage_table(stage_timings(sim));
 //
@@ -24,6 +26,9 @@
 // at 0; a cluster's member spheres get consecutive sphere ids, the cluster its own id.
 // Units are SI throughout. Forces reported on walls are the forces particles exert on
 // the wall (a wall pushing particles up reports a downward force).
+// Threads: SceneDef::threads; results are bitwise identical for any thread count. On a
+// shared/oversubscribed machine run with OMP_WAIT_POLICY=passive (spinning OpenMP
+// barriers otherwise lose most of the time to the other processes).
 #pragma once
 
 #include <cstdint>
@@ -100,7 +105,7 @@ struct ContactRecord {
   std::int64_t id_b = -1;    ///< sphere id of side b, or -1 for a wall contact
   std::int32_t wall = -1;    ///< wall index (see walls()) for a wall contact, else -1
   Vec3d point{0, 0, 0};      ///< contact point [m]
-  Vec3d normal{0, 0, 1};     ///< unit normal from a towards b (for walls: wall -> particle reversed, a -> wall)
+  Vec3d normal{0, 0, 1};     ///< unit normal from a towards b (wall contacts: from the sphere towards the wall)
   Vec3d force{0, 0, 0};      ///< force on b (on the wall for wall contacts) [N]; a gets -force
   double overlap_m = 0.0;
   bool sliding = false;      ///< Coulomb limit reached this step
@@ -139,6 +144,8 @@ struct EnergyLedger {
   /// Input - (stored change + dissipation); 0 for a perfect ledger.
   double residual() const;
   /// |residual| / max(|work_gravity| + |work_walls|, stored + dissipated), 0 if nothing happened.
+  /// The terms are first-order accurate in dt (contact work is booked with v^{n-1/2}):
+  /// about 1 % in a damped settling bed at the default dt, halving with dt.
   double relative_residual() const;
 };
 EnergyLedger energies(const Simulation& sim);

@@ -166,5 +166,17 @@ TEST(DesignConfig, ParseErrorsNameTheField) {
   }
 }
 
+
+TEST(DesignConfig, SuspiciousCombinationsWarnButPass) {
+  Json doc = paper();
+  EXPECT_TRUE(read_design_config(doc, "t").warnings.empty());
+  doc["cavity"]["shape"] = "circular";
+  doc["checks"] = {{"strength_scheme", "ebgeo"}, {"rf_creep", 1.5}};
+  const auto w = read_design_config(doc, "t").warnings;
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NE(w[0].find("/options/settlement_rule"), std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("rf_* factors are ignored"), std::string::npos) << w[1];
+}
+
 }  // namespace
 }  // namespace voidspan::cli

@@ -4,7 +4,6 @@
 #pragma once
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,21 +18,28 @@ inline std::string read_text(const std::string& path) {
 }
 
 /// Empty string when every opened element is closed in order; else what went wrong.
+/// (Plain scanning, not std::regex: GCC 12's regex trips -Wmaybe-uninitialized under ASan.)
 inline std::string xml_balance_error(const std::string& text) {
   std::vector<std::string> stack;
-  const std::regex tag(R"(<(/?)([A-Za-z_][\w.-]*)([^<>]*?)(/?)>|<\?[^>]*\?>)");
-  std::size_t last_end = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), tag); it != std::sregex_iterator(); ++it) {
-    const auto& m = *it;
-    const std::string between = text.substr(last_end, static_cast<std::size_t>(m.position()) - last_end);
-    if (between.find_first_of("<>") != std::string::npos) return "stray angle bracket before offset " + std::to_string(m.position());
-    last_end = static_cast<std::size_t>(m.position() + m.length());
-    if (m[2].length() == 0) continue;  // <?xml ...?>
-    if (m[1] == "/") {
-      if (stack.empty() || stack.back() != m[2]) return "unexpected </" + m[2].str() + ">";
+  std::size_t pos = 0;
+  while ((pos = text.find('<', pos)) != std::string::npos) {
+    const std::size_t end = text.find('>', pos);
+    if (end == std::string::npos) return "unterminated tag at offset " + std::to_string(pos);
+    const std::string tag = text.substr(pos + 1, end - pos - 1);
+    const std::size_t next_open = text.find('<', pos + 1);
+    if (next_open != std::string::npos && next_open < end) return "'<' inside a tag at offset " + std::to_string(pos);
+    pos = end + 1;
+    if (tag.empty()) return "empty tag";
+    if (tag.front() == '?') continue;  // <?xml ...?>
+    const bool closing = tag.front() == '/';
+    const bool self_closing = tag.back() == '/';
+    const std::string body = closing ? tag.substr(1) : tag;
+    const std::string name = body.substr(0, body.find_first_of(" \t\n/"));
+    if (closing) {
+      if (stack.empty() || stack.back() != name) return "unexpected </" + name + ">";
       stack.pop_back();
-    } else if (m[4] != "/") {
-      stack.push_back(m[2]);
+    } else if (!self_closing) {
+      stack.push_back(name);
     }
   }
   if (!stack.empty()) return "unclosed <" + stack.back() + ">";
@@ -43,9 +49,16 @@ inline std::string xml_balance_error(const std::string& text) {
 /// Values of `attr` over all elements named `element`, in document order.
 inline std::vector<std::string> attributes(const std::string& text, const std::string& element, const std::string& attr) {
   std::vector<std::string> out;
-  const std::regex re("<" + element + R"(\b[^>]*\b)" + attr + R"re(="([^"]*)")re");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
+  const std::string open = "<" + element, key = " " + attr + "=\"";
+  for (std::size_t pos = 0; (pos = text.find(open, pos)) != std::string::npos; pos += open.size()) {
+    const char after = text[pos + open.size()];
+    if (after != ' ' && after != '>' && after != '/') continue;  // a longer element name
+    const std::size_t end = text.find('>', pos);
+    const std::size_t at = text.find(key, pos);
+    if (at == std::string::npos || at > end) continue;
+    const std::size_t value = at + key.size();
+    out.push_back(text.substr(value, text.find('"', value) - value));
+  }
   return out;
 }
 

@@ -41,6 +41,13 @@ struct ThreeSpheres {
   }
 };
 
+TEST(IoVtu, TheXmlCheckerRejectsBrokenDocuments) {
+  EXPECT_EQ(xml_balance_error("<?xml version=\"1.0\"?>\n<a x=\"1\"><b/><c>text</c></a>\n"), "");
+  EXPECT_NE(xml_balance_error("<a><b></a></b>"), "");
+  EXPECT_NE(xml_balance_error("<a><b/>"), "");
+  EXPECT_NE(xml_balance_error("<a x=\"1\"</a>"), "");
+}
+
 TEST(IoVtu, ParticlesCountsAndArraysMatch) {
   const auto dir = fresh_dir("particles");
   const ThreeSpheres s;

@@ -1,5 +1,6 @@
 // §6.3 items 5-6: the closed-form anchorage solutions against shooting on
 // J u'' = tau(u) with GSL's rk8pd (numerical_routes.h), every regime and length.
+#include <ostream>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -21,6 +22,9 @@ struct Case {
   std::optional<double> length;
   Regime regime;
 };
+// Name the case in test listings instead of dumping its bytes.
+inline void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 
 // Worked-case interface: J = 1100 kN/m, tau_max = 8.871 kPa, U0 = 5 mm, T_p = 6.985 kN/m.
 constexpr double kJ = 1.1e6, kTau = 8871.09238, kU0 = 0.005;

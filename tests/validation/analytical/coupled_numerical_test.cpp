@@ -1,6 +1,7 @@
 // §7: the whole Briançon-Villard solution against a fully numerical route written
 // here: S0 by adaptive quadrature, both anchorages by ODE shooting, the capstan drop,
 // and a GSL Brent root of the compatibility S0(f) = L + U_l + U_r.
+#include <ostream>
 #include <gtest/gtest.h>
 
 #include "analytical/briancon_villard.h"
@@ -18,6 +19,9 @@ struct Case {
   const char* name;
   BVInput in;
 };
+// Name the case in test listings instead of dumping its bytes.
+inline void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 
 BVInput base() {
   BVInput b;

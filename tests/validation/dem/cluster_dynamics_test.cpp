@@ -23,8 +23,9 @@ constexpr double kMassTol = 1e-12;
 constexpr double kMomentumTol = 1e-12;
 // Precession measured over ~3 body-frame periods at dt |w| = 1e-3: O(dt^2) phase error.
 constexpr double kPrecessionTol = 1e-3;
-// Leapfrog kinetic energy of a free rigid body: bounded oscillation, no drift.
-constexpr double kEnergyDriftTol = 1e-6;
+// Leapfrog kinetic energy of a free rigid body at dt |w| = 1e-3: bounded O((dt w)^2)
+// oscillation, no drift (fem-dem §4.8 asks for < 1e-6 relative).
+constexpr double kEnergyOscillationTol = 1e-6;
 // Exchanged momentum is summed in different orders on the two sides: round-off of the
 // largest force impulse.
 constexpr double kCollisionTol = 1e-10;
@@ -42,6 +43,10 @@ TEST(ClusterDynamics, EngineUsesUnionMassAndInertia) {
   // Members at +-d/2 = +-R/2 along the axis (world z).
   const ParticleView p = particles(sim);
   EXPECT_NEAR(std::fabs(p.z[0] - p.z[1]), R, 1e-15);
+  // The overlapping members of one cluster never form a contact.
+  step(sim);
+  EXPECT_EQ(contact_count(sim), 0);
+  EXPECT_EQ(sim.state().pairs.size(), 0u);
 }
 
 TEST(ClusterDynamics, TorqueFreeSymmetricTop) {
@@ -78,8 +83,9 @@ TEST(ClusterDynamics, TorqueFreeSymmetricTop) {
   const double L = std::sqrt(c.Lx[0] * c.Lx[0] + c.Ly[0] * c.Ly[0] + c.Lz[0] * c.Lz[0]);
   EXPECT_NEAR(L / L0, 1.0, kMomentumTol);
   EXPECT_NEAR(unwrapped / time_s(sim) / Omega, 1.0, kPrecessionTol);
-  EXPECT_LT(max_dE, kEnergyDriftTol * 1e3) << "rotational energy oscillation";
-  EXPECT_NEAR(energies(sim).kinetic_rotational / E0, 1.0, kEnergyDriftTol * 1e3);
+  EXPECT_LT(max_dE, kEnergyOscillationTol) << "rotational energy oscillation";
+  RecordProperty("max_rel_energy_deviation", std::to_string(max_dE));
+  RecordProperty("precession_rel_error", std::to_string(unwrapped / time_s(sim) / Omega - 1.0));
 }
 
 struct Momenta {

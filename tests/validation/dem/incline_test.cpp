@@ -77,3 +77,26 @@ TEST(Incline, StaticFrictionHoldsBelowTheAngleOfFriction) {
 
 }  // namespace
 }  // namespace voidspan::dem
+
+namespace voidspan::dem {
+namespace {
+
+TEST(Incline, VerticalOnlySphereKeepsItsPlaceAndSpin) {
+  // Blocked DOFs live outside the integrated ranges: an inclined gravity cannot move a
+  // vertical-only sphere sideways nor spin it.
+  MaterialDef m = material(1e6, 8e5, 0.3);
+  SceneDef d = scene(m, {list_source({item({0.1, 0.2, 0.0101}, 0.02, {1, 1, 0}, {5, 5, 5})}, false, Mobility::vertical_only)},
+                     {plane({0, 0, 0}, {0, 0, 1})});
+  d.gravity_m_per_s2 = {5, 5, -9.81};
+  Simulation sim = build_simulation(d);
+  for (int k = 0; k < 2000; ++k) step(sim);
+  const ParticleView p = particles(sim);
+  EXPECT_EQ(p.x[0], 0.1);
+  EXPECT_EQ(p.y[0], 0.2);
+  EXPECT_EQ(p.wx[0], 0.0);
+  EXPECT_LT(p.z[0], 0.0101);
+  EXPECT_GT(p.z[0], 0.0095) << "rests on the plane";
+}
+
+}  // namespace
+}  // namespace voidspan::dem
