@@ -179,7 +179,7 @@ void pair_gather_stage(SimulationState& s) {
   const JSide* __restrict js = ps.jside.data();
   bool bad = false;
   // The finite check of the step is fused here: every sphere's force passes through.
-#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(|| : bad) if (static_cast<std::size_t>(n) >= s.parallel_min)
+#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(|| : bad) if (static_cast<std::size_t>(n) >= s.parallel_min_light)
   for (long il = 0; il < n; ++il) {
     const auto i = static_cast<std::size_t>(il);
     double Fx = p.fx[i], Fy = p.fy[i], Fz = p.fz[i], Tx = p.tx[i], Ty = p.ty[i], Tz = p.tz[i];

@@ -33,6 +33,7 @@ struct PairStore {
   std::vector<std::uint32_t> j_pairs;
   std::vector<JSide> jside;            // per pair
 
+
   std::size_t size() const { return i.size(); }
   const JSide& on_j(std::size_t k) const { return jside[k]; }
 

@@ -80,7 +80,7 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
   const long nblk = std::max(0L, b1 - b0);
   std::vector<BlockSums>& blocks = s.integrate_blocks;
   blocks.assign(static_cast<std::size_t>(nblk), BlockSums{});
-#pragma omp parallel for schedule(static) num_threads(s.threads) if ((last - first) >= s.parallel_min)
+#pragma omp parallel for schedule(static) num_threads(s.threads) if ((last - first) >= s.parallel_min_light)
   for (long b = 0; b < nblk; ++b) {
     BlockSums bs;
     const std::size_t i0 = std::max(first, static_cast<std::size_t>(b0 + b) * kReduceBlock);

@@ -104,12 +104,23 @@ TEST(Restart, TruncatedOrForeignFilesAreInputErrors) {
 }
 
 TEST(Determinism, OneAndTwoThreadsAreBitwiseIdentical) {
-  Simulation a = build_simulation(mixed_scene(1));
-  Simulation b = build_simulation(mixed_scene(2));
+  // Settle on one thread, then continue the same contact-rich state on 1 and on 2
+  // threads (few steps: thread wake-ups dominate such a small scene).
+  const std::string path = temp_path("voidspan_dem_threads.ckpt");
+  Simulation settle = build_simulation(mixed_scene(1));
+  steps(settle, kSteps);
+  write_checkpoint(settle, path);
+  SceneDef one = mixed_scene(1), two = mixed_scene(2);
+  one.restart_from = two.restart_from = path;
+  Simulation a = build_simulation(one);
+  Simulation b = build_simulation(two);
   b.state().parallel_min = 0;  // really split these small loops between the threads
-  steps(a, kSteps / 3);
-  steps(b, kSteps / 3);
+  b.state().parallel_min_light = 0;
+  steps(a, 60);
+  steps(b, 60);
+  EXPECT_GT(contacts(a).size(), 0u) << "the continued state must have contacts";
   expect_identical(a.state(), b.state());
+  std::remove(path.c_str());
 }
 
 TEST(ContactHistory, SurvivesNeighbourRebuilds) {
