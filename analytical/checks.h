@@ -18,7 +18,7 @@ double design_strength(const ChecksDef& c, double characteristic_strength);
 double strength_reduction(const ChecksDef& c);
 
 /// value <= limit passes; margin = 1 - value / limit.
-CheckResult make_check(std::string name, std::string formula, double value, double limit);
+CheckResult make_check(std::string name, std::string formula, std::string unit, double value, double limit);
 
 struct AnchorCheckInput {
   const char* side = "left";

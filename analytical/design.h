@@ -132,6 +132,7 @@ struct Profile {
 struct CheckResult {
   std::string name;     ///< e.g. "rupture_uls"
   std::string formula;  ///< what was compared, for the report
+  std::string unit;     ///< SI unit of value and limit ("N/m", "m", "" = dimensionless)
   double value = 0.0;
   double limit = 0.0;
   double margin = 0.0;

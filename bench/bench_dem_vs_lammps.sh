@@ -62,12 +62,17 @@ read -r l2_loop l2_ke l2_contacts l2_zmax <<<"$(run_lammps 2)"
 
 # --- voidspan ---------------------------------------------------------------------------
 run_voidspan() {  # $1 = scene, $2 = threads, $3 = tag; writes $WORK/$3.json and .err
-  "$VOIDSPAN" simulate "$ROOT/data/examples/$1" --json --threads "$2" --out "$WORK/$3" \
+  "${run_env[@]}" "$VOIDSPAN" simulate "$ROOT/data/examples/$1" --json --threads "$2" --out "$WORK/$3" \
     >"$WORK/$3.json" 2>"$WORK/$3.err" || { echo "voidspan failed, see $WORK/$3.err" >&2; exit 1; }
 }
+run_env=(env)
 field() { jq -r ".$2" "$WORK/$1.json"; }
 run_voidspan bench_packed_10000.json 1 spheres_1
 run_voidspan bench_packed_10000.json 2 spheres_2
+# On a busy machine OpenMP's default spin-waiting starves; passive waiting shows how much.
+run_env=(env OMP_WAIT_POLICY=passive)
+run_voidspan bench_packed_10000.json 2 spheres_2p
+run_env=(env)
 run_voidspan bench_clusters_10000.json 1 clusters_1
 run_voidspan bench_clusters_10000.json 2 clusters_2
 
@@ -77,8 +82,9 @@ row() { printf "%-30s %7s %9s %10s %18s %10s %12s\n" "$@"; }
 row "case" "threads" "steps" "wall_s" "particle-steps/s" "contacts" "E_kin_J"
 row "LAMMPS spheres" "1 rank" $STEPS "$l1_loop" "$(pss "$l1_loop")" "$l1_contacts" "$l1_ke"
 row "LAMMPS spheres (mpirun)" "2 ranks" $STEPS "$l2_loop" "$(pss "$l2_loop")" "$l2_contacts" "$l2_ke"
-for tag in spheres_1 spheres_2 clusters_1 clusters_2; do
+for tag in spheres_1 spheres_2 spheres_2p clusters_1 clusters_2; do
   name="voidspan ${tag%_*}"
+  [[ $tag == *p ]] && name="voidspan spheres, OMP passive"
   [[ $tag == clusters_* ]] && name="voidspan clusters ($(field $tag particles) sph.)"
   row "$name" "$(field $tag threads)" "$(field $tag steps)" "$(printf %.3f "$(field $tag wall_time_s)")" \
     "$(printf %.3g "$(field $tag particle_steps_per_s)")" "$(field $tag contacts)" \

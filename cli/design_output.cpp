@@ -42,6 +42,7 @@ Json check_json(const an::CheckResult& c) {
   Json o = Json::object();
   o["name"] = c.name;
   o["formula"] = c.formula;
+  o["unit"] = c.unit;
   put_number(o, "value", c.value);
   put_number(o, "limit", c.limit);
   put_number(o, "margin", c.margin);
@@ -135,7 +136,7 @@ Json design_result_json(const an::DesignResult& r) {
   o["right"] = side_json(r.right);
   o["checks"] = Json::array();
   for (const auto& c : r.checks) o["checks"].push_back(check_json(c));
-  o["checks_note"] = "value and limit are in SI units (N/m, m, Pa) or dimensionless; margin = 1 - value/limit";
+  o["checks_note"] = "value and limit are in SI units (see each check's unit; empty = dimensionless); margin = 1 - value/limit";
   o["assumptions"] = r.assumptions;
   return o;
 }

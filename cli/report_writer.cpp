@@ -50,12 +50,15 @@ void method_section(std::ostringstream& out, const an::DesignResult& r) {
     out << "No check was requested (no strength, strain or settlement limit in the config).\n\n";
     return;
   }
-  out << "Margin = 1 - value/limit; a check passes when the margin is >= 0. Values and limits "
-         "are in SI units (N/m, m, Pa) or dimensionless.\n\n"
+  out << "Margin = 1 - value/limit; a check passes when the margin is >= 0.\n\n"
       << "| check | compares | value | limit | margin | result |\n|---|---|---|---|---|---|\n";
   for (const auto& c : r.checks) {
-    out << "| " << c.name << " | " << c.formula << " | " << num(c.value) << " | " << num(c.limit)
-        << " | " << num(c.margin) << " | " << (c.passed ? "pass" : "**FAIL**") << " |\n";
+    // Tensions read in kN/m like every other tension of the report.
+    const bool tension = c.unit == "N/m";
+    const double scale = tension ? 1e-3 : 1.0;
+    const std::string unit = tension ? " kN/m" : (c.unit.empty() ? "" : " " + c.unit);
+    out << "| " << c.name << " | " << c.formula << " | " << num(c.value * scale) << unit << " | "
+        << num(c.limit * scale) << unit << " | " << num(c.margin) << " | " << (c.passed ? "pass" : "**FAIL**") << " |\n";
   }
   out << "\n";
 }

@@ -76,10 +76,10 @@ TEST(Checks, IsoAndEbgeoStrengthAndMargins) {
   c.a1 = 2.0;
   c.a2 = 1.1;
   EXPECT_NEAR(design_strength(c, 125e3) / (125e3 / (2.0 * 1.1 * 1.2)), 1.0, kRoundoff);
-  const CheckResult pass = make_check("x", "a <= b", 3.0, 4.0);
+  const CheckResult pass = make_check("x", "a <= b", "", 3.0, 4.0);
   EXPECT_TRUE(pass.passed);
   EXPECT_DOUBLE_EQ(pass.margin, 0.25);
-  const CheckResult fail = make_check("x", "a <= b", 5.0, 4.0);
+  const CheckResult fail = make_check("x", "a <= b", "", 5.0, 4.0);
   EXPECT_FALSE(fail.passed);
   EXPECT_DOUBLE_EQ(fail.margin, -0.25);
 }
