@@ -58,9 +58,10 @@ struct SimulationState {
   // Loops over fewer items run serially: thread wake-up and barriers cost more than the
   // work. Results do not depend on it (fixed-order sums and block reductions).
   std::size_t parallel_min = 2048;
-  // Same for the light per-sphere loops (gather, integration: a few ns per sphere),
-  // where waking the team costs more than the loop below ~50k spheres.
-  std::size_t parallel_min_light = 65536;
+  // Same for the light per-sphere loops (gather, integration: a few ns per sphere).
+  // Kept separate because their break-even depends most on how busy the machine is
+  // (10k spheres: parallel wins on an idle machine, loses when cores are shared).
+  std::size_t parallel_min_light = 2048;
   double gx = 0.0, gy = 0.0, gz = 0.0;
   double local_alpha = 0.0;
   double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
