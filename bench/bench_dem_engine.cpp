@@ -16,7 +16,7 @@
 using namespace voidspan::dem;
 
 int main(int argc, char** argv) {
-  const std::string path = argc > 1 ? argv[1] : "/work/shared/bench/scene_packed_10000.txt";
+  const std::string path = argc > 1 ? argv[1] : "data/packings/scene_packed_10000.txt";
   const long steps = argc > 2 ? std::atol(argv[2]) : 5000;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
   const bool ledger = argc > 4 && std::atoi(argv[4]) != 0;

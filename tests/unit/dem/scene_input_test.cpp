@@ -66,8 +66,8 @@ TEST(SceneInput, MissingParticleFile) {
 TEST(SceneInput, ReadsTheBenchmarkFileFormat) {
   ParticleSourceDef s;
   s.kind = ParticleSourceDef::Kind::file;
-  s.path = std::string(VOIDSPAN_SOURCE_DIR) + "/../shared/bench/scene_packed_10000.txt";
-  if (!std::ifstream(s.path)) GTEST_SKIP() << "benchmark packing not present";
+  s.path = std::string(VOIDSPAN_SOURCE_DIR) + "/data/packings/scene_packed_10000.txt";
+  ASSERT_TRUE(std::ifstream(s.path).good()) << "the repo ships " << s.path;
   Simulation sim = build_simulation(scene(material(1e6, 5e5, 0.5), {s}));
   EXPECT_EQ(particles(sim).size(), 10000u);
 }
