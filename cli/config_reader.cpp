@@ -148,6 +148,11 @@ bool ObjectReader::present(const std::string& key) const {
   return v != nullptr;
 }
 
+bool ObjectReader::given(const std::string& key) const {
+  const Json* v = find(key);
+  return v != nullptr && !v->is_null();
+}
+
 void ObjectReader::mark_known(const std::string& key) { known_.push_back(key); }
 
 void ObjectReader::wrong_type(const std::string& key, const std::string& expected,
@@ -217,7 +222,7 @@ long long ObjectReader::integer(const std::string& key, const NumberRule& rule,
                                 long long default_value) {
   NumberRule r = rule;
   r.integer = true;
-  if (!present(key)) {
+  if (!given(key)) {
     mark_known(key);
     resolved_[key] = default_value;
     return default_value;
@@ -231,7 +236,7 @@ long long ObjectReader::integer(const std::string& key, const NumberRule& rule,
 bool ObjectReader::boolean(const std::string& key, bool default_value) {
   mark_known(key);
   const Json* v = find(key);
-  if (!v) {
+  if (!v || v->is_null()) {
     resolved_[key] = default_value;
     return default_value;
   }
@@ -259,7 +264,7 @@ std::string ObjectReader::string(const std::string& key) {
 }
 
 std::string ObjectReader::string(const std::string& key, const std::string& default_value) {
-  if (!present(key)) {
+  if (!given(key)) {
     mark_known(key);
     resolved_[key] = default_value;
     return default_value;
@@ -291,7 +296,7 @@ std::string ObjectReader::choice(const std::string& key, const std::vector<std::
 
 std::string ObjectReader::choice(const std::string& key, const std::vector<std::string>& choices,
                                  const std::string& default_value) {
-  if (!present(key)) {
+  if (!given(key)) {
     mark_known(key);
     resolved_[key] = default_value;
     return default_value;
@@ -311,7 +316,7 @@ std::string ObjectReader::choice_or_number(const std::string& key,
     if (rule.accepts(x)) number_out = x;
     return {};
   }
-  if (v && !v->is_string()) {
+  if (v && !v->is_null() && !v->is_string()) {
     mark_known(key);
     wrong_type(key, "one of " + join_choices(choices) + " or a number (" + rule.describe() + ")", *v);
     return {};
@@ -323,7 +328,7 @@ ObjectReader ObjectReader::object(const std::string& key, bool required) {
   mark_known(key);
   const Json* v = find(key);
   Json& slot = resolved_[key];
-  if (!v) {
+  if (!v || v->is_null()) {  // null = absent
     if (required) errors_.add(child_pointer(key), "is required (an object)");
     return ObjectReader(nullptr, child_pointer(key), errors_, slot);
   }
@@ -343,7 +348,7 @@ std::vector<const Json*> ObjectReader::array(const std::string& key, bool requir
   mark_known(key);
   std::vector<const Json*> out;
   const Json* v = find(key);
-  if (!v) {
+  if (!v || v->is_null()) {  // null = absent
     if (required) errors_.add(child_pointer(key), "is required (an array)");
     return out;
   }
@@ -357,14 +362,18 @@ std::vector<const Json*> ObjectReader::array(const std::string& key, bool requir
 
 void ObjectReader::finish() {
   if (!node_ || !node_->is_object()) return;
+  // A key may be marked known more than once (e.g. looked at, then read): list it once.
+  std::vector<std::string> known;
+  for (const auto& k : known_)
+    if (std::find(known.begin(), known.end(), k) == known.end()) known.push_back(k);
   for (auto it = node_->begin(); it != node_->end(); ++it) {
     const std::string& k = it.key();
-    if (std::find(known_.begin(), known_.end(), k) != known_.end()) continue;
+    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
     std::string msg = "unknown key";
-    if (auto hint = did_you_mean(k, known_)) msg += " (did you mean \"" + *hint + "\"?)";
+    if (auto hint = did_you_mean(k, known)) msg += " (did you mean \"" + *hint + "\"?)";
     else {
       msg += "; allowed here: ";
-      for (std::size_t i = 0; i < known_.size(); ++i) msg += (i ? ", " : "") + known_[i];
+      for (std::size_t i = 0; i < known.size(); ++i) msg += (i ? ", " : "") + known[i];
     }
     errors_.add(child_pointer(k), msg);
   }
@@ -415,15 +424,18 @@ Json parse_json_text(const std::string& text, const std::string& source, const J
 Json load_json_file(const std::string& path, const JsonLimits& limits) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the file (check the path)");
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::size_t>(in.tellg());
-  if (size > limits.max_bytes) {
-    throw InputError(path + ": file is " + std::to_string(size) + " bytes, above the " +
-                     std::to_string(limits.max_bytes) + "-byte limit for a config");
+  // Read in chunks rather than seeking: pipes and process substitutions cannot seek,
+  // and reading at most max_bytes + 1 keeps a huge file from being loaded whole.
+  std::string text;
+  char buf[1 << 16];
+  while (in && text.size() <= limits.max_bytes) {
+    in.read(buf, sizeof buf);
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
   }
-  in.seekg(0);
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (text.size() > limits.max_bytes) {
+    throw InputError(path + ": file is larger than the " + std::to_string(limits.max_bytes) +
+                     "-byte limit for a config");
+  }
   return parse_json_text(text, path, limits);
 }
 

@@ -87,6 +87,8 @@ class ObjectReader {
   ObjectReader(const Json* node, std::string pointer, ConfigErrors& errors, Json& resolved);
 
   bool present(const std::string& key) const;
+  /// Present with a non-null value: for an optional key, null means absent.
+  bool given(const std::string& key) const;
   const std::string& pointer() const { return pointer_; }
   std::string child_pointer(const std::string& key) const;
 
@@ -101,6 +103,7 @@ class ObjectReader {
   /// Number where JSON null is meaningful (e.g. infinite anchorage); the key is required.
   std::optional<double> nullable_number(const std::string& key, const std::string& unit,
                                         const NumberRule& rule, const std::string& null_meaning);
+  /// Optional whole number; absence or null means `default_value`.
   long long integer(const std::string& key, const NumberRule& rule, long long default_value);
   bool boolean(const std::string& key, bool default_value);
   std::string string(const std::string& key);

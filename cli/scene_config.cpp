@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "dem_fem/scene/errors.h"
 #include "scene_config_util.h"
+#include "version.h"
 
 namespace voidspan::cli {
 
@@ -93,7 +94,7 @@ bool check_box(ConfigErrors& errors, const std::string& pointer, const dem::Vec3
 
 std::string material_ref(ObjectReader& r, const std::vector<std::string>& names) {
   const std::string fallback = names.empty() ? std::string("default") : names.front();
-  const bool given = r.present("material");
+  const bool given = r.given("material");
   const std::string name = r.string("material", fallback);
   if (given && !names.empty() && std::find(names.begin(), names.end(), name) == names.end()) {
     std::string msg = "names no material defined in /materials, got \"" + name + "\"";
@@ -209,8 +210,9 @@ void read_run(ObjectReader r, dem::RunDef& run) {
   run.time_s = r.optional_number("time_s", "s", NumberRule::positive());
   run.unbalanced_force_ratio = r.optional_number("unbalanced_force_ratio", "", NumberRule::open(0, 1));
   run.max_steps = r.integer("max_steps", NumberRule::count(1), run.max_steps);
-  const int given = int(r.present("steps")) + int(r.present("time_s")) +
-                    int(r.present("unbalanced_force_ratio"));
+  // null = not given (a resolved config writes null for the criteria not used).
+  const int given = int(r.given("steps")) + int(r.given("time_s")) +
+                    int(r.given("unbalanced_force_ratio"));
   if (given != 1) {
     r.errors().add(r.pointer(), "must give exactly one of \"steps\", \"time_s\" or "
                                 "\"unbalanced_force_ratio\" (with \"max_steps\" as a guard), got " +
@@ -232,9 +234,13 @@ void read_outputs(ObjectReader r, const std::string& base_dir, dem::OutputDef& o
 
 void read_domain(ObjectReader r, dem::DomainDef& d) {
   const auto any = NumberRule::any();
-  d.min = r.present("min_m") ? vec3(r, "min_m", "m", any, std::nullopt) : std::nullopt;
-  d.max = r.present("max_m") ? vec3(r, "max_m", "m", any, std::nullopt) : std::nullopt;
-  if (r.present("min_m") != r.present("max_m"))
+  // null = absent (automatic domain), as a resolved config writes it.
+  const bool has_min = r.given("min_m"), has_max = r.given("max_m");
+  r.mark_known("min_m");
+  r.mark_known("max_m");
+  d.min = has_min ? vec3(r, "min_m", "m", any, std::nullopt) : std::nullopt;
+  d.max = has_max ? vec3(r, "max_m", "m", any, std::nullopt) : std::nullopt;
+  if (has_min != has_max)
     r.errors().add(r.pointer(), "give both \"min_m\" and \"max_m\" or neither (automatic domain)");
   if (d.min && d.max) check_box(r.errors(), r.child_pointer("max_m"), *d.min, *d.max);
   if (!d.min) r.resolved()["min_m"] = nullptr;
@@ -259,13 +265,18 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
                                    : fs::path(source).parent_path().string();
 
   root.choice("kind", {"scene"});
-  if (root.present("description")) root.string("description");
+  // Accepted so that a written resolved_config.json can be read again; the value used
+  // is always this build's version (as in the design reader).
+  root.string("voidspan_version", kVersion);
+  cfg.resolved["voidspan_version"] = kVersion;
+  if (root.given("description")) root.string("description");
+  else root.mark_known("description");
 
   std::vector<std::string> names;
   def.materials = read_materials(root, names);
 
   // A restarted run may take all its particles from the checkpoint.
-  const bool restarting = root.present("restart_from") && !root.raw("restart_from")->is_null();
+  const bool restarting = root.given("restart_from");
   read_sources(root, names, base_dir, restarting, def.sources);
   if (restarting) {
     const std::string given = root.string("restart_from");

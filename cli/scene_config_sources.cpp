@@ -96,7 +96,7 @@ void read_file_source(ObjectReader& r, const std::string& base_dir, dem::Particl
 void read_random_cloud(ObjectReader& r, const ShapeExtent& shape, dem::ParticleSourceDef& s) {
   s.seed = static_cast<std::uint64_t>(r.integer("seed", NumberRule::count(0), 1));
   s.count = r.integer("count", NumberRule::count(1), 0);
-  if (!r.present("count")) r.errors().add(r.child_pointer("count"), "is required (a whole number >= 1)");
+  if (!r.given("count")) r.errors().add(r.child_pointer("count"), "is required (a whole number >= 1)");
   auto lo = vec3(r, "box_min_m", "m", NumberRule::any(), std::nullopt);
   auto hi = vec3(r, "box_max_m", "m", NumberRule::any(), std::nullopt);
   s.diameter_min_m = r.number("diameter_min_m", "m", NumberRule::positive());
@@ -191,7 +191,8 @@ void read_sources(ObjectReader& root, const std::vector<std::string>& material_n
       extent = read_cluster_shape(r.object("cluster_shape", false), s.cluster_shape);
     } else if (r.present("cluster_shape")) {
       r.mark_known("cluster_shape");
-      r.errors().add(r.child_pointer("cluster_shape"), "only applies with \"shape\": \"cluster\"");
+      if (r.given("cluster_shape"))  // null = absent
+        r.errors().add(r.child_pointer("cluster_shape"), "only applies with \"shape\": \"cluster\"");
     }
     if (kind == "file") {
       s.kind = dem::ParticleSourceDef::Kind::file;

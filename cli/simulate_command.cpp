@@ -105,12 +105,10 @@ int simulate(const SimulateOptions& opt) {
   dem::Simulation sim = build_scene(def, opt.scene);
   // Only a scene that builds gets an output directory: invalid input leaves no files.
   fs::create_directories(dir);
-  {
-    Json resolved = cfg.resolved;
-    resolved["version"] = version_string();
-    dem::io::write_file_atomically((fs::path(dir) / "resolved_config.json").string(),
-                                   [&](std::ostream& os) { os << resolved.dump(2) << '\n'; });
-  }
+  // The resolved config carries "voidspan_version" (set by the reader) and can be fed
+  // back to check/simulate as it is.
+  dem::io::write_file_atomically((fs::path(dir) / "resolved_config.json").string(),
+                                 [&](std::ostream& os) { os << cfg.resolved.dump(2) << '\n'; });
   SimulateObserver observer(def, dir, planned_steps(def.run, dem::time_step_s(sim)), isatty(STDERR_FILENO) == 1);
   dem::RunSummary summary;
   try {

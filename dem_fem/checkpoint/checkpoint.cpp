@@ -107,6 +107,14 @@ void describe(Archive& a, SimulationState& s) {
   a.value(s.neighbors.rebuild_requested);
   a.value(s.energy);
   a.value(s.left_domain);
+  // Version 2: what build_simulation derives from the particles at build time, so a
+  // restart scene without sources continues on the same skin, cell size and domain.
+  a.value(s.neighbors.skin);
+  a.value(s.neighbors.max_radius);
+  for (int k = 0; k < 3; ++k) {
+    a.value(s.domain_min[k]);
+    a.value(s.domain_max[k]);
+  }
 }
 
 }  // namespace

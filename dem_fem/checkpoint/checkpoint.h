@@ -1,5 +1,6 @@
 // Binary checkpoint of the full dynamic state (positions, velocities, spins, clusters,
-// walls, contact histories, Verlet reference state, step counter, energy ledger).
+// walls, contact histories, Verlet reference state and skin, domain box, step counter,
+// energy ledger).
 // Layout: magic "VSDEMCKP", u32 format version, u64 payload length, payload, u64 FNV-1a
 // of the payload. Restoring it into a simulation built from the same scene continues
 // bitwise identically (the derived CSR offsets are rebuilt deterministically).
@@ -9,6 +10,7 @@
 
 namespace voidspan::dem {
 
-inline constexpr unsigned kCheckpointVersion = 1;
+// 2: also carries the Verlet skin, the largest radius and the domain box.
+inline constexpr unsigned kCheckpointVersion = 2;
 
 }  // namespace voidspan::dem

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include "dem_fem/scene/errors.h"
 
 namespace voidspan::dem {
 
@@ -22,13 +25,27 @@ CellGrid bin_points(const double* x, const double* y, const double* z, std::size
       hi[a] = std::max(hi[a], c[a]);
     }
   }
+  // A cell size of 0/NaN/Inf or a non-finite extent can never give a bounded grid (the
+  // enlargement below would loop forever): fail loudly instead of hanging.
+  auto fail = [&](const char* why) {
+    std::ostringstream os;
+    os << "neighbour grid: " << why << " (cell size " << h << " m, extent [" << g.lo[0] << ", " << hi[0] << "] x ["
+       << g.lo[1] << ", " << hi[1] << "] x [" << g.lo[2] << ", " << hi[2] << "] m, " << count << " points)";
+    throw SimulationFailure(os.str());
+  };
+  if (!(h > 0.0) || !std::isfinite(h)) fail("cell size must be finite and > 0 (/neighbors/skin_m, particle radii)");
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(g.lo[a]) || !std::isfinite(hi[a]) || !std::isfinite(hi[a] - g.lo[a]))
+      fail("particle positions are not finite");
   // Bound the cell count by ~4 per item so sparse scenes do not allocate huge grids.
   const double max_cells = 4.0 * static_cast<double>(count) + 64.0;
   for (;;) {
     double cells = 1.0;
     for (int a = 0; a < 3; ++a) cells *= std::floor((hi[a] - g.lo[a]) / h) + 1.0;
     if (cells <= max_cells) break;
+    if (!(cells > max_cells)) fail("cell count is not a number");
     h *= 1.26;
+    if (!std::isfinite(h)) fail("no finite cell size bounds the cell count");
   }
   g.inv_h = 1.0 / h;
   for (int a = 0; a < 3; ++a) g.n[a] = static_cast<int>(std::floor((hi[a] - g.lo[a]) / h)) + 1;

@@ -256,6 +256,46 @@ void choose_time_step(SimulationState& s) {
   s.dt_estimate.chosen_s = s.dt;
 }
 
+/// Neighbour grid sanity: a skin or cell size of 0, NaN or Inf would make the cell grid
+/// degenerate (the binning could never bound its cell count); name the field instead.
+void check_neighbor_grid(const SimulationState& s, const std::string& origin) {
+  const NeighborState& nb = s.neighbors;
+  std::ostringstream os;
+  if (!std::isfinite(nb.skin) || nb.skin < 0.0) {
+    os << origin << ": Verlet skin = " << nb.skin << " m is not a finite length >= 0; set /neighbors/skin_m > 0";
+    throw SceneError(os.str());
+  }
+  const double h = 2.0 * nb.max_radius + nb.skin;
+  if (!std::isfinite(nb.max_radius) || !(nb.max_radius > 0.0) || !std::isfinite(h) || !(h > 0.0)) {
+    os << origin << ": neighbour cell size 2 * max radius + skin = 2 * " << nb.max_radius << " + " << nb.skin
+       << " m must be finite and > 0 (particle radii must be > 0; /neighbors/skin_m)";
+    throw SceneError(os.str());
+  }
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(s.domain_min[a]) || !std::isfinite(s.domain_max[a]) || !(s.domain_max[a] > s.domain_min[a])) {
+      os << origin << ": domain [" << s.domain_min[a] << ", " << s.domain_max[a] << "] on axis " << a
+         << " is empty or not finite; set /domain/min and /domain/max";
+      throw SceneError(os.str());
+    }
+}
+
+/// Restored state must be self-consistent before anything is derived from it.
+void check_restored_state(const SimulationState& s, const std::string& path) {
+  const std::string f = "/restart_from: \"" + path + "\"";
+  const std::size_t n = s.p.size();
+  if (n == 0) throw SceneError(f + " holds no particles; nothing to restart (add /sources or use another checkpoint)");
+  bool sizes_ok = s.cold.id.size() == n;
+  const_cast<ParticleStore&>(s.p).for_each_array([&](auto& v) { sizes_ok = sizes_ok && v.size() == n; });
+  for (std::size_t r = 0; r + 1 < s.ranges.begin.size(); ++r)
+    sizes_ok = sizes_ok && s.ranges.begin[r] <= s.ranges.begin[r + 1];
+  sizes_ok = sizes_ok && s.ranges.begin.front() == 0 && s.ranges.begin.back() == n;
+  if (s.clusters.size() > 0)
+    sizes_ok = sizes_ok && s.clusters.member_begin.size() == s.clusters.size() + 1 &&
+               s.clusters.member_begin.front() == s.ranges.begin[SphereRanges::kMembers] &&
+               s.clusters.member_begin.back() == n;
+  if (!sizes_ok) throw SceneError(f + " has inconsistent particle arrays (corrupt file)");
+}
+
 }  // namespace
 
 Simulation build_simulation(const SceneDef& def) {
@@ -277,21 +317,37 @@ Simulation build_simulation(const SceneDef& def) {
     if (def.sources[k].clusters) shapes[k] = resolve_shape(def.sources[k].cluster_shape);
   fill_stores(s, generate_bodies(def, shapes), shapes);
   build_walls(s);
+  s.neighbors.sort_every_builds = def.neighbors.sort_every_rebuilds;
+  Simulation sim(std::move(st));
 
+  if (def.restart_from) {
+    // Everything derived from particles (skin, largest radius, domain, dt, Verlet
+    // reference state, stage list) comes from the restored state, not from the
+    // scene's sources: a restart scene may have none. Restoring replaces the stores.
+    read_checkpoint(sim, *def.restart_from);  // restores the ledger too
+    check_restored_state(s, *def.restart_from);
+    check_neighbor_grid(s, "/restart_from");
+    s.dt_estimate = estimate_critical_time_step(s);
+    s.dt_estimate.chosen_s = s.dt;
+    build_stages(s);
+    return sim;
+  }
+
+  if (s.p.size() == 0)
+    throw SceneError("/sources: the scene produces no particles (empty or missing sources); add a source or set "
+                     "/restart_from");
   double rmin = 1e300;
   for (double r : s.p.radius) {
     s.neighbors.max_radius = std::max(s.neighbors.max_radius, r);
     rmin = std::min(rmin, r);
   }
-  s.neighbors.skin = def.neighbors.skin_m > 0 ? def.neighbors.skin_m : (s.p.size() ? 0.2 * rmin : 0.0);
-  s.neighbors.sort_every_builds = def.neighbors.sort_every_rebuilds;
+  s.neighbors.skin = def.neighbors.skin_m > 0 ? def.neighbors.skin_m : 0.2 * rmin;
   set_domain(s);
+  check_neighbor_grid(s, def.neighbors.skin_m > 0 ? "/neighbors/skin_m" : "/sources");
   rebuild_neighbors(s, true);
   choose_time_step(s);
   build_stages(s);
-  Simulation sim(std::move(st));
-  if (def.restart_from) read_checkpoint(sim, *def.restart_from);  // restores the ledger too
-  else start_energy_ledger(sim.state());
+  start_energy_ledger(s);
   return sim;
 }
 

@@ -66,7 +66,10 @@ class Simulation {
 /// Builds the stores and the stage list from a validated scene. Throws SceneError naming
 /// the field (e.g. "/sources/0/diameter_min_m") for input that cannot be run: zero
 /// radius, negative stiffness, mu < 0, unknown material, unsatisfiable random cloud,
-/// dt above the stable limit, unreadable particle file, bad checkpoint.
+/// dt above the stable limit, unreadable particle file, bad checkpoint, no particles
+/// ("/sources"), degenerate neighbour grid (skin/cell size 0, NaN or Inf). With
+/// restart_from the sources may be empty: skin, largest radius, domain and dt come
+/// from the checkpoint, the stage list and dt estimate from the restored state.
 Simulation build_simulation(const SceneDef& def);
 
 /// Advances one time step. Throws SimulationFailure (state restored to the last good

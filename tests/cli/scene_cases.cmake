@@ -40,7 +40,7 @@ voidspan_scene_test(outputs_written EXIT 0 ARGS simulate ${PROJECT_SOURCE_DIR}/d
                     FILE_REGEX "${o}/vtu/particles.pvd=<DataSet timestep=\"0\.0[0-9]+\" group=\"\" part=\"0\" file=\"particles_0000001000.vtu\"/>"
                                "${o}/vtu/particles_0000001000.vtu=<Piece NumberOfPoints=\"300\" NumberOfCells=\"300\">"
                                "${o}/time_series.csv=^step,time_s,kinetic_energy_J,elastic_energy_J,friction_dissipation_J,damping_dissipation_J,gravity_work_J,wall_work_J,unbalanced_force_ratio,coordination_number,contacts,wall_box.xmin_force_x_N"
-                               "${o}/resolved_config.json=\"version\": \"voidspan [0-9]")
+                               "${o}/resolved_config.json=\"voidspan_version\": \"[0-9]")
 
 # Bad input: exit 2, the message names the field.
 voidspan_scene_test(bad_unknown_key EXIT 2 ARGS simulate ${s}/bad_unknown_key.json ERR "/time_step/dt: unknown key \\(did you mean \"dt_s\"\\?\\)")
@@ -71,3 +71,11 @@ add_test(NAME scene_checkpoint_round_trip
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:voidspan> -DSCENE=${s}/good_two_spheres.json
                  -DWORK=${VOIDSPAN_SCENE_OUT}/checkpoint -P ${CMAKE_CURRENT_LIST_DIR}/checkpoint_case.cmake)
 set_tests_properties(scene_checkpoint_round_trip PROPERTIES LABELS "cli" TIMEOUT 120)
+
+# A resolved config (check output, simulate's resolved_config.json) reads back as itself.
+foreach(stem settle_small_scene clusters_small_scene)
+  add_test(NAME scene_resolved_round_trip_${stem}
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:voidspan> -DSCENE=${PROJECT_SOURCE_DIR}/data/examples/${stem}.json
+                   -DWORK=${VOIDSPAN_SCENE_OUT}/round_trip_${stem} -P ${CMAKE_CURRENT_LIST_DIR}/scene_round_trip_case.cmake)
+  set_tests_properties(scene_resolved_round_trip_${stem} PROPERTIES LABELS "cli" TIMEOUT 240)
+endforeach()

@@ -3,6 +3,7 @@
 // resolved against the scene file's directory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -552,6 +553,106 @@ TEST(SceneConfig, BundledExampleScenesAreRead) {
   ASSERT_TRUE(cfg.def.time_step.dt_s.has_value());
   EXPECT_EQ(*cfg.def.time_step.dt_s, 1e-5);
   EXPECT_EQ(cfg.def.materials[0].viscous.mode, dem::ViscousDampingDef::Mode::rate);
+}
+
+// null = absent for every optional key: the criteria a resolved config leaves null,
+// an automatic domain, whole numbers and the version a resolved config carries.
+TEST(SceneConfig, NullMeansAbsentForOptionalKeys) {
+  Json doc = minimal();
+  doc["voidspan_version"] = "0.0.0-some-other-build";
+  doc["description"] = nullptr;
+  doc["threads"] = nullptr;
+  doc["walls"] = nullptr;
+  doc["time_step"] = nullptr;
+  doc["run"] = {{"steps", 10}, {"time_s", nullptr}, {"unbalanced_force_ratio", nullptr}, {"max_steps", nullptr}};
+  doc["domain"] = {{"min_m", nullptr}, {"max_m", nullptr}, {"leave_policy", nullptr}};
+  doc["neighbors"] = {{"sort_every_rebuilds", nullptr}};
+  doc["output"] = {{"vtu_every_steps", nullptr}, {"csv_every_steps", nullptr},
+                   {"checkpoint_every_steps", nullptr}, {"contacts_in_vtu", nullptr}, {"directory", nullptr}};
+  doc["sources"][0]["material"] = nullptr;
+  doc["sources"][0]["cluster_shape"] = nullptr;
+  const auto lines = error_lines(doc);
+  ASSERT_TRUE(lines.empty()) << joined(lines);
+  const SceneConfig cfg = read_scene_config(doc, "test.json");
+  EXPECT_EQ(cfg.def.threads, 1);
+  ASSERT_TRUE(cfg.def.run.steps.has_value());
+  EXPECT_EQ(*cfg.def.run.steps, 10);
+  EXPECT_EQ(cfg.def.run.max_steps, 10'000'000);
+  EXPECT_FALSE(cfg.def.domain.min.has_value());
+  EXPECT_FALSE(cfg.def.domain.max.has_value());
+  EXPECT_EQ(cfg.resolved["threads"], 1);
+  EXPECT_EQ(cfg.resolved["run"]["max_steps"], 10'000'000);
+  EXPECT_EQ(cfg.resolved["neighbors"]["sort_every_rebuilds"], 50);
+  EXPECT_EQ(cfg.resolved["output"]["vtu_every_steps"], 0);
+  EXPECT_EQ(cfg.resolved["output"]["contacts_in_vtu"], true);
+  EXPECT_EQ(cfg.resolved["domain"]["leave_policy"], "error");
+  EXPECT_EQ(cfg.resolved["sources"][0]["material"], "sand");
+  EXPECT_TRUE(cfg.resolved["voidspan_version"].is_string());
+  EXPECT_NE(cfg.resolved["voidspan_version"], "0.0.0-some-other-build") << "the value used is this build's";
+
+  // A null count in a random cloud is still a missing count, not zero particles.
+  Json cloud = minimal();
+  cloud["sources"][0] = {{"kind", "random_cloud"}, {"count", nullptr}, {"seed", nullptr},
+                         {"box_min_m", {0, 0, 0}}, {"box_max_m", {1, 1, 1}}, {"diameter_min_m", 0.01}};
+  const auto cloud_lines = error_lines(cloud);
+  EXPECT_NE(error_at(cloud_lines, "/sources/0/count").find("is required"), std::string::npos) << joined(cloud_lines);
+  // Only one of min_m/max_m given (the other null) is still an error.
+  Json half = minimal();
+  half["domain"] = {{"min_m", {-1, -1, -1}}, {"max_m", nullptr}};
+  EXPECT_NE(error_at(error_lines(half), "/domain").find("give both"), std::string::npos);
+}
+
+TEST(SceneConfig, UnknownKeyListsEachAllowedKeyOnce) {
+  Json doc = minimal();
+  doc["zzzzzzzzzzzzzzzzzz"] = 1;
+  const std::string line = error_at(error_lines(doc), "/zzzzzzzzzzzzzzzzzz");
+  ASSERT_NE(line.find("allowed here: "), std::string::npos) << line;
+  const std::string list = line.substr(line.find("allowed here: ") + 14);
+  std::vector<std::string> keys;
+  std::istringstream in(list);
+  for (std::string k; std::getline(in, k, ',');) {
+    if (!k.empty() && k[0] == ' ') k.erase(0, 1);
+    EXPECT_EQ(std::count(keys.begin(), keys.end(), k), 0) << k << " listed twice in: " << list;
+    keys.push_back(k);
+  }
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "restart_from"), keys.end()) << list;
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "voidspan_version"), keys.end()) << list;
+}
+
+/// Every bundled scene: the resolved config read back resolves to itself, so a
+/// resolved_config.json (or `voidspan check` output) can be fed in again.
+TEST(SceneConfig, ResolvedConfigOfEveryExampleResolvesToItself) {
+  const fs::path dir = fs::path(VOIDSPAN_SOURCE_DIR) / "data" / "examples";
+  std::vector<fs::path> scenes;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() == ".json" &&
+        (name.find("scene") != std::string::npos || name.rfind("bench_", 0) == 0))
+      scenes.push_back(e.path());
+  }
+  std::sort(scenes.begin(), scenes.end());
+  ASSERT_GE(scenes.size(), 4u);
+  for (const auto& path : scenes) {
+    SCOPED_TRACE(path.string());
+    const Json first = read_scene_config(load_json_file(path.string()), path.string()).resolved;
+    // Through text, as a file would go: number formatting must survive too.
+    const Json again = parse_json_text(first.dump(2), path.string());
+    Json second;
+    try {
+      second = read_scene_config(again, path.string()).resolved;
+    } catch (const InputError& e) {
+      FAIL() << e.what();
+    }
+    EXPECT_EQ(second, first) << "first:\n" << first.dump(2) << "\nsecond:\n" << second.dump(2);
+  }
+}
+
+// The --steps override rewrites "run" with nulls for the unused criteria; that too reads back.
+TEST(SceneConfig, StepsOverrideShapeOfRunReadsBack) {
+  Json doc = minimal();
+  doc["run"] = Json{{"steps", 20}, {"time_s", nullptr}, {"unbalanced_force_ratio", nullptr}, {"max_steps", 10'000'000}};
+  const auto lines = error_lines(doc);
+  EXPECT_TRUE(lines.empty()) << joined(lines);
 }
 
 }  // namespace
