@@ -16,19 +16,13 @@
 #include "dem_fem/neighbors/cell_grid.h"
 #include "dem_fem/scene/errors.h"
 #include "dem_fem/scene/simulation_state.h"
+#include "regression/dem/bitwise_compare.h"
 #include "validation/dem/dem_scene_helpers.h"
 
 namespace voidspan::dem {
 namespace {
 
 using namespace test;
-
-std::string temp_path(const char* name) { return std::string(::testing::TempDir()) + name; }
-
-template <class T>
-bool same(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
 
 void expect_identical(const SimulationState& a, const SimulationState& b) {
   ASSERT_EQ(a.step, b.step);
