@@ -7,8 +7,9 @@ if(VOIDSPAN_DEM_SOURCES)
   target_link_libraries(voidspan_dem_fem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE voidspan_warnings)
   # Value-safe flags that let the contact loops vectorise: sqrt need not set errno and
   # selects may evaluate both sides (no FP traps are enabled anyway). Unlike -ffast-math
-  # they change no result bit.
-  target_compile_options(voidspan_dem_fem PRIVATE -fno-math-errno -fno-trapping-math)
+  # they change no result bit. No FMA contraction: the SIMD clones of the contact kernels
+  # (contacts/simd_clones.h) must round exactly as the baseline build does.
+  target_compile_options(voidspan_dem_fem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 else()
   add_library(voidspan_dem_fem INTERFACE)
   target_include_directories(voidspan_dem_fem INTERFACE ${PROJECT_SOURCE_DIR})

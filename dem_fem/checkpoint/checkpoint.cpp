@@ -91,7 +91,7 @@ void describe(Archive& a, SimulationState& s) {
   a.vec(s.pairs.xiy);
   a.vec(s.pairs.xiz);
   a.vec(s.pairs.state);
-  a.vec(s.pairs.jside);  // last step's j-side forces (outputs read them)
+  a.vec(s.pairs.force);  // last evaluation's pair forces (outputs read them)
   a.vec(s.wall_contacts.p);
   a.vec(s.wall_contacts.w);
   for (auto* v : {&s.wall_contacts.xix, &s.wall_contacts.xiy, &s.wall_contacts.xiz, &s.wall_contacts.fx,
@@ -169,9 +169,9 @@ void read_checkpoint(Simulation& sim, const std::string& path) {
                      std::to_string(s.materials.count) + " and " + std::to_string(s.walls.size()));
   describe(a, s);
   if (!a.done()) throw SceneError("/restart_from: \"" + path + "\" has trailing payload bytes (corrupt file)");
-  std::vector<JSide> jside = std::move(s.pairs.jside);
-  build_pair_derived(s.pairs, s.p);  // slots and m_eff are derived deterministically
-  s.pairs.jside = std::move(jside);
+  // Slots, offsets and m_eff are derived. The cross-block j-sides need no saving: each
+  // force evaluation rewrites those of touching pairs, and the others are zero.
+  build_pair_derived(s.pairs, s.p);
   s.dt_estimate.chosen_s = s.dt;
 }
 

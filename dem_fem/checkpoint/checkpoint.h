@@ -11,6 +11,7 @@
 namespace voidspan::dem {
 
 // 2: also carries the Verlet skin, the largest radius and the domain box.
-inline constexpr unsigned kCheckpointVersion = 2;
+// 3: pair forces stored as 3 doubles per pair (the 64-byte per-pair j-side is gone).
+inline constexpr unsigned kCheckpointVersion = 3;
 
 }  // namespace voidspan::dem

@@ -9,18 +9,20 @@ void build_i_offsets(PairStore& ps, std::size_t n) {
 }
 
 void build_j_side(PairStore& ps, std::size_t n) {
-  ps.cross.resize(ps.size());
+  ps.slot.assign(ps.size(), kInBlock);
   ps.j_begin.assign(n + 1, 0);
+  std::uint32_t cross = 0;
   for (std::size_t k = 0; k < ps.size(); ++k) {
-    ps.cross[k] = ps.i[k] / kScatterBlock != ps.j[k] / kScatterBlock ? 1 : 0;
-    if (ps.cross[k]) ++ps.j_begin[ps.j[k] + 1];
+    if (ps.i[k] / kScatterBlock == ps.j[k] / kScatterBlock) continue;
+    ps.slot[k] = cross++;  // slots in pair order: the kernel writes them sequentially
+    ++ps.j_begin[ps.j[k] + 1];
   }
   for (std::size_t i = 0; i < n; ++i) ps.j_begin[i + 1] += ps.j_begin[i];
   std::vector<std::uint32_t> fill(ps.j_begin.begin(), ps.j_begin.end() - 1);
-  ps.j_pairs.resize(ps.j_begin[n]);
+  ps.j_slots.resize(ps.j_begin[n]);
   for (std::size_t k = 0; k < ps.size(); ++k)
-    if (ps.cross[k]) ps.j_pairs[fill[ps.j[k]]++] = static_cast<std::uint32_t>(k);
-  ps.jside.resize(ps.size());
+    if (ps.slot[k] != kInBlock) ps.j_slots[fill[ps.j[k]]++] = ps.slot[k];
+  ps.cross_js.assign(cross, JSide{});
 }
 
 void build_pair_derived(PairStore& ps, const ParticleStore& p) {

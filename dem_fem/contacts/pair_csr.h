@@ -1,5 +1,5 @@
 // CSR offsets of the pair store, derived from the (i, j) lists: i_begin (pairs sorted
-// by i) and the j-side gather list (pair indices ascending within each j).
+// by i), the cross-block slots and the j-side gather list (slots ascending within each j).
 #pragma once
 
 #include <cstddef>

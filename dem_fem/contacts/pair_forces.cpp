@@ -4,11 +4,87 @@
 #include <cmath>
 
 #include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/simulation_state.h"
 
 namespace voidspan::dem {
 
 namespace {
+
+/// Pairs are tested kChunk at a time; the touching ones go through the law together.
+constexpr std::uint32_t kChunk = 64;
+
+/// Packed inputs and outputs of the touching pairs of one chunk. The law runs over these
+/// contiguous arrays, so it vectorises; the indexed loads and stores stay in two scalar
+/// loops around it (gather, scatter).
+struct alignas(64) Chunk {
+  std::uint32_t k[kChunk];                           // pair index
+  double dx[kChunk], dy[kChunk], dz[kChunk], r2[kChunk];  // x_j - x_i, |x_j - x_i|^2
+  double ri[kChunk], rj[kChunk];
+  double dvx[kChunk], dvy[kChunk], dvz[kChunk];      // v_j - v_i
+  double wix[kChunk], wiy[kChunk], wiz[kChunk], wjx[kChunk], wjy[kChunk], wjz[kChunk];
+  double meff[kChunk];
+  double xix[kChunk], xiy[kChunk], xiz[kChunk];      // spring: stored in, updated out
+  // Per-contact parameters, only filled when the scene has several materials.
+  double kn[kChunk], kt[kChunk], mu[kChunk], inv_kt[kChunk];
+  double gn[kChunk], gt[kChunk], zn[kChunk], zt[kChunk];
+  // Results: force on j (i gets the opposite), torques on i (subtracted) and j (added).
+  double fx[kChunk], fy[kChunk], fz[kChunk];
+  double tix[kChunk], tiy[kChunk], tiz[kChunk], tjx[kChunk], tjy[kChunk], tjz[kChunk];
+  double slide[kChunk];                              // 1 sliding, 0 sticking
+  double heat[kChunk], visc[kChunk];                 // ledger terms of this step
+};
+
+/// The contact law on nt packed contacts: geometry, kinematics at the contact point,
+/// Cundall-Strack, torques. No indexed access, no branch: one vector lane per contact.
+template <bool Viscous, bool Zeta, bool Ledger, bool Single>
+VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams single, double dt) {
+  for (std::uint32_t q = 0; q < nt; ++q) {
+    const double r = std::sqrt(c.r2[q]);
+    const double inv_r = 1.0 / r;
+    ContactKinematics kin;
+    kin.nx = c.dx[q] * inv_r;
+    kin.ny = c.dy[q] * inv_r;
+    kin.nz = c.dz[q] * inv_r;
+    kin.delta = c.ri[q] + c.rj[q] - r;
+    // Lever arms to the contact point x_c = x_i + (R_i - delta/2) n (fem-dem §3.1).
+    const double ai = c.ri[q] - 0.5 * kin.delta, aj = c.rj[q] - 0.5 * kin.delta;
+    const double sx = ai * c.wix[q] + aj * c.wjx[q], sy = ai * c.wiy[q] + aj * c.wjy[q],
+                 sz = ai * c.wiz[q] + aj * c.wjz[q];
+    // v_rel = v_j + w_j x (-a_j n) - v_i - w_i x (a_i n) = v_j - v_i - (a_i w_i + a_j w_j) x n
+    kin.vx = c.dvx[q] - (sy * kin.nz - sz * kin.ny);
+    kin.vy = c.dvy[q] - (sz * kin.nx - sx * kin.nz);
+    kin.vz = c.dvz[q] - (sx * kin.ny - sy * kin.nx);
+    kin.m_eff = Viscous ? c.meff[q] : 0.0;
+    PairParams pp = single;
+    if constexpr (!Single)
+      pp = PairParams{c.kn[q], c.kt[q], c.mu[q], c.inv_kt[q], c.gn[q], c.gt[q], c.zn[q], c.zt[q]};
+    ContactDissipation diss;
+    double xix = c.xix[q], xiy = c.xiy[q], xiz = c.xiz[q];
+    const ContactForce f = cundall_strack<Viscous, Zeta, Ledger>(pp, kin, dt, xix, xiy, xiz, diss);
+    c.xix[q] = xix;
+    c.xiy[q] = xiy;
+    c.xiz[q] = xiz;
+    c.slide[q] = f.sliding ? 1.0 : 0.0;
+    // Torques -a (n x F_t) on both sides (x_c - x_j = -a_j n, force -F on i).
+    const double cx = kin.ny * f.ftz - kin.nz * f.fty;
+    const double cy = kin.nz * f.ftx - kin.nx * f.ftz;
+    const double cz = kin.nx * f.fty - kin.ny * f.ftx;
+    c.fx[q] = f.fx;
+    c.fy[q] = f.fy;
+    c.fz[q] = f.fz;
+    c.tix[q] = ai * cx;
+    c.tiy[q] = ai * cy;
+    c.tiz[q] = ai * cz;
+    c.tjx[q] = -aj * cx;
+    c.tjy[q] = -aj * cy;
+    c.tjz[q] = -aj * cz;
+    if constexpr (Ledger) {
+      c.heat[q] = diss.friction;
+      c.visc[q] = diss.viscous;
+    }
+  }
+}
 
 template <bool Viscous, bool Zeta, bool Ledger, bool Single>
 void pair_forces_stage(SimulationState& s) {
@@ -34,12 +110,13 @@ void pair_forces_stage(SimulationState& s) {
   const std::uint32_t* __restrict pi = ps.i.data();
   const std::uint32_t* __restrict pj = ps.j.data();
   const std::uint32_t* __restrict ib = ps.i_begin.data();
+  const std::uint32_t* __restrict slot = ps.slot.data();
   double* __restrict xix = ps.xix.data();
   double* __restrict xiy = ps.xiy.data();
   double* __restrict xiz = ps.xiz.data();
-  const std::uint8_t* __restrict cross = ps.cross.data();
   const double* __restrict meff = ps.m_eff.data();
-  JSide* __restrict js = ps.jside.data();
+  PairForce* __restrict pf = ps.force.data();
+  JSide* __restrict cjs = ps.cross_js.data();
   std::uint8_t* __restrict st = ps.state.data();
   double* __restrict fx = p.fx.data();
   double* __restrict fy = p.fy.data();
@@ -52,7 +129,8 @@ void pair_forces_stage(SimulationState& s) {
 
 #pragma omp parallel for schedule(static) num_threads(s.threads) if (static_cast<std::size_t>(n) >= s.parallel_min)
   for (long b = 0; b < nb; ++b) {
-    ContactDissipation diss;
+    Chunk c;
+    double heat = 0.0, visc = 0.0;
     const std::size_t i0 = static_cast<std::size_t>(b) * kScatterBlock;
     const std::size_t i1 = std::min(n, i0 + kScatterBlock);
     std::fill(fx + i0, fx + i1, 0.0);
@@ -61,87 +139,105 @@ void pair_forces_stage(SimulationState& s) {
     std::fill(tx + i0, tx + i1, 0.0);
     std::fill(ty + i0, ty + i1, 0.0);
     std::fill(tz + i0, tz + i1, 0.0);
-    // Pairs of the block in chunks: a branch-free overlap test lists the touching pairs
-    // (no mispredicted branch per pair), then the law runs on those in pair order.
-    constexpr std::uint32_t kChunk = 64;
-    alignas(64) std::uint32_t touching[kChunk];
-    alignas(64) double gx[kChunk], gy[kChunk], gz[kChunk], g2[kChunk];  // geometry of pass 1
     const std::uint32_t kb = ib[i0], ke = ib[i1];
     for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
       const std::uint32_t k1 = std::min(ke, k0 + kChunk);
-      std::uint32_t nt = 0;
+      // 1. Overlap test, branch-free: touching pairs and just-opened pairs are listed by
+      //    writing every pair's slot and advancing the count by the test's 0/1 (a branch
+      //    per pair would be mispredicted about half the time in a dense bed).
+      std::uint32_t nt = 0, no = 0;
+      std::uint32_t opened[kChunk];
       for (std::uint32_t k = k0; k < k1; ++k) {
         const std::uint32_t i = pi[k], j = pj[k];
         const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
         const double rs = rad[i] + rad[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        const bool t = r2 < rs * rs;
-        touching[nt] = k;
-        gx[nt] = dx;
-        gy[nt] = dy;
-        gz[nt] = dz;
-        g2[nt] = r2;
-        nt += t ? 1u : 0u;
-        if (!t && st[k] != 0) {  // contact just opened: the spring is released
-          st[k] = 0;
-          xix[k] = xiy[k] = xiz[k] = 0.0;
-          js[k] = JSide{};
+        const std::uint32_t t = r2 < rs * rs ? 1u : 0u;
+        c.k[nt] = k;
+        c.dx[nt] = dx;
+        c.dy[nt] = dy;
+        c.dz[nt] = dz;
+        c.r2[nt] = r2;
+        c.ri[nt] = rad[i];
+        c.rj[nt] = rad[j];
+        nt += t;
+        opened[no] = k;
+        no += (st[k] != 0 ? 1u : 0u) & (t ^ 1u);
+      }
+      for (std::uint32_t q = 0; q < no; ++q) {  // contact just opened: the spring is released
+        const std::uint32_t k = opened[q];
+        st[k] = 0;
+        xix[k] = xiy[k] = xiz[k] = 0.0;
+        pf[k] = PairForce{};
+        if (slot[k] != kInBlock) cjs[slot[k]] = JSide{};
+      }
+      // 2. Gather the touching pairs' state into the chunk.
+      for (std::uint32_t q = 0; q < nt; ++q) {
+        const std::uint32_t k = c.k[q], i = pi[k], j = pj[k];
+        c.dvx[q] = vx[j] - vx[i];
+        c.dvy[q] = vy[j] - vy[i];
+        c.dvz[q] = vz[j] - vz[i];
+        c.wix[q] = wx[i];
+        c.wiy[q] = wy[i];
+        c.wiz[q] = wz[i];
+        c.wjx[q] = wx[j];
+        c.wjy[q] = wy[j];
+        c.wjz[q] = wz[j];
+        if constexpr (Viscous) c.meff[q] = meff[k];
+        c.xix[q] = xix[k];
+        c.xiy[q] = xiy[k];
+        c.xiz[q] = xiz[k];
+        if constexpr (!Single) {
+          const PairParams& pp = mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
+          c.kn[q] = pp.kn;
+          c.kt[q] = pp.kt;
+          c.mu[q] = pp.mu;
+          c.inv_kt[q] = pp.inv_kt;
+          c.gn[q] = pp.gamma_n;
+          c.gt[q] = pp.gamma_t;
+          c.zn[q] = pp.zeta_n;
+          c.zt[q] = pp.zeta_t;
         }
       }
+      // 3. The law, vectorised over the chunk.
+      law_chunk<Viscous, Zeta, Ledger, Single>(c, nt, single, dt);
+      // 4. Scatter in pair order. Sphere i receives, in this order: the in-block j-side
+      //    terms of pairs (i' < i, i) (all earlier in the sorted list), then its own
+      //    pairs; cross-block terms are added by the gather. The same order for any
+      //    thread count.
       for (std::uint32_t q = 0; q < nt; ++q) {
-        const std::uint32_t k = touching[q], i = pi[k], j = pj[k];
-        const double dx = gx[q], dy = gy[q], dz = gz[q];
-        const double r = std::sqrt(g2[q]);
-        const double inv_r = 1.0 / r;
-        ContactKinematics kin;
-        kin.nx = dx * inv_r;
-        kin.ny = dy * inv_r;
-        kin.nz = dz * inv_r;
-        kin.delta = rad[i] + rad[j] - r;
-        // Lever arms to the contact point x_c = x_i + (R_i - delta/2) n (fem-dem §3.1).
-        const double ai = rad[i] - 0.5 * kin.delta, aj = rad[j] - 0.5 * kin.delta;
-        const double sx = ai * wx[i] + aj * wx[j], sy = ai * wy[i] + aj * wy[j], sz = ai * wz[i] + aj * wz[j];
-        // v_rel = v_j + w_j x (-a_j n) - v_i - w_i x (a_i n) = v_j - v_i - (a_i w_i + a_j w_j) x n
-        kin.vx = vx[j] - vx[i] - (sy * kin.nz - sz * kin.ny);
-        kin.vy = vy[j] - vy[i] - (sz * kin.nx - sx * kin.nz);
-        kin.vz = vz[j] - vz[i] - (sx * kin.ny - sy * kin.nx);
-        kin.m_eff = Viscous ? meff[k] : 0.0;
-        const PairParams& pp = Single ? single : mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
-        const ContactForce f = cundall_strack<Viscous, Zeta, Ledger>(pp, kin, dt, xix[k], xiy[k], xiz[k], diss);
-        st[k] = f.sliding ? 2 : 1;
-        // Torques -a (n x F_t) on both sides (x_c - x_j = -a_j n, force -F on i).
-        const double cx = kin.ny * f.ftz - kin.nz * f.fty;
-        const double cy = kin.nz * f.ftx - kin.nx * f.ftz;
-        const double cz = kin.nx * f.fty - kin.ny * f.ftx;
-        // Sphere i receives, in this order: the in-block j-side terms of pairs (i' < i, i)
-        // (all earlier in the sorted list), then its own pairs; cross-block terms are added
-        // by the gather. The same order for any thread count.
-        JSide& o = js[k];
-        o.fx = f.fx;
-        o.fy = f.fy;
-        o.fz = f.fz;
-        o.tx = -aj * cx;
-        o.ty = -aj * cy;
-        o.tz = -aj * cz;
-        fx[i] -= f.fx;
-        fy[i] -= f.fy;
-        fz[i] -= f.fz;
-        tx[i] -= ai * cx;
-        ty[i] -= ai * cy;
-        tz[i] -= ai * cz;
-        if (!cross[k]) {  // j in this block: owned by this thread
-          fx[j] += o.fx;
-          fy[j] += o.fy;
-          fz[j] += o.fz;
-          tx[j] += o.tx;
-          ty[j] += o.ty;
-          tz[j] += o.tz;
+        const std::uint32_t k = c.k[q], i = pi[k], j = pj[k];
+        xix[k] = c.xix[q];
+        xiy[k] = c.xiy[q];
+        xiz[k] = c.xiz[q];
+        st[k] = c.slide[q] != 0.0 ? 2 : 1;
+        pf[k] = PairForce{c.fx[q], c.fy[q], c.fz[q]};
+        fx[i] -= c.fx[q];
+        fy[i] -= c.fy[q];
+        fz[i] -= c.fz[q];
+        tx[i] -= c.tix[q];
+        ty[i] -= c.tiy[q];
+        tz[i] -= c.tiz[q];
+        const std::uint32_t sl = slot[k];
+        if (sl == kInBlock) {  // j in this block: owned by this thread
+          fx[j] += c.fx[q];
+          fy[j] += c.fy[q];
+          fz[j] += c.fz[q];
+          tx[j] += c.tjx[q];
+          ty[j] += c.tjy[q];
+          tz[j] += c.tjz[q];
+        } else {
+          cjs[sl] = JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
+        }
+        if constexpr (Ledger) {
+          heat += c.heat[q];
+          visc += c.visc[q];
         }
       }
     }
     if constexpr (Ledger) {
-      blk[2 * b] = diss.friction;
-      blk[2 * b + 1] = diss.viscous;
+      blk[2 * b] = heat;
+      blk[2 * b + 1] = visc;
     }
   }
   if constexpr (Ledger) {
@@ -175,8 +271,8 @@ void pair_gather_stage(SimulationState& s) {
   const PairStore& ps = s.pairs;
   const long n = static_cast<long>(p.size());
   const std::uint32_t* __restrict jb = ps.j_begin.data();
-  const std::uint32_t* __restrict jp = ps.j_pairs.data();
-  const JSide* __restrict js = ps.jside.data();
+  const std::uint32_t* __restrict jsl = ps.j_slots.data();
+  const JSide* __restrict cjs = ps.cross_js.data();
   bool bad = false;
   // The finite check of the step is fused here: every sphere's force passes through.
 #pragma omp parallel for schedule(static) num_threads(s.threads) reduction(|| : bad) if (static_cast<std::size_t>(n) >= s.parallel_min_light)
@@ -184,7 +280,7 @@ void pair_gather_stage(SimulationState& s) {
     const auto i = static_cast<std::size_t>(il);
     double Fx = p.fx[i], Fy = p.fy[i], Fz = p.fz[i], Tx = p.tx[i], Ty = p.ty[i], Tz = p.tz[i];
     for (std::uint32_t q = jb[i]; q < jb[i + 1]; ++q) {
-      const JSide& o = js[jp[q]];
+      const JSide& o = cjs[jsl[q]];
       Fx += o.fx;
       Fy += o.fy;
       Fz += o.fz;

@@ -9,41 +9,48 @@
 
 namespace voidspan::dem {
 
-/// Force and torque a pair applies to its j sphere this step (zero while apart), one
-/// cache line per pair in pair order, so the kernel writes it sequentially.
-struct alignas(64) JSide {
-  double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, pad0 = 0, pad1 = 0;
+/// Force a pair applies to its j sphere (i receives the opposite) at the last force
+/// evaluation; outputs and the unbalanced-force ratio read it while the pair touches.
+struct PairForce {
+  double fx = 0, fy = 0, fz = 0;
+};
+
+/// What a cross-block pair adds to its j sphere this step (zero while apart); only
+/// cross pairs have one, so the kernel's write traffic stays small.
+struct JSide {
+  double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
 };
 
 /// Spheres are grouped in fixed scatter blocks of kScatterBlock indices (independent of
 /// the thread count). A pair whose i and j share a block adds its j-side result straight
 /// into the j sphere (the block is owned by one thread); a cross-block pair leaves it in
-/// `jside` for the gather, which adds the cross pairs of each sphere in ascending pair
-/// order. Every sphere thus sums the same terms in the same order for any thread count.
+/// its `cross_js` slot for the gather, which adds the cross pairs of each sphere in
+/// ascending pair order. Every sphere thus sums the same terms in the same order for
+/// any thread count.
 inline constexpr std::size_t kScatterBlock = 1024;
+inline constexpr std::uint32_t kInBlock = 0xffffffffu;  // slot of a pair inside one block
 
 struct PairStore {
   std::vector<std::uint32_t> i, j;
   std::vector<double> xix, xiy, xiz;  // tangential spring displacement
   std::vector<double> m_eff;          // m_i m_j / (m_i + m_j), derived at each build
   std::vector<std::uint8_t> state;    // 0 apart, 1 touching, 2 sliding
-  std::vector<std::uint8_t> cross;    // 1: i and j in different scatter blocks
+  std::vector<PairForce> force;       // per pair, last evaluation
+  std::vector<std::uint32_t> slot;    // per pair: index into cross_js, or kInBlock
   std::vector<std::uint32_t> i_begin;  // pairs of i: i_begin[i] .. i_begin[i+1]
-  std::vector<std::uint32_t> j_begin;  // cross pairs of sphere p as j: j_pairs[j_begin[p] .. j_begin[p+1]]
-  std::vector<std::uint32_t> j_pairs;
-  std::vector<JSide> jside;            // per pair
-
+  std::vector<std::uint32_t> j_begin;  // cross slots of sphere p as j: j_slots[j_begin[p] .. j_begin[p+1]]
+  std::vector<std::uint32_t> j_slots;
+  std::vector<JSide> cross_js;         // per cross pair, in pair order
 
   std::size_t size() const { return i.size(); }
-  const JSide& on_j(std::size_t k) const { return jside[k]; }
+  const PairForce& on_j(std::size_t k) const { return force[k]; }
 
-  /// Resizes the per-pair arrays (not the CSR offsets).
+  /// Resizes the per-pair arrays (not the CSR offsets and slots).
   void resize(std::size_t n) {
     for (auto* a : {&i, &j}) a->assign(n, 0u);
     for (auto* a : {&xix, &xiy, &xiz, &m_eff}) a->assign(n, 0.0);
-    jside.assign(n, JSide{});
+    force.assign(n, PairForce{});
     state.assign(n, 0);
-    cross.assign(n, 0);
   }
 };
 

@@ -93,7 +93,7 @@ double compute_unbalanced_force_ratio(const SimulationState& s) {
   }
   for (std::size_t k = 0; k < s.pairs.size(); ++k) {
     if (s.pairs.state[k] == 0) continue;
-    const JSide& f = s.pairs.on_j(k);
+    const PairForce& f = s.pairs.on_j(k);
     sum_contact += std::sqrt(f.fx * f.fx + f.fy * f.fy + f.fz * f.fz);
     ++nc;
   }
