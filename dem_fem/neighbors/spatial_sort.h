@@ -1,7 +1,8 @@
 // Periodic spatial sort (fem-dem §3.10): free/fixed sphere ranges are re-ordered by
-// cell so that neighbours are close in memory; every per-particle array and the
-// contact history (pair and wall stores) are permuted consistently. Cluster members
-// keep their place (their ranges are owned by the cluster store).
+// cell, cells in Morton order, so that neighbours are close in memory; every
+// per-particle array and the contact history (pair and wall stores) are permuted
+// consistently. Cluster members keep their place (their ranges are owned by the
+// cluster store).
 #pragma once
 
 #include <cstdint>
