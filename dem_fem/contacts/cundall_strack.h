@@ -64,7 +64,7 @@ inline ContactForce cundall_strack(const PairParams& pp, const ContactKinematics
 
   double cn = 0.0, ct = 0.0;
   if constexpr (Viscous) {
-    cn = k.m_eff * pp.gamma_n;  // m_eff precomputed per pair at the Verlet build
+    cn = k.m_eff * pp.gamma_n;
     ct = k.m_eff * pp.gamma_t;
     if constexpr (Zeta) {
       cn += 2.0 * pp.zeta_n * std::sqrt(k.m_eff * pp.kn);

@@ -28,8 +28,6 @@ void build_j_side(PairStore& ps, std::size_t n) {
 void build_pair_derived(PairStore& ps, const ParticleStore& p) {
   build_i_offsets(ps, p.size());
   build_j_side(ps, p.size());
-  ps.m_eff.resize(ps.size());
-  for (std::size_t k = 0; k < ps.size(); ++k) ps.m_eff[k] = 1.0 / (p.inv_mass[ps.i[k]] + p.inv_mass[ps.j[k]]);
 }
 
 }  // namespace voidspan::dem

@@ -11,7 +11,7 @@ namespace voidspan::dem {
 
 void build_i_offsets(PairStore& ps, std::size_t spheres);
 void build_j_side(PairStore& ps, std::size_t spheres);
-/// Everything derived from the (i, j) lists and the particles: both CSRs and m_eff.
+/// Everything derived from the (i, j) lists: both CSRs and the cross-block slots.
 void build_pair_derived(PairStore& ps, const ParticleStore& p);
 
 }  // namespace voidspan::dem

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include <omp.h>
 
 #include "dem_fem/contacts/cundall_strack.h"
 #include "dem_fem/contacts/simd_clones.h"
@@ -23,7 +26,7 @@ struct alignas(64) Chunk {
   double ri[kChunk], rj[kChunk];
   double dvx[kChunk], dvy[kChunk], dvz[kChunk];      // v_j - v_i
   double wix[kChunk], wiy[kChunk], wiz[kChunk], wjx[kChunk], wjy[kChunk], wjz[kChunk];
-  double meff[kChunk];
+  double imi[kChunk], imj[kChunk];                   // inverse masses
   double xix[kChunk], xiy[kChunk], xiz[kChunk];      // spring: stored in, updated out
   // Per-contact parameters, only filled when the scene has several materials.
   double kn[kChunk], kt[kChunk], mu[kChunk], inv_kt[kChunk];
@@ -55,7 +58,7 @@ VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams
     kin.vx = c.dvx[q] - (sy * kin.nz - sz * kin.ny);
     kin.vy = c.dvy[q] - (sz * kin.nx - sx * kin.nz);
     kin.vz = c.dvz[q] - (sx * kin.ny - sy * kin.nx);
-    kin.m_eff = Viscous ? c.meff[q] : 0.0;
+    kin.m_eff = Viscous ? 1.0 / (c.imi[q] + c.imj[q]) : 0.0;  // m_i m_j / (m_i + m_j)
     PairParams pp = single;
     if constexpr (!Single)
       pp = PairParams{c.kn[q], c.kt[q], c.mu[q], c.inv_kt[q], c.gn[q], c.gt[q], c.zn[q], c.zt[q]};
@@ -86,6 +89,25 @@ VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams
   }
 }
 
+/// Scatter blocks [first, last) of thread t of nt: contiguous runs of about equal pair
+/// counts, so the threads finish together. Which thread runs a block does not change any
+/// sum, so results stay independent of the thread count.
+std::pair<std::size_t, std::size_t> thread_blocks(const std::uint32_t* ib, std::size_t n, std::size_t nblocks, int t,
+                                                  int nt) {
+  const auto start = [&](int u) -> std::size_t {
+    if (u <= 0) return 0;
+    if (u >= nt) return nblocks;
+    const double target = static_cast<double>(ib[n]) * u / nt;
+    std::size_t lo = 0, hi = nblocks;  // first block whose pairs start at or after target
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (static_cast<double>(ib[mid * kScatterBlock]) < target) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+  };
+  return {start(t), start(t + 1)};
+}
+
 template <bool Viscous, bool Zeta, bool Ledger, bool Single>
 void pair_forces_stage(SimulationState& s) {
   ParticleStore& p = s.p;
@@ -114,7 +136,7 @@ void pair_forces_stage(SimulationState& s) {
   double* __restrict xix = ps.xix.data();
   double* __restrict xiy = ps.xiy.data();
   double* __restrict xiz = ps.xiz.data();
-  const double* __restrict meff = ps.m_eff.data();
+  const double* __restrict im = p.inv_mass.data();
   PairForce* __restrict pf = ps.force.data();
   JSide* __restrict cjs = ps.cross_js.data();
   std::uint8_t* __restrict st = ps.state.data();
@@ -125,119 +147,124 @@ void pair_forces_stage(SimulationState& s) {
   double* __restrict ty = p.ty.data();
   double* __restrict tz = p.tz.data();
   double* blk = s.block_scratch.data();
-  const long nb = static_cast<long>(nblocks);
 
-#pragma omp parallel for schedule(static) num_threads(s.threads) if (static_cast<std::size_t>(n) >= s.parallel_min)
-  for (long b = 0; b < nb; ++b) {
-    Chunk c;
-    double heat = 0.0, visc = 0.0;
-    const std::size_t i0 = static_cast<std::size_t>(b) * kScatterBlock;
-    const std::size_t i1 = std::min(n, i0 + kScatterBlock);
-    std::fill(fx + i0, fx + i1, 0.0);
-    std::fill(fy + i0, fy + i1, 0.0);
-    std::fill(fz + i0, fz + i1, 0.0);
-    std::fill(tx + i0, tx + i1, 0.0);
-    std::fill(ty + i0, ty + i1, 0.0);
-    std::fill(tz + i0, tz + i1, 0.0);
-    const std::uint32_t kb = ib[i0], ke = ib[i1];
-    for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
-      const std::uint32_t k1 = std::min(ke, k0 + kChunk);
-      // 1. Overlap test, branch-free: touching pairs and just-opened pairs are listed by
-      //    writing every pair's slot and advancing the count by the test's 0/1 (a branch
-      //    per pair would be mispredicted about half the time in a dense bed).
-      std::uint32_t nt = 0, no = 0;
-      std::uint32_t opened[kChunk];
-      for (std::uint32_t k = k0; k < k1; ++k) {
-        const std::uint32_t i = pi[k], j = pj[k];
-        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-        const double rs = rad[i] + rad[j];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        const std::uint32_t t = r2 < rs * rs ? 1u : 0u;
-        c.k[nt] = k;
-        c.dx[nt] = dx;
-        c.dy[nt] = dy;
-        c.dz[nt] = dz;
-        c.r2[nt] = r2;
-        c.ri[nt] = rad[i];
-        c.rj[nt] = rad[j];
-        nt += t;
-        opened[no] = k;
-        no += (st[k] != 0 ? 1u : 0u) & (t ^ 1u);
-      }
-      for (std::uint32_t q = 0; q < no; ++q) {  // contact just opened: the spring is released
-        const std::uint32_t k = opened[q];
-        st[k] = 0;
-        xix[k] = xiy[k] = xiz[k] = 0.0;
-        pf[k] = PairForce{};
-        if (slot[k] != kInBlock) cjs[slot[k]] = JSide{};
-      }
-      // 2. Gather the touching pairs' state into the chunk.
-      for (std::uint32_t q = 0; q < nt; ++q) {
-        const std::uint32_t k = c.k[q], i = pi[k], j = pj[k];
-        c.dvx[q] = vx[j] - vx[i];
-        c.dvy[q] = vy[j] - vy[i];
-        c.dvz[q] = vz[j] - vz[i];
-        c.wix[q] = wx[i];
-        c.wiy[q] = wy[i];
-        c.wiz[q] = wz[i];
-        c.wjx[q] = wx[j];
-        c.wjy[q] = wy[j];
-        c.wjz[q] = wz[j];
-        if constexpr (Viscous) c.meff[q] = meff[k];
-        c.xix[q] = xix[k];
-        c.xiy[q] = xiy[k];
-        c.xiz[q] = xiz[k];
-        if constexpr (!Single) {
-          const PairParams& pp = mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
-          c.kn[q] = pp.kn;
-          c.kt[q] = pp.kt;
-          c.mu[q] = pp.mu;
-          c.inv_kt[q] = pp.inv_kt;
-          c.gn[q] = pp.gamma_n;
-          c.gt[q] = pp.gamma_t;
-          c.zn[q] = pp.zeta_n;
-          c.zt[q] = pp.zeta_t;
+#pragma omp parallel num_threads(s.threads) if (static_cast<std::size_t>(n) >= s.parallel_min)
+  {
+    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t b = bfirst; b < blast; ++b) {
+      Chunk c;
+      double heat = 0.0, visc = 0.0;
+      const std::size_t i0 = b * kScatterBlock;
+      const std::size_t i1 = std::min(n, i0 + kScatterBlock);
+      std::fill(fx + i0, fx + i1, 0.0);
+      std::fill(fy + i0, fy + i1, 0.0);
+      std::fill(fz + i0, fz + i1, 0.0);
+      std::fill(tx + i0, tx + i1, 0.0);
+      std::fill(ty + i0, ty + i1, 0.0);
+      std::fill(tz + i0, tz + i1, 0.0);
+      const std::uint32_t kb = ib[i0], ke = ib[i1];
+      for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
+        const std::uint32_t k1 = std::min(ke, k0 + kChunk);
+        // 1. Overlap test, branch-free: touching pairs and just-opened pairs are listed by
+        //    writing every pair's slot and advancing the count by the test's 0/1 (a branch
+        //    per pair would be mispredicted about half the time in a dense bed).
+        std::uint32_t nt = 0, no = 0;
+        std::uint32_t opened[kChunk];
+        for (std::uint32_t k = k0; k < k1; ++k) {
+          const std::uint32_t i = pi[k], j = pj[k];
+          const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+          const double rs = rad[i] + rad[j];
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          const std::uint32_t t = r2 < rs * rs ? 1u : 0u;
+          c.k[nt] = k;
+          c.dx[nt] = dx;
+          c.dy[nt] = dy;
+          c.dz[nt] = dz;
+          c.r2[nt] = r2;
+          c.ri[nt] = rad[i];
+          c.rj[nt] = rad[j];
+          nt += t;
+          opened[no] = k;
+          no += (st[k] != 0 ? 1u : 0u) & (t ^ 1u);
+        }
+        for (std::uint32_t q = 0; q < no; ++q) {  // contact just opened: the spring is released
+          const std::uint32_t k = opened[q];
+          st[k] = 0;
+          xix[k] = xiy[k] = xiz[k] = 0.0;
+          pf[k] = PairForce{};
+          if (slot[k] != kInBlock) cjs[slot[k]] = JSide{};
+        }
+        // 2. Gather the touching pairs' state into the chunk.
+        for (std::uint32_t q = 0; q < nt; ++q) {
+          const std::uint32_t k = c.k[q], i = pi[k], j = pj[k];
+          c.dvx[q] = vx[j] - vx[i];
+          c.dvy[q] = vy[j] - vy[i];
+          c.dvz[q] = vz[j] - vz[i];
+          c.wix[q] = wx[i];
+          c.wiy[q] = wy[i];
+          c.wiz[q] = wz[i];
+          c.wjx[q] = wx[j];
+          c.wjy[q] = wy[j];
+          c.wjz[q] = wz[j];
+          if constexpr (Viscous) {
+            c.imi[q] = im[i];
+            c.imj[q] = im[j];
+          }
+          c.xix[q] = xix[k];
+          c.xiy[q] = xiy[k];
+          c.xiz[q] = xiz[k];
+          if constexpr (!Single) {
+            const PairParams& pp = mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
+            c.kn[q] = pp.kn;
+            c.kt[q] = pp.kt;
+            c.mu[q] = pp.mu;
+            c.inv_kt[q] = pp.inv_kt;
+            c.gn[q] = pp.gamma_n;
+            c.gt[q] = pp.gamma_t;
+            c.zn[q] = pp.zeta_n;
+            c.zt[q] = pp.zeta_t;
+          }
+        }
+        // 3. The law, vectorised over the chunk.
+        law_chunk<Viscous, Zeta, Ledger, Single>(c, nt, single, dt);
+        // 4. Scatter in pair order. Sphere i receives, in this order: the in-block j-side
+        //    terms of pairs (i' < i, i) (all earlier in the sorted list), then its own
+        //    pairs; cross-block terms are added by the gather. The same order for any
+        //    thread count.
+        for (std::uint32_t q = 0; q < nt; ++q) {
+          const std::uint32_t k = c.k[q], i = pi[k], j = pj[k];
+          xix[k] = c.xix[q];
+          xiy[k] = c.xiy[q];
+          xiz[k] = c.xiz[q];
+          st[k] = c.slide[q] != 0.0 ? 2 : 1;
+          pf[k] = PairForce{c.fx[q], c.fy[q], c.fz[q]};
+          fx[i] -= c.fx[q];
+          fy[i] -= c.fy[q];
+          fz[i] -= c.fz[q];
+          tx[i] -= c.tix[q];
+          ty[i] -= c.tiy[q];
+          tz[i] -= c.tiz[q];
+          const std::uint32_t sl = slot[k];
+          if (sl == kInBlock) {  // j in this block: owned by this thread
+            fx[j] += c.fx[q];
+            fy[j] += c.fy[q];
+            fz[j] += c.fz[q];
+            tx[j] += c.tjx[q];
+            ty[j] += c.tjy[q];
+            tz[j] += c.tjz[q];
+          } else {
+            cjs[sl] = JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
+          }
+          if constexpr (Ledger) {
+            heat += c.heat[q];
+            visc += c.visc[q];
+          }
         }
       }
-      // 3. The law, vectorised over the chunk.
-      law_chunk<Viscous, Zeta, Ledger, Single>(c, nt, single, dt);
-      // 4. Scatter in pair order. Sphere i receives, in this order: the in-block j-side
-      //    terms of pairs (i' < i, i) (all earlier in the sorted list), then its own
-      //    pairs; cross-block terms are added by the gather. The same order for any
-      //    thread count.
-      for (std::uint32_t q = 0; q < nt; ++q) {
-        const std::uint32_t k = c.k[q], i = pi[k], j = pj[k];
-        xix[k] = c.xix[q];
-        xiy[k] = c.xiy[q];
-        xiz[k] = c.xiz[q];
-        st[k] = c.slide[q] != 0.0 ? 2 : 1;
-        pf[k] = PairForce{c.fx[q], c.fy[q], c.fz[q]};
-        fx[i] -= c.fx[q];
-        fy[i] -= c.fy[q];
-        fz[i] -= c.fz[q];
-        tx[i] -= c.tix[q];
-        ty[i] -= c.tiy[q];
-        tz[i] -= c.tiz[q];
-        const std::uint32_t sl = slot[k];
-        if (sl == kInBlock) {  // j in this block: owned by this thread
-          fx[j] += c.fx[q];
-          fy[j] += c.fy[q];
-          fz[j] += c.fz[q];
-          tx[j] += c.tjx[q];
-          ty[j] += c.tjy[q];
-          tz[j] += c.tjz[q];
-        } else {
-          cjs[sl] = JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
-        }
-        if constexpr (Ledger) {
-          heat += c.heat[q];
-          visc += c.visc[q];
-        }
+      if constexpr (Ledger) {
+        blk[2 * b] = heat;
+        blk[2 * b + 1] = visc;
       }
-    }
-    if constexpr (Ledger) {
-      blk[2 * b] = heat;
-      blk[2 * b + 1] = visc;
     }
   }
   if constexpr (Ledger) {
@@ -269,32 +296,44 @@ StageFn select_pair_forces_stage(const MaterialTable& m, bool ledger) {
 void pair_gather_stage(SimulationState& s) {
   ParticleStore& p = s.p;
   const PairStore& ps = s.pairs;
-  const long n = static_cast<long>(p.size());
+  const std::size_t n = p.size();
+  const std::size_t nblocks = (n + kScatterBlock - 1) / kScatterBlock;
+  const std::uint32_t* __restrict ib = ps.i_begin.data();
   const std::uint32_t* __restrict jb = ps.j_begin.data();
   const std::uint32_t* __restrict jsl = ps.j_slots.data();
   const JSide* __restrict cjs = ps.cross_js.data();
+  double* __restrict fx = p.fx.data();
+  double* __restrict fy = p.fy.data();
+  double* __restrict fz = p.fz.data();
+  double* __restrict tx = p.tx.data();
+  double* __restrict ty = p.ty.data();
+  double* __restrict tz = p.tz.data();
   bool bad = false;
-  // The finite check of the step is fused here: every sphere's force passes through.
-#pragma omp parallel for schedule(static) num_threads(s.threads) reduction(|| : bad) if (static_cast<std::size_t>(n) >= s.parallel_min_light)
-  for (long il = 0; il < n; ++il) {
-    const auto i = static_cast<std::size_t>(il);
-    double Fx = p.fx[i], Fy = p.fy[i], Fz = p.fz[i], Tx = p.tx[i], Ty = p.ty[i], Tz = p.tz[i];
-    for (std::uint32_t q = jb[i]; q < jb[i + 1]; ++q) {
-      const JSide& o = cjs[jsl[q]];
-      Fx += o.fx;
-      Fy += o.fy;
-      Fz += o.fz;
-      Tx += o.tx;
-      Ty += o.ty;
-      Tz += o.tz;
+  // Same sphere ranges per thread as the pair stage (the forces are in that core's
+  // cache). The finite check of the step is fused here: every sphere's force passes.
+#pragma omp parallel num_threads(s.threads) reduction(|| : bad) if (n >= s.parallel_min)
+  {
+    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads());
+    const std::size_t last = std::min(n, blast * kScatterBlock);
+    for (std::size_t i = bfirst * kScatterBlock; i < last; ++i) {
+      double Fx = fx[i], Fy = fy[i], Fz = fz[i], Tx = tx[i], Ty = ty[i], Tz = tz[i];
+      for (std::uint32_t q = jb[i]; q < jb[i + 1]; ++q) {
+        const JSide& o = cjs[jsl[q]];
+        Fx += o.fx;
+        Fy += o.fy;
+        Fz += o.fz;
+        Tx += o.tx;
+        Ty += o.ty;
+        Tz += o.tz;
+      }
+      fx[i] = Fx;
+      fy[i] = Fy;
+      fz[i] = Fz;
+      tx[i] = Tx;
+      ty[i] = Ty;
+      tz[i] = Tz;
+      bad = bad || !std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz);
     }
-    p.fx[i] = Fx;
-    p.fy[i] = Fy;
-    p.fz[i] = Fz;
-    p.tx[i] = Tx;
-    p.ty[i] = Ty;
-    p.tz[i] = Tz;
-    bad = bad || !std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz);
   }
   s.nonfinite = s.nonfinite || bad;
 }

@@ -33,7 +33,6 @@ inline constexpr std::uint32_t kInBlock = 0xffffffffu;  // slot of a pair inside
 struct PairStore {
   std::vector<std::uint32_t> i, j;
   std::vector<double> xix, xiy, xiz;  // tangential spring displacement
-  std::vector<double> m_eff;          // m_i m_j / (m_i + m_j), derived at each build
   std::vector<std::uint8_t> state;    // 0 apart, 1 touching, 2 sliding
   std::vector<PairForce> force;       // per pair, last evaluation
   std::vector<std::uint32_t> slot;    // per pair: index into cross_js, or kInBlock
@@ -48,7 +47,7 @@ struct PairStore {
   /// Resizes the per-pair arrays (not the CSR offsets and slots).
   void resize(std::size_t n) {
     for (auto* a : {&i, &j}) a->assign(n, 0u);
-    for (auto* a : {&xix, &xiy, &xiz, &m_eff}) a->assign(n, 0.0);
+    for (auto* a : {&xix, &xiy, &xiz}) a->assign(n, 0.0);
     force.assign(n, PairForce{});
     state.assign(n, 0);
   }
