@@ -169,7 +169,7 @@ void read_checkpoint(Simulation& sim, const std::string& path) {
                      std::to_string(s.materials.count) + " and " + std::to_string(s.walls.size()));
   describe(a, s);
   if (!a.done()) throw SceneError("/restart_from: \"" + path + "\" has trailing payload bytes (corrupt file)");
-  // Slots, offsets and m_eff are derived. The cross-block j-sides need no saving: each
+  // Slots and offsets are derived. The cross-block j-sides need no saving: each
   // force evaluation rewrites those of touching pairs, and the others are zero.
   build_pair_derived(s.pairs, s.p);
   s.dt_estimate.chosen_s = s.dt;

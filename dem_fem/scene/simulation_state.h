@@ -67,8 +67,8 @@ struct SimulationState {
   double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
   DomainDef::LeavePolicy leave_policy = DomainDef::LeavePolicy::error;
   TimeStepEstimate dt_estimate;
-  bool left_domain = false;
-  bool nonfinite = false;  // a force/torque was NaN/Inf this step (set by the gather)  // set by the integrators, handled by the domain stage
+  bool left_domain = false;  // set by the integrators, handled by the domain stage
+  bool nonfinite = false;    // a force/torque was NaN/Inf this step (set by the gather)
   std::vector<std::string> warnings;
   std::set<std::int64_t> warned_ids;  // leave policy "warn": each sphere once
   std::size_t warnings_reported = 0;  // how many run() already passed to the observer

@@ -16,7 +16,9 @@ void wall_forces_stage(SimulationState& s) {
   const long nc = static_cast<long>(wc.size());
   double friction = 0.0, viscous = 0.0;
   // Contact forces are independent: computed in parallel; the sums below are serial.
-#pragma omp parallel for schedule(static) num_threads(s.threads) if (static_cast<std::size_t>(nc) >= s.parallel_min)
+  // A wall contact costs about what the pairs of four spheres do (parallel_min counts
+  // spheres), hence the lower threshold.
+#pragma omp parallel for schedule(static) num_threads(s.threads) if (static_cast<std::size_t>(nc) >= s.parallel_min / 4)
   for (long kl = 0; kl < nc; ++kl) {
     const auto k = static_cast<std::size_t>(kl);
     const std::uint32_t i = wc.p[k], w = wc.w[k];
