@@ -26,47 +26,15 @@ void remove_spheres(SimulationState& s, const std::vector<std::size_t>& gone) {
     drop[i] = 1;
     if (s.p.cluster[i] >= 0) drop_cluster[static_cast<std::size_t>(s.p.cluster[i])] = 1;
   }
-  ClusterStore& cs = s.clusters;
-  std::vector<std::uint32_t> keep_c, new_index(cs.size(), 0);
-  for (std::size_t c = 0; c < cs.size(); ++c) {
-    if (drop_cluster[c]) {
-      for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) drop[m] = 1;
-      continue;
-    }
-    new_index[c] = static_cast<std::uint32_t>(keep_c.size());
-    keep_c.push_back(static_cast<std::uint32_t>(c));
-  }
-  std::vector<std::uint32_t> order;
-  std::array<std::size_t, SphereRanges::kCount + 1> begin{};
-  for (int r = 0; r < SphereRanges::kCount; ++r) {
-    begin[static_cast<std::size_t>(r)] = order.size();
+  const ClusterStore& cs = s.clusters;
+  std::vector<std::uint32_t> keep_c;
+  for (std::size_t c = 0; c < cs.size(); ++c)
+    if (!drop_cluster[c]) keep_c.push_back(static_cast<std::uint32_t>(c));
+  std::array<std::vector<std::uint32_t>, SphereRanges::kMembers> keep;
+  for (int r = 0; r < SphereRanges::kMembers; ++r)
     for (std::size_t i = s.ranges.first(r); i < s.ranges.last(r); ++i)
-      if (!drop[i]) order.push_back(static_cast<std::uint32_t>(i));
-  }
-  begin[SphereRanges::kCount] = order.size();
-  if (cs.size() > 0) {
-    std::vector<double> ox, oy, oz;
-    std::vector<std::uint32_t> mb{static_cast<std::uint32_t>(begin[SphereRanges::kMembers])};
-    const std::size_t base = cs.member_begin[0];
-    for (std::uint32_t c : keep_c) {
-      for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) {
-        ox.push_back(cs.ox[m - base]);
-        oy.push_back(cs.oy[m - base]);
-        oz.push_back(cs.oz[m - base]);
-      }
-      mb.push_back(mb.back() + cs.member_begin[c + 1] - cs.member_begin[c]);
-    }
-    gather_store(cs, keep_c);
-    cs.ox.swap(ox);
-    cs.oy.swap(oy);
-    cs.oz.swap(oz);
-    cs.member_begin.swap(mb);
-  }
-  apply_sphere_order(s, order);
-  for (std::size_t i = begin[SphereRanges::kMembers]; i < s.p.size(); ++i)
-    s.p.cluster[i] = static_cast<std::int32_t>(new_index[static_cast<std::size_t>(s.p.cluster[i])]);
-  s.ranges.begin = begin;
-  s.neighbors.rebuild_requested = true;
+      if (!drop[i]) keep[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(i));
+  apply_body_order(s, keep, keep_c);
 }
 
 }  // namespace

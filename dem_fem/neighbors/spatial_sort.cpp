@@ -1,6 +1,7 @@
 #include "dem_fem/neighbors/spatial_sort.h"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 #include "dem_fem/neighbors/cell_grid.h"
@@ -98,8 +99,44 @@ void apply_sphere_order(SimulationState& s, const std::vector<std::uint32_t>& or
   s.neighbors.rebuild_requested = true;
 }
 
+void apply_body_order(SimulationState& s, const std::array<std::vector<std::uint32_t>, SphereRanges::kMembers>& spheres,
+                      const std::vector<std::uint32_t>& clusters) {
+  std::vector<std::uint32_t> order;
+  std::array<std::size_t, SphereRanges::kCount + 1> begin{};
+  for (int r = 0; r < SphereRanges::kMembers; ++r) {
+    begin[static_cast<std::size_t>(r)] = order.size();
+    order.insert(order.end(), spheres[static_cast<std::size_t>(r)].begin(), spheres[static_cast<std::size_t>(r)].end());
+  }
+  begin[SphereRanges::kMembers] = order.size();
+  ClusterStore& cs = s.clusters;
+  if (cs.size() > 0) {
+    std::vector<double> ox, oy, oz;
+    std::vector<std::uint32_t> mb{static_cast<std::uint32_t>(order.size())};
+    const std::size_t base = cs.member_begin[0];
+    for (std::uint32_t c : clusters) {
+      for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) {
+        order.push_back(static_cast<std::uint32_t>(m));
+        ox.push_back(cs.ox[m - base]);
+        oy.push_back(cs.oy[m - base]);
+        oz.push_back(cs.oz[m - base]);
+      }
+      mb.push_back(static_cast<std::uint32_t>(order.size()));
+    }
+    gather_store(cs, clusters);
+    cs.ox.swap(ox);
+    cs.oy.swap(oy);
+    cs.oz.swap(oz);
+    cs.member_begin.swap(mb);
+  }
+  begin[SphereRanges::kCount] = order.size();
+  apply_sphere_order(s, order);
+  for (std::size_t c = 0; c < cs.size(); ++c)
+    for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) s.p.cluster[m] = static_cast<std::int32_t>(c);
+  s.ranges.begin = begin;
+}
+
 void spatial_sort(SimulationState& s) {
-  const std::size_t n = s.ranges.spheres_end();
+  const std::size_t n = s.p.size();
   if (n < 2) return;
   auto& nb = s.neighbors;
   const CellGrid g = bin_points(s.p.x.data(), s.p.y.data(), s.p.z.data(), n, 2.0 * nb.max_radius + nb.skin,
@@ -107,20 +144,27 @@ void spatial_sort(SimulationState& s) {
   // Cells in Morton (Z-curve) order: a run of consecutive indices is a compact blob
   // rather than a slab, so a scatter block of the pair kernel has ~2.3x fewer pairs
   // crossing to another block (12.7 % instead of 29.8 % on the 10k bed) and the j
-  // spheres of a pair are mostly in cache.
-  std::vector<std::uint64_t> key(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto c = [&](const std::vector<double>& v, int a) { return static_cast<std::uint64_t>(g.coord(v[k], a)); };
-    key[k] = spread3(c(s.p.x, 0)) | spread3(c(s.p.y, 1)) << 1 | spread3(c(s.p.z, 2)) << 2;
-  }
-  std::vector<std::uint32_t> order(s.p.size());
-  std::iota(order.begin(), order.end(), 0u);
-  for (int r = SphereRanges::kFree; r < SphereRanges::kMembers; ++r) {
-    std::stable_sort(order.begin() + static_cast<std::ptrdiff_t>(s.ranges.first(r)),
-                     order.begin() + static_cast<std::ptrdiff_t>(s.ranges.last(r)),
-                     [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-  }
-  apply_sphere_order(s, order);
+  // spheres of a pair are mostly in cache. Clusters are sorted by their centroid and
+  // their members follow them.
+  const auto key = [&](double x, double y, double z) {
+    const auto c = [&](double v, int a) { return static_cast<std::uint64_t>(g.coord(v, a)); };
+    return spread3(c(x, 0)) | spread3(c(y, 1)) << 1 | spread3(c(z, 2)) << 2;
+  };
+  const auto sorted = [](std::size_t first, std::size_t last, const std::vector<std::uint64_t>& k) {
+    std::vector<std::uint32_t> idx(last - first);
+    std::iota(idx.begin(), idx.end(), static_cast<std::uint32_t>(first));
+    std::stable_sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) { return k[a] < k[b]; });
+    return idx;
+  };
+  std::vector<std::uint64_t> sphere_key(s.ranges.spheres_end());
+  for (std::size_t k = 0; k < sphere_key.size(); ++k) sphere_key[k] = key(s.p.x[k], s.p.y[k], s.p.z[k]);
+  std::array<std::vector<std::uint32_t>, SphereRanges::kMembers> spheres;
+  for (int r = SphereRanges::kFree; r < SphereRanges::kMembers; ++r)
+    spheres[static_cast<std::size_t>(r)] = sorted(s.ranges.first(r), s.ranges.last(r), sphere_key);
+  const ClusterStore& cs = s.clusters;
+  std::vector<std::uint64_t> cluster_key(cs.size());
+  for (std::size_t c = 0; c < cs.size(); ++c) cluster_key[c] = key(cs.x[c], cs.y[c], cs.z[c]);
+  apply_body_order(s, spheres, sorted(0, cs.size(), cluster_key));
 }
 
 }  // namespace voidspan::dem

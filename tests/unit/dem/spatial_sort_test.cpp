@@ -1,0 +1,85 @@
+// The spatial sort (Morton order of cells; clusters by centroid, members following) is
+// a pure re-indexing: it must keep every cluster's members rigidly attached and owned,
+// and change the dynamics only at round-off level.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "dem_fem/clusters/quaternion.h"
+#include "dem_fem/neighbors/spatial_sort.h"
+#include "dem_fem/scene/simulation_state.h"
+#include "validation/dem/dem_scene_helpers.h"
+
+namespace voidspan::dem {
+namespace {
+
+using namespace test;
+
+SceneDef clusters_and_spheres(int sort_every) {
+  SceneDef d = settling_bed(80, 31, 0.1, true);
+  ParticleSourceDef c = d.sources[0];
+  c.clusters = true;
+  c.count = 60;
+  c.seed = 32;
+  d.sources.push_back(c);
+  d.neighbors.sort_every_rebuilds = sort_every;
+  return d;
+}
+
+/// Members sit at centroid + R(q) offset and point back to their cluster.
+void expect_rigid_and_owned(const SimulationState& s) {
+  const ClusterStore& cs = s.clusters;
+  const std::size_t base = cs.member_begin[0];
+  ASSERT_EQ(base, s.ranges.first(SphereRanges::kMembers));
+  for (std::size_t c = 0; c < cs.size(); ++c) {
+    const Quat q{cs.qw[c], cs.qx[c], cs.qy[c], cs.qz[c]};
+    for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) {
+      EXPECT_EQ(s.p.cluster[m], static_cast<std::int32_t>(c));
+      double rx, ry, rz;
+      rotate(q, cs.ox[m - base], cs.oy[m - base], cs.oz[m - base], rx, ry, rz);
+      EXPECT_NEAR(s.p.x[m], cs.x[c] + rx, 1e-12);
+      EXPECT_NEAR(s.p.y[m], cs.y[c] + ry, 1e-12);
+      EXPECT_NEAR(s.p.z[m], cs.z[c] + rz, 1e-12);
+    }
+  }
+}
+
+TEST(SpatialSort, ReordersClustersAndKeepsMembersAttached) {
+  Simulation sim = build_simulation(clusters_and_spheres(1));
+  SimulationState& s = sim.state();
+  std::vector<std::int64_t> generated(s.clusters.size());
+  for (std::size_t c = 0; c < generated.size(); ++c) generated[c] = static_cast<std::int64_t>(c);
+  EXPECT_NE(s.clusters.id, generated) << "the first list build sorts the clusters of a random cloud";
+  expect_rigid_and_owned(s);
+  for (int k = 0; k < 3000; ++k) step(sim);  // falling: many rebuilds, each one sorting
+  EXPECT_GT(s.neighbors.builds, 5);
+  expect_rigid_and_owned(s);
+}
+
+TEST(SpatialSort, ChangesTheDynamicsOnlyAtRoundOff) {
+  // Sorting at every rebuild vs never: only the summation order differs. Over a short
+  // run (before granular chaos amplifies round-off) the bodies match to 1e-10 m.
+  Simulation a = build_simulation(clusters_and_spheres(1));
+  Simulation b = build_simulation(clusters_and_spheres(0));
+  for (int k = 0; k < 300; ++k) {
+    step(a);
+    step(b);
+  }
+  std::map<std::int64_t, std::size_t> where;
+  const ClusterStore& cb = b.state().clusters;
+  for (std::size_t c = 0; c < cb.size(); ++c) where[cb.id[c]] = c;
+  const ClusterStore& ca = a.state().clusters;
+  ASSERT_EQ(ca.size(), cb.size());
+  for (std::size_t c = 0; c < ca.size(); ++c) {
+    const std::size_t o = where.at(ca.id[c]);
+    EXPECT_NEAR(ca.x[c], cb.x[o], 1e-10);
+    EXPECT_NEAR(ca.z[c], cb.z[o], 1e-10);
+    EXPECT_NEAR(ca.qw[c], cb.qw[o], 1e-9);
+  }
+  EXPECT_NEAR(energies(a).kinetic_translational, energies(b).kinetic_translational,
+              1e-9 * energies(b).kinetic_translational);
+}
+
+}  // namespace
+}  // namespace voidspan::dem
