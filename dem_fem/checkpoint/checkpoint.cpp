@@ -117,15 +117,39 @@ void describe(Archive& a, SimulationState& s) {
   }
 }
 
+void restore_payload(Simulation& sim, const char* payload, std::size_t len, const std::string& what) {
+  SimulationState& s = sim.state();
+  Archive a(payload, len, what);
+  std::uint64_t nmat = 0, nwall = 0;
+  a.value(nmat);
+  a.value(nwall);
+  if (nmat != s.materials.count || nwall != s.walls.size())
+    throw SceneError(what + " was written for a scene with " + std::to_string(nmat) +
+                     " materials and " + std::to_string(nwall) + " wall planes; this scene has " +
+                     std::to_string(s.materials.count) + " and " + std::to_string(s.walls.size()));
+  describe(a, s);
+  if (!a.done()) throw SceneError(what + " has trailing payload bytes (corrupt file)");
+  // Slots and offsets are derived. The cross-block j-sides need no saving: each
+  // force evaluation rewrites those of touching pairs, and the others are zero.
+  build_pair_derived(s.pairs, s.p);
+  s.dt_estimate.chosen_s = s.dt;
+}
+
+
 }  // namespace
 
-void write_checkpoint(const Simulation& sim, const std::string& path) {
-  std::string payload;
+void state_snapshot(const Simulation& sim, std::string& payload) {
+  payload.clear();  // keeps the capacity: a repeated snapshot allocates nothing
   Archive a(&payload);
   std::uint64_t nmat = sim.state().materials.count, nwall = sim.state().walls.size();
   a.value(nmat);
   a.value(nwall);
   describe(a, const_cast<SimulationState&>(sim.state()));  // writing does not modify
+}
+
+void write_checkpoint(const Simulation& sim, const std::string& path) {
+  std::string payload;
+  state_snapshot(sim, payload);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw SimulationFailure(path + ": cannot open checkpoint for writing");
   const std::uint32_t version = kCheckpointVersion;
@@ -158,21 +182,11 @@ void read_checkpoint(Simulation& sim, const std::string& path) {
   std::memcpy(&sum, data.data() + head + len, sizeof sum);
   if (sum != fnv1a(data.data() + head, len))
     throw SceneError("/restart_from: \"" + path + "\" fails its checksum (corrupt file)");
-  SimulationState& s = sim.state();
-  Archive a(data.data() + head, len, "/restart_from: \"" + path + "\"");
-  std::uint64_t nmat = 0, nwall = 0;
-  a.value(nmat);
-  a.value(nwall);
-  if (nmat != s.materials.count || nwall != s.walls.size())
-    throw SceneError("/restart_from: \"" + path + "\" was written for a scene with " + std::to_string(nmat) +
-                     " materials and " + std::to_string(nwall) + " wall planes; this scene has " +
-                     std::to_string(s.materials.count) + " and " + std::to_string(s.walls.size()));
-  describe(a, s);
-  if (!a.done()) throw SceneError("/restart_from: \"" + path + "\" has trailing payload bytes (corrupt file)");
-  // Slots and offsets are derived. The cross-block j-sides need no saving: each
-  // force evaluation rewrites those of touching pairs, and the others are zero.
-  build_pair_derived(s.pairs, s.p);
-  s.dt_estimate.chosen_s = s.dt;
+  restore_payload(sim, data.data() + head, len, "/restart_from: \"" + path + "\"");
+}
+
+void restore_snapshot(Simulation& sim, const std::string& snapshot) {
+  restore_payload(sim, snapshot.data(), snapshot.size(), "in-memory snapshot");
 }
 
 }  // namespace voidspan::dem

@@ -156,7 +156,7 @@ void check_finite_stage(SimulationState& s) {
   }
   os << "; the state of step " << s.step << " (before the failing update) is kept";
   s.nonfinite = false;
-  throw SimulationFailure(os.str());
+  throw NonFiniteFailure(os.str());
 }
 
 }  // namespace voidspan::dem

@@ -21,4 +21,11 @@ class SimulationFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A NaN/Inf force or torque: the failing step had already advanced the contact springs
+/// in place, so run() rewinds to the state before that step (see run.cpp).
+class NonFiniteFailure : public SimulationFailure {
+ public:
+  using SimulationFailure::SimulationFailure;
+};
+
 }  // namespace voidspan::dem

@@ -226,5 +226,10 @@ void write_checkpoint(const Simulation& sim, const std::string& path);
 /// Restores a checkpoint into a simulation built from the same scene. SceneError on a
 /// missing, truncated, foreign or mismatching file.
 void read_checkpoint(Simulation& sim, const std::string& path);
+/// The checkpoint payload in memory (no file, no checksum; `payload` is overwritten,
+/// its capacity reused) and its restore into the same simulation: run() keeps one to
+/// give back the exact pre-failure state.
+void state_snapshot(const Simulation& sim, std::string& payload);
+void restore_snapshot(Simulation& sim, const std::string& snapshot);
 
 }  // namespace voidspan::dem

@@ -2,9 +2,13 @@
 // sphere ids, with the last good state kept; leave-domain policies error/warn/remove.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
 #include <string>
 
 #include "dem_fem/scene/errors.h"
+#include "dem_fem/scene/simulation_state.h"
+#include "regression/dem/bitwise_compare.h"
 #include "validation/dem/dem_scene_helpers.h"
 
 namespace voidspan::dem {
@@ -29,6 +33,52 @@ TEST(Robustness, CoincidentCentresAreANonFiniteFailureKeepingTheState) {
   EXPECT_EQ(p.x[0], 0.0);
   EXPECT_EQ(p.vx[0], 0.0);
   EXPECT_EQ(step_count(sim), 0);
+}
+
+/// Two "ghost" spheres (k_n = 1e-30 N/m: their contact force is far below one ulp of
+/// their velocity) fly through each other, and their centres coincide exactly at step
+/// 128 (dt = 2^-10 s, x = -/+0.125 m, v = +/-1 m/s: every sum is exact in binary).
+/// Meanwhile a sphere slides on a floor, so a contact spring changes every step.
+SceneDef late_failure() {
+  MaterialDef ghost = material(1e-30, 0.0, 0.0);
+  ghost.name = "ghost";
+  MaterialDef grain = material(1e3, 5e2, 0.5);
+  grain.name = "grain";
+  ParticleSourceDef pair = list_source({item({-0.125, 0, 0.5}, 0.02, {1, 0, 0}), item({0.125, 0, 0.5}, 0.02, {-1, 0, 0})});
+  pair.material = "ghost";
+  ParticleSourceDef slider = list_source({item({0, 0.5, 0.00999}, 0.02, {0.05, 0, 0})});
+  slider.material = "grain";
+  WallDef floor = plane({0, 0, 0}, {0, 0, 1}, "floor");
+  floor.material = "grain";
+  SceneDef d = scene(grain, {pair, slider}, {floor});
+  d.materials = {ghost, grain};
+  d.gravity_m_per_s2 = {0, 0, -9.81};
+  d.time_step.dt_s = std::ldexp(1.0, -10);
+  return d;
+}
+
+TEST(Robustness, ANonFiniteFailureInRunGivesBackTheExactStateBeforeTheFailingStep) {
+  Simulation failed = build_simulation(late_failure());
+  RunDef r;
+  r.steps = 1000;
+  try {
+    run(failed, r);
+    FAIL() << "expected NonFiniteFailure";
+  } catch (const NonFiniteFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("step 128"), std::string::npos) << e.what();
+  }
+  Simulation reference = build_simulation(late_failure());
+  for (int k = 0; k < 128; ++k) step(reference);
+  const SimulationState& a = failed.state();
+  const SimulationState& b = reference.state();
+  ASSERT_EQ(a.step, 128);
+  EXPECT_TRUE(test::same(a.p.x, b.p.x) && test::same(a.p.vx, b.p.vx) && test::same(a.p.wy, b.p.wy));
+  // The springs: the failing step had advanced them; the rewind restores them.
+  ASSERT_EQ(a.wall_contacts.size(), b.wall_contacts.size());
+  EXPECT_TRUE(test::same(a.wall_contacts.xix, b.wall_contacts.xix));
+  EXPECT_NE(b.wall_contacts.xix[0], 0.0) << "the slider's spring must be loaded for this test to mean anything";
+  EXPECT_TRUE(test::same(a.pairs.xix, b.pairs.xix) && test::same(a.pairs.state, b.pairs.state));
+  EXPECT_EQ(std::memcmp(&a.energy, &b.energy, sizeof a.energy), 0) << "ledger";
 }
 
 SceneDef leaving(DomainDef::LeavePolicy policy) {
