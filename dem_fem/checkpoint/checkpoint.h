@@ -12,6 +12,7 @@ namespace voidspan::dem {
 
 // 2: also carries the Verlet skin, the largest radius and the domain box.
 // 3: pair forces stored as 3 doubles per pair (the 64-byte per-pair j-side is gone).
-inline constexpr unsigned kCheckpointVersion = 3;
+// 4: the energy accumulators carry the time-centring term of the second-order ledger.
+inline constexpr unsigned kCheckpointVersion = 4;
 
 }  // namespace voidspan::dem

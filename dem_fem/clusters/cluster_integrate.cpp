@@ -51,6 +51,24 @@ void integrate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
   ClusterStore& cs = s.clusters;
   const double dt = s.dt, alpha = s.local_alpha;
   const auto mob = static_cast<Mobility>(cs.mobility[c]);
+  // Second-order ledger (energy.h, leapfrog.cpp): the non-spring part of the contact
+  // force and torque about the centroid, F - G and T - sum r x g (g = normal-spring
+  // force of the members, r = member offset at step n), does its work through the
+  // time-centred v-bar and w-bar; the contact law booked it with v^{n-1/2}.
+  [[maybe_unused]] double G[3] = {0, 0, 0}, TG[3] = {0, 0, 0};
+  if constexpr (Ledger) {
+    for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) {
+      const double gx = s.ledger_gx[m], gy = s.ledger_gy[m], gz = s.ledger_gz[m];
+      const double rx = s.p.x[m] - cs.x[c], ry = s.p.y[m] - cs.y[c], rz = s.p.z[m] - cs.z[c];
+      G[0] += gx;
+      G[1] += gy;
+      G[2] += gz;
+      TG[0] += ry * gz - rz * gy;
+      TG[1] += rz * gx - rx * gz;
+      TG[2] += rx * gy - ry * gx;
+      s.ledger_gx[m] = s.ledger_gy[m] = s.ledger_gz[m] = 0.0;
+    }
+  }
   if (mob == Mobility::fixed) return;
   const double m = cs.mass[c], im = cs.inv_mass[c];
   const double g[3] = {s.gx, s.gy, s.gz};
@@ -64,8 +82,9 @@ void integrate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
     *v[a] = v_old + dt * f * im;
     *x[a] += dt * *v[a];
     if constexpr (Ledger) {
-      sums.gravity += m * g[a] * *v[a] * dt;
+      sums.gravity += m * g[a] * 0.5 * (v_old + *v[a]) * dt;  // through vbar (energy.h)
       if constexpr (Damped) sums.damping += (F[a] + m * g[a] - f) * 0.5 * (v_old + *v[a]) * dt;
+      if constexpr (Ledger) sums.centring -= (F[a] - G[a]) * (*v[a] - v_old) * 0.5 * dt;
     }
   }
   if (mob == Mobility::free) {
@@ -108,12 +127,16 @@ void integrate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
       for (int a = 0; a < 3; ++a)
         sums.damping += (T0[a] - T[a]) * 0.5 * (w_old[a] + w_new[a]) * dt;
     }
+    if constexpr (Ledger) {
+      const double w_new[3] = {cs.wx[c], cs.wy[c], cs.wz[c]};
+      for (int a = 0; a < 3; ++a) sums.centring -= (T0[a] - TG[a]) * (w_new[a] - w_old[a]) * 0.5 * dt;
+    }
   }
   sums.max_disp2 = std::max(sums.max_disp2, place_members(s, c, sums.outside));
 }
 
 template <bool Damped, bool Ledger>
-void cluster_integrate_stage(SimulationState& s) {
+void cluster_integrate_blocks(SimulationState& s) {
   const std::size_t n = s.clusters.size();
   const std::size_t nblocks = (n + kReduceBlock - 1) / kReduceBlock;
   std::vector<BlockSums>& blocks = s.integrate_blocks;  // reused: no allocation per step
@@ -130,10 +153,16 @@ void cluster_integrate_stage(SimulationState& s) {
     if constexpr (Ledger) {
       s.energy.gravity += cs.gravity;
       s.energy.local_damping += cs.damping;
+      s.energy.centring += cs.centring;
     }
     s.neighbors.max_disp2 = std::max(s.neighbors.max_disp2, cs.max_disp2);
     s.left_domain = s.left_domain || cs.outside;
   }
+}
+
+template <bool Damped, bool Ledger>
+void cluster_integrate_stage(SimulationState& s) {
+  cluster_integrate_blocks<Damped, Ledger>(s);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ namespace voidspan::dem {
 struct ContactDissipation {
   double friction = 0.0;  // Coulomb slip [J]
   double viscous = 0.0;   // dashpots [J]
+  double centring = 0.0;  // sticking-spring share of the time-centring (energy.h) [J]
 };
 
 /// Contact geometry and kinematics for one step: unit normal n from a to b, overlap
@@ -93,6 +94,10 @@ inline ContactForce cundall_strack(const PairParams& pp, const ContactKinematics
     const double slip_heat = -(ftx * vtx + fty * vty + ftz * vtz) * dt -
                              0.5 * pp.kt * ((xix * xix + xiy * xiy + xiz * xiz) - rot2);
     diss.friction += sliding ? slip_heat : 0.0;
+    // Second-order ledger (diagnostics/energy.h): while sticking, -F_t.v_t dt =
+    // dE_spring + c_t |v_t|^2 dt + k_t/2 |v_t dt|^2; the last term is not heat but is
+    // cancelled by the time-centring of F_t that the integrators book.
+    diss.centring += sliding ? 0.0 : 0.5 * pp.kt * (vtx * vtx + vty * vty + vtz * vtz) * dt * dt;
   }
   if constexpr (Ledger && Viscous) {
     diss.viscous += (cn * vn * vn + (sliding ? 0.0 : ct * (vtx * vtx + vty * vty + vtz * vtz))) * dt;

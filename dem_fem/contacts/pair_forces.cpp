@@ -36,6 +36,7 @@ struct alignas(64) Chunk {
   double tix[kChunk], tiy[kChunk], tiz[kChunk], tjx[kChunk], tjy[kChunk], tjz[kChunk];
   double slide[kChunk];                              // 1 sliding, 0 sticking
   double heat[kChunk], visc[kChunk];                 // ledger terms of this step
+  double cent[kChunk], gsx[kChunk], gsy[kChunk], gsz[kChunk];  // centring, k_n delta n
 };
 
 /// The contact law on nt packed contacts: geometry, kinematics at the contact point,
@@ -85,6 +86,11 @@ VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams
     if constexpr (Ledger) {
       c.heat[q] = diss.friction;
       c.visc[q] = diss.viscous;
+      c.cent[q] = diss.centring;
+      const double gs = pp.kn * kin.delta;
+      c.gsx[q] = gs * kin.nx;
+      c.gsy[q] = gs * kin.ny;
+      c.gsz[q] = gs * kin.nz;
     }
   }
 }
@@ -114,7 +120,7 @@ void pair_forces_stage(SimulationState& s) {
   PairStore& ps = s.pairs;
   const std::size_t n = p.size();
   const std::size_t nblocks = (n + kScatterBlock - 1) / kScatterBlock;
-  s.block_scratch.assign(2 * nblocks, 0.0);
+  s.block_scratch.assign(3 * nblocks, 0.0);
   const double dt = s.dt;
   const MaterialTable& mt = s.materials;
   const PairParams single = mt.pairs.empty() ? PairParams{} : mt.pairs[0];
@@ -147,13 +153,16 @@ void pair_forces_stage(SimulationState& s) {
   double* __restrict ty = p.ty.data();
   double* __restrict tz = p.tz.data();
   double* blk = s.block_scratch.data();
+  double* __restrict lgx = s.ledger_gx.data();  // sized only with the ledger on
+  double* __restrict lgy = s.ledger_gy.data();
+  double* __restrict lgz = s.ledger_gz.data();
 
 #pragma omp parallel num_threads(s.threads) if (static_cast<std::size_t>(n) >= s.parallel_min)
   {
     const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads());
     for (std::size_t b = bfirst; b < blast; ++b) {
       Chunk c;
-      double heat = 0.0, visc = 0.0;
+      double heat = 0.0, visc = 0.0, cent = 0.0;
       const std::size_t i0 = b * kScatterBlock;
       const std::size_t i1 = std::min(n, i0 + kScatterBlock);
       std::fill(fx + i0, fx + i1, 0.0);
@@ -189,6 +198,11 @@ void pair_forces_stage(SimulationState& s) {
         }
         for (std::uint32_t q = 0; q < no; ++q) {  // contact just opened: the spring is released
           const std::uint32_t k = opened[q];
+          if constexpr (Ledger) {  // released tangential spring: friction heat (energy.h)
+            const double kt = Single ? single.kt : mt.get(static_cast<std::size_t>(mat[pi[k]]),
+                                                          static_cast<std::size_t>(mat[pj[k]])).kt;
+            heat += 0.5 * kt * (xix[k] * xix[k] + xiy[k] * xiy[k] + xiz[k] * xiz[k]);
+          }
           st[k] = 0;
           xix[k] = xiy[k] = xiz[k] = 0.0;
           pf[k] = PairForce{};
@@ -253,24 +267,35 @@ void pair_forces_stage(SimulationState& s) {
             ty[j] += c.tjy[q];
             tz[j] += c.tjz[q];
           } else {
-            cjs[sl] = JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
+            cjs[sl] = JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q], c.gsx[q], c.gsy[q], c.gsz[q]};
           }
           if constexpr (Ledger) {
             heat += c.heat[q];
             visc += c.visc[q];
+            cent += c.cent[q];
+            lgx[i] -= c.gsx[q];
+            lgy[i] -= c.gsy[q];
+            lgz[i] -= c.gsz[q];
+            if (sl == kInBlock) {
+              lgx[j] += c.gsx[q];
+              lgy[j] += c.gsy[q];
+              lgz[j] += c.gsz[q];
+            }
           }
         }
       }
       if constexpr (Ledger) {
-        blk[2 * b] = heat;
-        blk[2 * b + 1] = visc;
+        blk[3 * b] = heat;
+        blk[3 * b + 1] = visc;
+        blk[3 * b + 2] = cent;
       }
     }
   }
   if constexpr (Ledger) {
     for (std::size_t b = 0; b < nblocks; ++b) {
-      s.energy.friction += blk[2 * b];
-      s.energy.viscous += blk[2 * b + 1];
+      s.energy.friction += blk[3 * b];
+      s.energy.viscous += blk[3 * b + 1];
+      s.energy.centring += blk[3 * b + 2];
     }
   }
 }
@@ -325,6 +350,11 @@ void pair_gather_stage(SimulationState& s) {
         Tx += o.tx;
         Ty += o.ty;
         Tz += o.tz;
+        if (!s.ledger_gx.empty()) {
+          s.ledger_gx[i] += o.gx;
+          s.ledger_gy[i] += o.gy;
+          s.ledger_gz[i] += o.gz;
+        }
       }
       fx[i] = Fx;
       fy[i] = Fy;

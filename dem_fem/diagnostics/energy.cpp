@@ -28,27 +28,42 @@ double kinetic_rotational(const SimulationState& s) {
   return e;
 }
 
+// Time level (second-order ledger, energy.h): between steps the state holds x^{N+1},
+// v^{N+1/2} and the springs xi^N. The kinetic energy is K^{N+1/2} and the booked work
+// and heat run to N+1/2, so the normal springs are taken at N+1/2 too, as the mean of
+// U_n(x^{N+1}) and U_n(x^N), x^N = x^{N+1} - dt v^{N+1/2} (exact for spheres, O(dt^2)
+// for cluster members; walls at point - dt V). Pairing K^{N+1/2} with U_n(x^{N+1})
+// leaves an O(dt) offset ~ dt/2 dU/dt (not cumulative, but visible in moving states).
+// The same formula at build time gives the N = -1 level, so the initial values match.
 double elastic_energy(const SimulationState& s) {
   const ParticleStore& p = s.p;
+  const double h = s.dt;
   double e = 0.0;
   const PairStore& ps = s.pairs;
+  // Every listed pair counts by its geometry, not its contact state: the state is that of
+  // the last force evaluation, and at build time (no evaluation yet) a packing read from a
+  // file already stores elastic energy in its overlaps. Apart pairs have xi = 0.
   for (std::size_t k = 0; k < ps.size(); ++k) {
-    if (ps.state[k] == 0) continue;
     const std::uint32_t i = ps.i[k], j = ps.j[k];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
     const double delta = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double ex = dx - h * (p.vx[j] - p.vx[i]), ey = dy - h * (p.vy[j] - p.vy[i]), ez = dz - h * (p.vz[j] - p.vz[i]);
+    const double delta_old = p.radius[i] + p.radius[j] - std::sqrt(ex * ex + ey * ey + ez * ez);
     const PairParams& pp = s.materials.get(static_cast<std::size_t>(p.material[i]), static_cast<std::size_t>(p.material[j]));
-    e += contact_elastic_energy(pp, delta > 0 ? delta : 0.0, ps.xix[k], ps.xiy[k], ps.xiz[k]);
+    const double d1 = delta > 0 ? delta : 0.0, d0 = delta_old > 0 ? delta_old : 0.0;
+    e += contact_elastic_energy(pp, 0.0, ps.xix[k], ps.xiy[k], ps.xiz[k]) + 0.25 * pp.kn * (d1 * d1 + d0 * d0);
   }
   const WallContactStore& wc = s.wall_contacts;
-  for (std::size_t k = 0; k < wc.size(); ++k) {
-    if (wc.state[k] == 0) continue;
+  for (std::size_t k = 0; k < wc.size(); ++k) {  // by geometry too
     const std::uint32_t i = wc.p[k], w = wc.w[k];
     const auto& pt = s.walls.point[w];
     const auto& n = s.walls.normal[w];
+    const auto& V = s.walls.velocity[w];
     const double delta = p.radius[i] - ((p.x[i] - pt[0]) * n[0] + (p.y[i] - pt[1]) * n[1] + (p.z[i] - pt[2]) * n[2]);
+    const double delta_old = delta + h * ((p.vx[i] - V[0]) * n[0] + (p.vy[i] - V[1]) * n[1] + (p.vz[i] - V[2]) * n[2]);
     const PairParams& pp = s.materials.get(static_cast<std::size_t>(s.walls.material[w]), static_cast<std::size_t>(p.material[i]));
-    e += contact_elastic_energy(pp, delta > 0 ? delta : 0.0, wc.xix[k], wc.xiy[k], wc.xiz[k]);
+    const double d1 = delta > 0 ? delta : 0.0, d0 = delta_old > 0 ? delta_old : 0.0;
+    e += contact_elastic_energy(pp, 0.0, wc.xix[k], wc.xiy[k], wc.xiz[k]) + 0.25 * pp.kn * (d1 * d1 + d0 * d0);
   }
   return e;
 }
@@ -63,6 +78,7 @@ EnergyLedger compute_ledger(const SimulationState& s) {
   L.local_damping_dissipation = s.energy.local_damping;
   L.work_gravity = s.energy.gravity;
   L.work_walls = s.energy.walls;
+  L.contact_time_centring = s.energy.centring;
   L.initial_kinetic = s.energy.initial_kinetic;
   L.initial_elastic = s.energy.initial_elastic;
   return L;

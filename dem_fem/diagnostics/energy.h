@@ -1,6 +1,34 @@
 // Energy ledger and state measures computed from the stores on demand (fem-dem §3.4,
 // §3.7, §4.12). Cumulative terms (friction, damping, work) are accumulated by the
 // stages; the stored terms (kinetic, elastic) are evaluated here.
+//
+// Second-order ledger (why the ledger used to be first order, and the fix).
+// The leapfrog (v^{n+1/2} = v^{n-1/2} + dt a^n, x^{n+1} = x^n + dt v^{n+1/2}) changes the
+// half-step kinetic energy by exactly
+//   K^{n+1/2} - K^{n-1/2} = (m/2)(v^+ + v^-).(v^+ - v^-) = F^n . vbar^n dt,  vbar^n = (v^- + v^+)/2,
+// so every force works through the time-centred vbar^n (gravity and Cundall damping are
+// booked that way, exactly). The contact law, run before the kick, only sees v^- =
+// v^{n-1/2} and books its heat (dashpots c v^-.v^- dt, slip -F_t.v_t^- dt - dE_spring)
+// with it. Per step the difference, F_c . (vbar - v^-) dt = F_c . (v^+ - v^-) dt/2, is
+// O(dt^2) and does not telescope over a contact (dashpot: ~ (c dt/4)(v_end^2 - v_0^2)
+// per collision; slip: ~ F_t . (v_t,end - v_t,0) dt/2 per slip episode, plus the
+// stick/slip switches), hence an O(dt) global residual. Measured split on the bundled
+// settle scene: all of the O(dt) term is this; elastic storage (half-step K with
+// U(x^{n+1})) and gravity are second order by themselves.
+// Fix, booked in `centring` (EnergyLedger::contact_time_centring):
+//  1. integrators (fused in the kick, one fma per DOF): -(F - G).(v^+ - v^-) dt/2 -
+//     T.(w^+ - w^-) dt/2, with F, T the contact force and torque of the step and G the
+//     normal-spring part k_n delta n (kernels add it to ledger_g*). The normal spring is
+//     left out because its own v^- work error (sum of k_n/2 (v_n dt)^2, several times the
+//     gravity work at safety 0.2!) and its centring cancel exactly over a contact; both
+//     are large, so an approximate split would not do;
+//  2. kernels, sticking contacts: + k_t/2 |v_t dt|^2 (the law's incremental spring books
+//     -F_t.v_t dt = dE_spring + c_t v_t^2 dt + k_t/2 |v_t dt|^2 and drops the last term;
+//     the centring of F_t in 1. contains its opposite).
+// Separately (O(1), not O(dt)): when a contact opens, the tangential spring energy
+// k_t/2 |xi|^2 is released and must be booked as friction heat; with dashpots the
+// capped spring is not small at separation (F_n = k_n delta - c_n v_n < 0 there).
+// Result: residual / 4 when dt halves (energy_balance_test, ConvergenceOrder).
 #pragma once
 
 #include "dem_fem/scene/simulation.h"

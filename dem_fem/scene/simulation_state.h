@@ -23,11 +23,14 @@ namespace voidspan::dem {
 struct EnergyAccumulators {
   double friction = 0.0, viscous = 0.0, local_damping = 0.0, gravity = 0.0, walls = 0.0;
   double initial_kinetic = 0.0, initial_elastic = 0.0;
+  /// Time-centring of the contact work (energy.h, "second-order ledger"): what the
+  /// dissipation terms booked at v^{n-1/2} miss against the leapfrog's v-bar^n.
+  double centring = 0.0;
 };
 
 /// Partial sums of one block of the integrators.
 struct BlockSums {
-  double gravity = 0.0, damping = 0.0;
+  double gravity = 0.0, damping = 0.0, centring = 0.0;
   double max_disp2 = 0.0;
   bool outside = false;
 };
@@ -50,6 +53,12 @@ struct SimulationState {
   StageList stages;
   EnergyAccumulators energy;
   bool ledger = true;
+  /// Second-order ledger (energy.h): with the ledger on, the contact kernels add the
+  /// normal-spring part k_n delta n of every contact force to ledger_gx/gy/gz (per
+  /// sphere, this step); the integrators read it, book the time-centring of the rest of
+  /// the contact force and clear it.
+  std::vector<double> ledger_gx, ledger_gy, ledger_gz;
+  std::vector<double> wall_ledger_gn, wall_ledger_centring;  // per wall contact, this step
 
   double dt = 0.0;
   std::int64_t step = 0;
@@ -68,7 +77,7 @@ struct SimulationState {
   DomainDef::LeavePolicy leave_policy = DomainDef::LeavePolicy::error;
   TimeStepEstimate dt_estimate;
   bool left_domain = false;  // set by the integrators, handled by the domain stage
-  bool nonfinite = false;    // a force/torque was NaN/Inf this step (set by the gather)
+  bool nonfinite = false;    // a force/torque was NaN/Inf this step (gather, wall stage)
   std::vector<std::string> warnings;
   std::set<std::int64_t> warned_ids;  // leave policy "warn": each sphere once
   std::size_t warnings_reported = 0;  // how many run() already passed to the observer

@@ -1,5 +1,7 @@
 #include "dem_fem/walls/wall_forces.h"
 
+#include <cmath>
+
 #include "dem_fem/contacts/cundall_strack.h"
 #include "dem_fem/scene/simulation_state.h"
 
@@ -14,7 +16,14 @@ void wall_forces_stage(SimulationState& s) {
   WallStore& ws = s.walls;
   const double dt = s.dt;
   const long nc = static_cast<long>(wc.size());
-  double friction = 0.0, viscous = 0.0;
+  double friction = 0.0, viscous = 0.0, centring = 0.0;
+  // Second-order ledger (energy.h): per contact, the normal-spring force k_n delta and
+  // the sticking-spring term k_t/2 |v_t dt|^2 of the time-centring.
+  constexpr bool centre = Ledger;
+  if (centre && s.wall_ledger_gn.size() != wc.size()) {
+    s.wall_ledger_gn.assign(wc.size(), 0.0);
+    s.wall_ledger_centring.assign(wc.size(), 0.0);
+  }
   // Contact forces are independent: computed in parallel; the sums below are serial.
   // A wall contact costs about what the pairs of four spheres do (parallel_min counts
   // spheres), hence the lower threshold.
@@ -27,6 +36,20 @@ void wall_forces_stage(SimulationState& s) {
     const double dist = (p.x[i] - pt[0]) * nv[0] + (p.y[i] - pt[1]) * nv[1] + (p.z[i] - pt[2]) * nv[2];
     const double delta = p.radius[i] - dist;
     if (delta <= 0.0) {
+      if constexpr (Ledger) {
+        // Contact just opened: the tangential spring is released, its energy leaves the
+        // elastic term and is booked as friction heat. With dashpots F_n = k_n delta -
+        // c_n v_n is not small at separation, so neither is the capped spring (without
+        // this the ledger misses an O(1) amount per contact, whatever dt).
+        double released = 0.0;
+        if (wc.state[k] != 0) {
+          const PairParams& pq =
+              s.materials.get(static_cast<std::size_t>(ws.material[w]), static_cast<std::size_t>(p.material[i]));
+          released = 0.5 * pq.kt * (wc.xix[k] * wc.xix[k] + wc.xiy[k] * wc.xiy[k] + wc.xiz[k] * wc.xiz[k]);
+        }
+        wc.diss_friction[k] = released;
+        wc.diss_viscous[k] = 0.0;
+      }
       wc.state[k] = 0;
       wc.xix[k] = wc.xiy[k] = wc.xiz[k] = 0.0;
       continue;
@@ -56,6 +79,16 @@ void wall_forces_stage(SimulationState& s) {
     if constexpr (Ledger) {
       wc.diss_friction[k] = diss.friction;
       wc.diss_viscous[k] = diss.viscous;
+      if (centre) {
+        s.wall_ledger_gn[k] = pp.kn * delta;
+        // Sticking: the law books -F_t . v_t dt = dE_spring + c_t |v_t|^2 dt + k_t/2 |v_t dt|^2
+        // and keeps the last term out of the heat (it is the spring's quadrature error);
+        // the time-centring of F_t (integrators) contains its opposite, so it is added
+        // here. While sliding the law books all of -F_t . v_t dt, nothing to add.
+        const double vn = kin.vx * kin.nx + kin.vy * kin.ny + kin.vz * kin.nz;
+        const double tx = kin.vx - vn * kin.nx, ty = kin.vy - vn * kin.ny, tz = kin.vz - vn * kin.nz;
+        s.wall_ledger_centring[k] = f.sliding ? 0.0 : 0.5 * pp.kt * (tx * tx + ty * ty + tz * tz) * dt * dt;
+      }
     }
   }
   for (std::size_t w = 0; w < ws.size(); ++w) {
@@ -63,10 +96,14 @@ void wall_forces_stage(SimulationState& s) {
     ws.contact_count[w] = 0;
   }
   // Serial, in contact order: deterministic sums per sphere and per wall.
+  bool nonfinite = false;
   double work = 0.0;
   const std::uint8_t* __restrict st = wc.state.data();
   for (std::size_t k = 0; k < wc.size(); ++k) {
-    if (st[k] == 0) continue;
+    if (st[k] == 0) {
+      if constexpr (Ledger) friction += wc.diss_friction[k];  // released spring (0 if apart before)
+      continue;
+    }
     const std::uint32_t i = wc.p[k], w = wc.w[k];
     const double fx = wc.fx[k], fy = wc.fy[k], fz = wc.fz[k];
     p.fx[i] += fx;
@@ -80,17 +117,29 @@ void wall_forces_stage(SimulationState& s) {
     F[1] -= fy;
     F[2] -= fz;
     ++ws.contact_count[w];
+    // Wall terms arrive after the pair gather's finite check: check them here.
+    nonfinite = nonfinite || !std::isfinite(fx + fy + fz + wc.tx[k] + wc.ty[k] + wc.tz[k]);
     if constexpr (Ledger) {
       const auto& V = ws.velocity[w];
       work += (fx * V[0] + fy * V[1] + fz * V[2]) * dt;
       friction += wc.diss_friction[k];
       viscous += wc.diss_viscous[k];
+      if (centre) {
+        const auto& nv = ws.normal[w];
+        const double gn = s.wall_ledger_gn[k];
+        s.ledger_gx[i] += gn * nv[0];
+        s.ledger_gy[i] += gn * nv[1];
+        s.ledger_gz[i] += gn * nv[2];
+        centring += s.wall_ledger_centring[k];
+      }
     }
   }
+  s.nonfinite = s.nonfinite || nonfinite;
   if constexpr (Ledger) {
     s.energy.walls += work;
     s.energy.friction += friction;
     s.energy.viscous += viscous;
+    s.energy.centring += centring;
   }
 }
 

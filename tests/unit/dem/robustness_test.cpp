@@ -81,6 +81,23 @@ TEST(Robustness, ANonFiniteFailureInRunGivesBackTheExactStateBeforeTheFailingSte
   EXPECT_EQ(std::memcmp(&a.energy, &b.energy, sizeof a.energy), 0) << "ledger";
 }
 
+TEST(Robustness, ANonFiniteWallForceIsCaughtInItsStep) {
+  // A sphere touching only the floor: the wall stage runs after the pair gather's
+  // finite check, so it must check its own terms.
+  SceneDef d = scene(material(1e4, 5e3, 0.5), {list_source({item({0, 0, 0.01 - 1.1e-5}, 0.02)})},  // ~ resting overlap
+                     {plane({0, 0, 0}, {0, 0, 1}, "floor")});
+  d.gravity_m_per_s2 = {0, 0, -9.81};
+  Simulation sim = build_simulation(d);
+  for (int k = 0; k < 10; ++k) step(sim);
+  sim.state().p.vx[0] = std::nan("");
+  try {
+    step(sim);
+    FAIL() << "expected NonFiniteFailure";
+  } catch (const NonFiniteFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("step 10"), std::string::npos) << e.what();
+  }
+}
+
 SceneDef leaving(DomainDef::LeavePolicy policy) {
   SceneDef d = scene(material(1e6, 5e5, 0.5), {list_source({item({0, 0, 0}, 0.02, {0, 0, 10.0}), item({1, 0, 0}, 0.02)})});
   d.domain.min = Vec3d{-0.5, -0.5, -0.5};

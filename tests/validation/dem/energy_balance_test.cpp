@@ -17,6 +17,39 @@ using namespace test;
 constexpr double kConservationTol = 5e-3;
 // fem-dem §3.11.13 / §4.12: the ledger closes within 1-2 %.
 constexpr double kLedgerTol = 0.02;
+// Second-order ledger (dem_fem/diagnostics/energy.h): the residual falls ~4x when dt
+// halves. Measured 3.4-4.4 on the cases below; 3 leaves room for the O(dt^3)
+// remainder and for contact events that differ between the two runs.
+constexpr double kOrderRatio = 3.0;
+
+/// Relative ledger residual after `time_s` of `d` at dt = `dt` (explicit dt_s).
+double residual_at(SceneDef d, double dt, double time_s) {
+  d.time_step.dt_s = dt;
+  Simulation sim = build_simulation(d);
+  RunDef r;
+  r.steps = static_cast<std::int64_t>(std::llround(time_s / dt));
+  run(sim, r);
+  return energies(sim).relative_residual();
+}
+
+double default_dt(const SceneDef& d) {
+  Simulation sim = build_simulation(d);
+  return time_step_s(sim);
+}
+
+/// One sphere (no pair contacts: only the wall kernel, whatever the pair kernel does)
+/// thrown spinning into a box: impacts, sliding, rolling, dashpots and local damping.
+SceneDef bouncing_sphere() {
+  MaterialDef m = material(1e5, 5e4, 0.3);
+  m.viscous.mode = ViscousDampingDef::Mode::ratio;
+  m.viscous.normal = 0.3;
+  m.viscous.tangential = 0.2;
+  SceneDef d = scene(m, {list_source({item({0.03, 0.05, 0.08}, 0.02, {1.2, 0.4, -0.5}, {0, 40, 0})})},
+                     {box({0, 0, 0}, {0.1, 0.1, 0.1})});
+  d.gravity_m_per_s2 = {0, 0, -9.81};
+  d.damping.local_alpha = 0.1;
+  return d;
+}
 
 TEST(EnergyBalance, UndampedFrictionlessGasConserves) {
   ParticleSourceDef s;
@@ -62,6 +95,60 @@ TEST(EnergyBalance, DampedSettlingLedgerCloses) {
   EXPECT_GT(e.viscous_dissipation, 0.0);
   EXPECT_GT(e.local_damping_dissipation, 0.0);
   EXPECT_LT(e.relative_residual(), kLedgerTol) << "residual " << e.residual() << " J of W_g " << e.work_gravity;
+  // Second-order ledger: 0.08 % measured (was 1.2 %).
+  EXPECT_LT(e.relative_residual(), 2e-3);
+}
+
+// Root cause of the former O(dt) residual: contact heat booked with v^{n-1/2} while the
+// leapfrog works through (v^{n-1/2} + v^{n+1/2})/2, and the tangential spring released
+// at separation not booked. Wall contacts only: the wall kernel books its share.
+TEST(EnergyBalance, WallContactLedgerIsSecondOrder) {
+  const SceneDef d = bouncing_sphere();
+  const double dt = default_dt(d);
+  // One body: which contact events fall on which step changes with dt, so a single
+  // halving is noisy (measured ratios 2.3-8.8 between dt and dt/8); over two halvings
+  // r(dt)/r(dt/4) = 12.2 (ideal 16), asserted > kOrderRatio^2.
+  const double r1 = residual_at(d, dt, 0.4), r4 = residual_at(d, 0.25 * dt, 0.4);
+  EXPECT_LT(r1, 5e-3);  // 3.2e-3 measured
+  EXPECT_GT(r1 / r4, kOrderRatio * kOrderRatio) << "r(dt) = " << r1 << ", r(dt/4) = " << r4;
+}
+
+// The same with sphere-sphere contacts: a damped, viscous, frictional settling bed.
+TEST(EnergyBalance, SettlingLedgerIsSecondOrder) {
+  const SceneDef d = settling_bed(60, 3, 0.2, true);
+  const double dt = default_dt(d);
+  const double r1 = residual_at(d, dt, 0.25), r2 = residual_at(d, 0.5 * dt, 0.25);
+  EXPECT_LT(r1, 3e-3);  // 1.5e-3 measured (r(dt/2) 3.9e-4, r(dt/4) 1.1e-4)
+  EXPECT_GT(r1 / r2, kOrderRatio) << "r(dt) = " << r1 << ", r(dt/2) = " << r2;
+}
+
+// Undamped, frictional: slip heat only (was 10 % at safety 0.2, halving with dt).
+TEST(EnergyBalance, FrictionalUndampedLedgerIsSecondOrder) {
+  const SceneDef d = settling_bed(60, 5, 0.0, false);
+  const double dt = default_dt(d);
+  const double r1 = residual_at(d, dt, 0.25), r2 = residual_at(d, 0.5 * dt, 0.25);
+  EXPECT_LT(r1, 1.5e-3);  // 5.7e-4 measured (r(dt/2) 2.1e-5, r(dt/4) 6.0e-6)
+  EXPECT_GT(r1 / r2, kOrderRatio) << "r(dt) = " << r1 << ", r(dt/2) = " << r2;
+}
+
+// A state read with overlaps (e.g. a packing file) stores elastic energy before any
+// force evaluation: the ledger must start from it. Two frictionless spheres overlapping
+// by 0.2 mm at rest, no gravity: the release turns k_n delta^2 / 2 into kinetic energy.
+TEST(EnergyBalance, InitialOverlapsStartTheLedger) {
+  const double d = 0.02, overlap = 2e-4, kn = 1e5;
+  SceneDef s = scene(material(kn, 0.0, 0.0), {list_source({item({0, 0, 0}, d), item({d - overlap, 0, 0}, d)})});
+  Simulation sim = build_simulation(s);
+  const EnergyLedger e0 = energies(sim);
+  EXPECT_NEAR(e0.initial_elastic, 0.5 * kn * overlap * overlap, 1e-3 * 0.5 * kn * overlap * overlap);
+  RunDef r;
+  r.steps = 2000;  // well past separation
+  run(sim, r);
+  const EnergyLedger e = energies(sim);
+  EXPECT_EQ(e.elastic_contact, 0.0);
+  // The given velocity is taken as v^{-1/2}, so the start is first order in dt: 0.14 %
+  // here at the default dt (before the fix the ledger missed all of it: 100 %).
+  EXPECT_NEAR(e.kinetic(), e0.initial_elastic, 5e-3 * e0.initial_elastic);
+  EXPECT_LT(e.relative_residual(), 5e-3);
 }
 
 TEST(EnergyBalance, MovingWallWorkEntersTheLedger) {
