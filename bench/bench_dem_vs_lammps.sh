@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
 # Peer benchmark (never part of ctest): voidspan vs LAMMPS on the same settled bed of
 # 10,000 spheres (bench/lammps/lammps_packed.in <-> data/examples/bench_packed_10000.json,
-# identical physics), on 1 and 2 threads/ranks; then voidspan alone on 10,000 two-sphere
-# clusters. Prints the machine, particle-steps/s, the voidspan/LAMMPS ratio, a physics
-# agreement check (contacts, kinetic energy after the run) and voidspan's stage costs.
+# identical physics), on 1 and 2 threads/ranks; then voidspan alone on a settled bed of
+# 10,000 two-sphere clusters (20,000 spheres, same contact law and steps). Prints the
+# machine, particle-steps/s, the voidspan/LAMMPS ratio, a physics agreement check
+# (contacts, kinetic energy after the run) and voidspan's stage costs.
 #
 #   bench/bench_dem_vs_lammps.sh [BUILD_DIR]     (default build/; needs a Release build)
+#
+# The cluster bed is prepared, untimed, by data/examples/bench_clusters_settle.json and
+# cached in $VOIDSPAN_BENCH_CACHE (default /tmp/voidspan_bench_cache), keyed by the
+# settling scene and the voidspan version; a cached checkpoint this build cannot read
+# (e.g. another checkpoint format) is settled again.
 #
 # Installs lammps, openmpi-bin and jq with apt-get when they are missing (needs root).
 set -euo pipefail
@@ -37,6 +43,26 @@ cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -1)
 echo "machine: $(nproc) cores, ${cpu:-unknown CPU}, $(uname -sr); load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "voidspan: $($VOIDSPAN --version)   LAMMPS: $(lmp -h | sed -n 's/^Large-scale Atomic[^-]*- //p' | head -1)"
 echo "case: $N_SPHERES spheres, $STEPS steps of 1e-5 s; clusters: data/examples/bench_clusters_10000.json (scratch: $WORK)"
+
+# --- cluster bed (untimed) ---------------------------------------------------------------
+# bench_clusters_10000.json restarts from the settling run's checkpoint. Its restart_from
+# is relative to data/examples; the timed runs use a copy pointing at the cached file.
+CACHE=${VOIDSPAN_BENCH_CACHE:-/tmp/voidspan_bench_cache}
+SETTLE=$ROOT/data/examples/bench_clusters_settle.json
+key=$( (cat "$SETTLE"; "$VOIDSPAN" --version) | sha256sum | cut -c1-16)
+settled=$CACHE/clusters_settled_$key.bin
+clusters_scene=$WORK/bench_clusters_10000.json
+jq --arg c "$settled" '.restart_from = $c' "$ROOT/data/examples/bench_clusters_10000.json" >"$clusters_scene"
+# --steps 0 only loads the checkpoint: exit 2 if it is missing or unreadable by this build.
+if ! "$VOIDSPAN" simulate "$clusters_scene" --steps 0 --out "$WORK/clusters_probe" >/dev/null 2>&1; then
+  echo "settling the cluster bed (untimed, cached as $settled) ..." >&2
+  mkdir -p "$CACHE"
+  "$VOIDSPAN" simulate "$SETTLE" --json --threads 2 --out "$WORK/clusters_settle" >"$WORK/clusters_settle.json" \
+    2>"$WORK/clusters_settle.err" || { echo "settling failed, see $WORK/clusters_settle.err" >&2; exit 1; }
+  cp "$WORK/clusters_settle/checkpoint.bin" "$settled.tmp" && mv "$settled.tmp" "$settled"
+  jq -r '"settled: \(.steps) steps (stop: \(.stop_reason)), \(.contacts) contacts, unbalanced-force ratio \(.unbalanced_force_ratio), \(.wall_time_s) s wall"' \
+    "$WORK/clusters_settle.json" >&2
+fi
 echo
 
 # --- LAMMPS ---------------------------------------------------------------------------
@@ -61,20 +87,21 @@ read -r l1_loop l1_ke l1_contacts l1_zmax <<<"$(run_lammps 1)"
 read -r l2_loop l2_ke l2_contacts l2_zmax <<<"$(run_lammps 2)"
 
 # --- voidspan ---------------------------------------------------------------------------
-run_voidspan() {  # $1 = scene, $2 = threads, $3 = tag; writes $WORK/$3.json and .err
-  "${run_env[@]}" "$VOIDSPAN" simulate "$ROOT/data/examples/$1" --json --threads "$2" --out "$WORK/$3" \
+run_voidspan() {  # $1 = scene path, $2 = threads, $3 = tag; writes $WORK/$3.json and .err
+  "${run_env[@]}" "$VOIDSPAN" simulate "$1" --json --threads "$2" --out "$WORK/$3" \
     >"$WORK/$3.json" 2>"$WORK/$3.err" || { echo "voidspan failed, see $WORK/$3.err" >&2; exit 1; }
 }
 run_env=(env)
 field() { jq -r ".$2" "$WORK/$1.json"; }
-run_voidspan bench_packed_10000.json 1 spheres_1
-run_voidspan bench_packed_10000.json 2 spheres_2
+spheres_scene=$ROOT/data/examples/bench_packed_10000.json
+run_voidspan "$spheres_scene" 1 spheres_1
+run_voidspan "$spheres_scene" 2 spheres_2
 # On a busy machine OpenMP's default spin-waiting starves; passive waiting shows how much.
 run_env=(env OMP_WAIT_POLICY=passive)
-run_voidspan bench_packed_10000.json 2 spheres_2p
+run_voidspan "$spheres_scene" 2 spheres_2p
 run_env=(env)
-run_voidspan bench_clusters_10000.json 1 clusters_1
-run_voidspan bench_clusters_10000.json 2 clusters_2
+run_voidspan "$clusters_scene" 1 clusters_1
+run_voidspan "$clusters_scene" 2 clusters_2
 
 # --- report -----------------------------------------------------------------------------
 pss() { awk -v n="$N_SPHERES" -v s="$STEPS" -v t="$1" 'BEGIN{printf "%.3g", n * s / t}'; }
@@ -86,13 +113,14 @@ for tag in spheres_1 spheres_2 spheres_2p clusters_1 clusters_2; do
   name="voidspan ${tag%_*}"
   [[ $tag == *p ]] && name="voidspan spheres, OMP passive"
   [[ $tag == clusters_* ]] && name="voidspan clusters ($(field $tag particles) sph.)"
-  row "$name" "$(field $tag threads)" "$(field $tag steps)" "$(printf %.3f "$(field $tag wall_time_s)")" \
+  row "$name" "$(field $tag threads)" "$(field $tag steps_run)" "$(printf %.3f "$(field $tag wall_time_s)")" \
     "$(printf %.3g "$(field $tag particle_steps_per_s)")" "$(field $tag contacts)" \
     "$(printf %.4g "$(field $tag kinetic_translational_J)")"
 done
 echo
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; }
 echo "speed ratio voidspan / LAMMPS (particle-steps/s): 1 thread $(ratio "$(field spheres_1 particle_steps_per_s)" "$(pss "$l1_loop")"), 2 threads vs 2 ranks $(ratio "$(field spheres_2 particle_steps_per_s)" "$(pss "$l2_loop")")"
+echo "contacts per sphere: spheres $(ratio "$(field spheres_1 contacts)" "$(field spheres_1 particles)"), clusters $(ratio "$(field clusters_1 contacts)" "$(field clusters_1 particles)") (a cluster is 2 spheres)"
 echo "voidspan scaling 1 -> 2 threads: spheres x$(ratio "$(field spheres_2 particle_steps_per_s)" "$(field spheres_1 particle_steps_per_s)"), clusters x$(ratio "$(field clusters_2 particle_steps_per_s)" "$(field clusters_1 particle_steps_per_s)")"
 echo
 

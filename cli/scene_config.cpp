@@ -229,6 +229,7 @@ void read_outputs(ObjectReader r, const std::string& base_dir, dem::OutputDef& o
   out.csv_every_steps = r.integer("csv_every_steps", NumberRule::count(0), 0);
   out.checkpoint_every_steps = r.integer("checkpoint_every_steps", NumberRule::count(0), 0);
   out.contacts_in_vtu = r.boolean("contacts_in_vtu", true);
+  out.energy_ledger = r.boolean("energy_ledger", true);
   r.finish();
 }
 

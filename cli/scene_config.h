@@ -15,7 +15,8 @@
 //       rate (normal_rate_per_s, tangential_rate_per_s)}
 //   sources[]: kind file (path) | random_cloud (seed, count, box_min_m, box_max_m,
 //       diameter_min_m, diameter_max_m, max_attempts_per_particle) | lattice (origin_m,
-//       counts, spacing_m, diameter_m) | list (items[]: position_m, diameter_m,
+//       counts, spacing_m, diameter_m; clusters: orientation [aligned] | random, seed,
+//       max_attempts_per_particle) | list (items[]: position_m, diameter_m,
 //       velocity_m_per_s, angular_velocity_rad_per_s, axis); material [first], mobility
 //       [free], shape [sphere] | cluster (cluster_shape {offsets_D, radii_D})
 //   walls[]: kind plane (point_m, normal) | box (min_m, max_m); name, material, velocity_m_per_s

@@ -22,6 +22,7 @@ constexpr double kMaxRandomSolidFraction = 0.64;
 struct ShapeExtent {
   double length = 1.0;        ///< largest extent (1 for a sphere, 1.5 for the default cluster)
   double min_volume = 1.0;    ///< lower bound of the solid volume / (pi/6 D^3)
+  double member = 1.0;        ///< largest member sphere diameter (1 for a sphere)
 };
 
 std::string three_digits(double v) {
@@ -63,12 +64,13 @@ ShapeExtent read_cluster_shape(ObjectReader r, dem::ClusterShapeDef& shape) {
   r.resolved()["offsets_D"] = shape.offsets;
   r.resolved()["radii_D"] = shape.radii;
   r.finish();
-  ShapeExtent e{0.0, 0.0};
+  ShapeExtent e{0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < std::min(shape.offsets.size(), shape.radii.size()); ++i) {
     const auto& o = shape.offsets[i];
     const double reach = std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) + shape.radii[i];
     e.length = std::max(e.length, 2 * reach);
     e.min_volume = std::max(e.min_volume, std::pow(2 * shape.radii[i], 3));  // one member alone
+    e.member = std::max(e.member, 2 * shape.radii[i]);
   }
   return e;
 }
@@ -130,6 +132,15 @@ void read_random_cloud(ObjectReader& r, const ShapeExtent& shape, dem::ParticleS
 }
 
 void read_lattice(ObjectReader& r, const ShapeExtent& shape, dem::ParticleSourceDef& s) {
+  // Random axes let clusters start closer than their length (a denser bed to settle).
+  if (s.clusters) {
+    s.random_orientation = r.choice("orientation", {"aligned", "random"}, "aligned") == "random";
+    s.seed = static_cast<std::uint64_t>(r.integer("seed", NumberRule::count(0), 1));
+    s.max_attempts_per_particle = static_cast<int>(r.integer("max_attempts_per_particle", NumberRule::count(1), 1000));
+  } else if (r.present("orientation")) {
+    r.mark_known("orientation");
+    if (r.given("orientation")) r.errors().add(r.child_pointer("orientation"), "only applies with \"shape\": \"cluster\"");
+  }
   if (auto o = vec3(r, "origin_m", "m", NumberRule::any(), std::nullopt)) s.origin = *o;
   const Json* c = r.raw("counts");
   const std::string pc = r.child_pointer("counts");
@@ -145,10 +156,14 @@ void read_lattice(ObjectReader& r, const ShapeExtent& shape, dem::ParticleSource
   }
   s.spacing_m = r.number("spacing_m", "m", NumberRule::positive());
   s.diameter_m = r.number("diameter_m", "m", NumberRule::positive());
-  if (s.spacing_m > 0 && s.diameter_m > 0 && s.spacing_m < shape.length * s.diameter_m) {
+  // Aligned: neighbours must not overlap whatever the shape. Random: the generator
+  // turns each cluster until it fits, which needs at least one member diameter.
+  const double min_spacing = (s.random_orientation ? shape.member : shape.length) * s.diameter_m;
+  if (s.spacing_m > 0 && s.diameter_m > 0 && s.spacing_m < min_spacing) {
     r.errors().add(r.child_pointer("spacing_m"),
-                   "must be >= the particle length " + format_number(shape.length * s.diameter_m) +
-                       " m so that lattice neighbours do not overlap, got " + format_number(s.spacing_m));
+                   "must be >= the " + std::string(s.random_orientation ? "largest member diameter " : "particle length ") +
+                       format_number(min_spacing) + " m so that lattice neighbours do not overlap, got " +
+                       format_number(s.spacing_m));
   }
 }
 

@@ -63,7 +63,7 @@ const char* reason_name(dem::StopReason r) {
   return "unknown";
 }
 
-Json summary_json(const dem::Simulation& sim, const dem::RunSummary& s, int threads,
+Json summary_json(const dem::Simulation& sim, const dem::RunSummary& s, int threads, bool ledger,
                   const std::string& out_dir) {
   const auto p = dem::particles(sim);
   double max_z = p.size() ? -1e300 : 0.0;
@@ -81,7 +81,8 @@ Json summary_json(const dem::Simulation& sim, const dem::RunSummary& s, int thre
   j["kinetic_energy_J"] = e.kinetic();
   j["kinetic_translational_J"] = e.kinetic_translational;
   j["elastic_energy_J"] = e.elastic_contact;
-  j["energy_relative_residual"] = e.relative_residual();
+  // Without the ledger the dissipation terms are not tracked: no residual to report.
+  j["energy_relative_residual"] = ledger ? Json(e.relative_residual()) : Json(nullptr);
   j["unbalanced_force_ratio"] = s.final_unbalanced_force_ratio;
   j["max_z_m"] = max_z;
   j["stop_reason"] = reason_name(s.reason);
@@ -125,7 +126,7 @@ int simulate(const SimulateOptions& opt) {
     throw InputError(opt.scene + ": " + e.what());
   }
 
-  const Json j = summary_json(sim, summary, def.threads, dir);
+  const Json j = summary_json(sim, summary, def.threads, def.output.energy_ledger, dir);
   // With --json stdout carries only the summary object; the human report goes to stderr.
   std::ostream& report = opt.json ? std::cerr : std::cout;
   report << "voidspan: " << j["steps_run"] << " steps (stop: " << j["stop_reason"].get<std::string>()

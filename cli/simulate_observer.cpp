@@ -72,9 +72,13 @@ void SimulateObserver::on_warning(const dem::Simulation& s, const std::string& m
 
 void SimulateObserver::on_finish(const dem::Simulation& s, const dem::RunSummary&) {
   progress_.finish();
-  // The last state is always in the series, whatever the intervals.
+  // The last state is always in the series, whatever the intervals. The checkpoint
+  // too: a run stopped by the unbalanced-force ratio (a settling run that a later scene
+  // restarts from) rarely ends on a multiple of checkpoint_every_steps.
   write_frame(s);
   write_row(s);
+  if (def_.output.checkpoint_every_steps > 0 && dem::step_count(s) % def_.output.checkpoint_every_steps != 0)
+    write_checkpoint(s);
 }
 
 void SimulateObserver::write_frame(const dem::Simulation& s) {

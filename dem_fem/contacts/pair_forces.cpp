@@ -6,6 +6,7 @@
 
 #include <omp.h>
 
+#include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/contacts/cundall_strack.h"
 #include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/simulation_state.h"
@@ -93,25 +94,6 @@ VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams
       c.gsz[q] = gs * kin.nz;
     }
   }
-}
-
-/// Scatter blocks [first, last) of thread t of nt: contiguous runs of about equal pair
-/// counts, so the threads finish together. Which thread runs a block does not change any
-/// sum, so results stay independent of the thread count.
-std::pair<std::size_t, std::size_t> thread_blocks(const std::uint32_t* ib, std::size_t n, std::size_t nblocks, int t,
-                                                  int nt) {
-  const auto start = [&](int u) -> std::size_t {
-    if (u <= 0) return 0;
-    if (u >= nt) return nblocks;
-    const double target = static_cast<double>(ib[n]) * u / nt;
-    std::size_t lo = 0, hi = nblocks;  // first block whose pairs start at or after target
-    while (lo < hi) {
-      const std::size_t mid = (lo + hi) / 2;
-      if (static_cast<double>(ib[mid * kScatterBlock]) < target) lo = mid + 1; else hi = mid;
-    }
-    return lo;
-  };
-  return {start(t), start(t + 1)};
 }
 
 template <bool Viscous, bool Zeta, bool Ledger, bool Single>

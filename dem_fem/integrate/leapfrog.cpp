@@ -1,9 +1,12 @@
 #include "dem_fem/integrate/leapfrog.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/scene/errors.h"
 #include "dem_fem/scene/simulation_state.h"
 
@@ -101,9 +104,17 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
   const long nblk = std::max(0L, b1 - b0);
   std::vector<BlockSums>& blocks = s.integrate_blocks;
   blocks.assign(static_cast<std::size_t>(nblk), BlockSums{});
-#pragma omp parallel for schedule(static) num_threads(s.threads) if ((last - first) >= s.parallel_min_light)
-  for (long b = 0; b < nblk; ++b) {
-    BlockSums bs;
+  const std::uint32_t* ib = s.pairs.i_begin.data();
+  const std::size_t n = p.size();
+#pragma omp parallel num_threads(s.threads) if ((last - first) >= s.parallel_min_light)
+  {
+    // The pair kernel's split of the spheres (block_partition.h): this core's caches
+    // already hold their forces. A reduce block never straddles two threads' ranges.
+    const auto [lo, hi] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads());
+    for (long b = 0; b < nblk; ++b) {
+      const std::size_t start = static_cast<std::size_t>(b0 + b) * kReduceBlock;
+      if (start < lo || start >= hi) continue;
+      BlockSums bs;
     const std::size_t i0 = std::max(first, static_cast<std::size_t>(b0 + b) * kReduceBlock);
     const std::size_t i1 = std::min(last, static_cast<std::size_t>(b0 + b + 1) * kReduceBlock);
     double max_d2 = 0.0;
@@ -135,6 +146,7 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
     bs.max_disp2 = max_d2;
     bs.outside = outside;
     blocks[static_cast<std::size_t>(b)] = bs;
+    }
   }
   for (const BlockSums& bs : blocks) {
     out.gravity += bs.gravity;

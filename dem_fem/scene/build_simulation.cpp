@@ -240,21 +240,26 @@ void build_stages(SimulationState& s) {
   L.add("domain", &domain_check_stage);
 }
 
+/// A given /time_step/dt_s replaces the default (or, on a restart, the checkpoint's
+/// step) once it passes the stability check.
+void apply_given_time_step(SimulationState& s) {
+  if (!s.def.time_step.dt_s) return;
+  const double dt = *s.def.time_step.dt_s;
+  if (dt > s.dt_estimate.critical_s) {
+    std::ostringstream os;
+    os << "/time_step/dt_s = " << dt << " s is above the stable limit " << s.dt_estimate.critical_s << " s set by "
+       << (s.dt_estimate.limiting_is_cluster ? "cluster" : "sphere") << " id " << s.dt_estimate.limiting_id
+       << " (material \"" << s.dt_estimate.limiting_material << "\", " << s.dt_estimate.limiting_dof
+       << "); use dt <= " << s.dt_estimate.critical_s << " s or omit dt_s (default " << s.dt << " s)";
+    throw SceneError(os.str());
+  }
+  s.dt = dt;
+}
+
 void choose_time_step(SimulationState& s) {
   s.dt = default_time_step(s, s.def.time_step.safety_factor);
   s.dt_estimate = estimate_critical_time_step(s);
-  if (s.def.time_step.dt_s) {
-    const double dt = *s.def.time_step.dt_s;
-    if (dt > s.dt_estimate.critical_s) {
-      std::ostringstream os;
-      os << "/time_step/dt_s = " << dt << " s is above the stable limit " << s.dt_estimate.critical_s << " s set by "
-         << (s.dt_estimate.limiting_is_cluster ? "cluster" : "sphere") << " id " << s.dt_estimate.limiting_id
-         << " (material \"" << s.dt_estimate.limiting_material << "\", " << s.dt_estimate.limiting_dof
-         << "); use dt <= " << s.dt_estimate.critical_s << " s or omit dt_s (default " << s.dt << " s)";
-      throw SceneError(os.str());
-    }
-    s.dt = dt;
-  }
+  apply_given_time_step(s);
   s.dt_estimate.chosen_s = s.dt;
 }
 
@@ -326,10 +331,13 @@ Simulation build_simulation(const SceneDef& def) {
     // Everything derived from particles (skin, largest radius, domain, dt, Verlet
     // reference state, stage list) comes from the restored state, not from the
     // scene's sources: a restart scene may have none. Restoring replaces the stores.
+    // A dt_s given by the restart scene overrides the checkpoint's step (e.g. a bed
+    // settled with a long step, then run with a short one).
     read_checkpoint(sim, *def.restart_from);  // restores the ledger too
     check_restored_state(s, *def.restart_from);
     check_neighbor_grid(s, "/restart_from");
     s.dt_estimate = estimate_critical_time_step(s);
+    apply_given_time_step(s);
     s.dt_estimate.chosen_s = s.dt;
     build_stages(s);
     return sim;

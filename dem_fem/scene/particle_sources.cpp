@@ -1,5 +1,6 @@
 #include "dem_fem/scene/particle_sources.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -147,6 +148,46 @@ void random_cloud(const ParticleSourceDef& src, const std::string& field, const 
   }
 }
 
+/// Simple cubic lattice. Spheres and aligned clusters cannot overlap (the reader keeps
+/// the spacing >= the particle length). Randomly oriented clusters may sit closer: each
+/// gets random axes until one misses the members already placed on the lattice.
+void lattice(const ParticleSourceDef& src, const std::string& field, const ResolvedShape& shape, BodySpec proto,
+             std::vector<BodySpec>& out) {
+  const bool random = src.clusters && src.random_orientation;
+  RandomStream rng(src.seed);
+  double member_d = 0.0;  // largest member diameter: the overlap grid's cell size
+  for (double r : shape.radii) member_d = std::max(member_d, 2.0 * r * src.diameter_m);
+  OverlapGrid grid(std::max(member_d, 1e-12));
+  for (int i = 0; i < src.counts[0]; ++i)
+    for (int j = 0; j < src.counts[1]; ++j)
+      for (int l = 0; l < src.counts[2]; ++l) {
+        BodySpec b = proto;
+        b.position = {src.origin[0] + i * src.spacing_m, src.origin[1] + j * src.spacing_m,
+                      src.origin[2] + l * src.spacing_m};
+        b.diameter = src.diameter_m;
+        if (random) {
+          std::vector<Vec3d> pos;
+          bool placed = false;
+          for (int attempt = 0; attempt < src.max_attempts_per_particle && !placed; ++attempt) {
+            b.axis = random_axis(rng);
+            pos = member_world_positions(shape, b.diameter, cluster_orientation(shape, b.axis), b.position);
+            placed = true;
+            for (std::size_t m = 0; m < pos.size() && placed; ++m)
+              placed = !grid.overlaps(pos[m], shape.radii[m] * b.diameter);
+          }
+          if (!placed) {
+            std::ostringstream os;
+            os << field << ": lattice site [" << i << ", " << j << ", " << l << "]: no random orientation misses the "
+               << "clusters placed before after " << src.max_attempts_per_particle
+               << " attempts; enlarge spacing_m or max_attempts_per_particle";
+            throw SceneError(os.str());
+          }
+          for (std::size_t m = 0; m < pos.size(); ++m) grid.add(pos[m], shape.radii[m] * b.diameter);
+        }
+        out.push_back(b);
+      }
+}
+
 }  // namespace
 
 std::vector<BodySpec> generate_bodies(const SceneDef& def, const std::vector<ResolvedShape>& shapes) {
@@ -162,17 +203,7 @@ std::vector<BodySpec> generate_bodies(const SceneDef& def, const std::vector<Res
         random_cloud(src, field, shapes[k], proto, before, shapes, out);
         break;
       }
-      case ParticleSourceDef::Kind::lattice:
-        for (int i = 0; i < src.counts[0]; ++i)
-          for (int j = 0; j < src.counts[1]; ++j)
-            for (int l = 0; l < src.counts[2]; ++l) {
-              BodySpec b = proto;
-              b.position = {src.origin[0] + i * src.spacing_m, src.origin[1] + j * src.spacing_m,
-                            src.origin[2] + l * src.spacing_m};
-              b.diameter = src.diameter_m;
-              out.push_back(b);
-            }
-        break;
+      case ParticleSourceDef::Kind::lattice: lattice(src, field, shapes[k], proto, out); break;
       case ParticleSourceDef::Kind::list:
         for (const auto& it : src.items) {
           BodySpec b = proto;

@@ -73,6 +73,10 @@ struct ParticleSourceDef {
   std::array<int, 3> counts{1, 1, 1};
   double spacing_m = 0.02;
   double diameter_m = 0.02;
+  /// Lattice clusters: seeded random axes (`seed`, `max_attempts_per_particle`), each
+  /// redrawn until it misses the clusters placed before, so the spacing may go below
+  /// the cluster length (denser start). false = every axis along z.
+  bool random_orientation = false;
 
   // list: explicit particles (tests, small scenes): centre, diameter, velocity, spin.
   struct Item {

@@ -13,18 +13,36 @@ endfunction()
 
 # Every scene example validates; the small ones run to the end, the 10,000-particle
 # benchmarks run a few steps (their full runs belong to bench/, not the test suite).
+# An example that restarts from another example's checkpoint (restart_source_<stem>)
+# is tested as a copy whose restart_from points at the checkpoint that the other
+# example's run test writes (a fixture), since a fresh clone has none.
+set(restart_source_bench_clusters_10000 bench_clusters_settle)
 file(GLOB scene_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/*scene*.json
      ${PROJECT_SOURCE_DIR}/data/examples/bench_*.json)
 foreach(f ${scene_examples})
   get_filename_component(stem ${f} NAME_WE)
-  voidspan_scene_test(check_${stem} EXIT 0 ARGS check ${f} OUT "\"kind\": \"scene\"")
+  set(scene ${f})
+  if(DEFINED restart_source_${stem})
+    file(READ ${f} json)
+    string(JSON json SET "${json}" restart_from "\"${VOIDSPAN_SCENE_OUT}/run_${restart_source_${stem}}/checkpoint.bin\"")
+    set(scene ${CMAKE_CURRENT_BINARY_DIR}/restart_examples/${stem}.json)
+    file(WRITE ${scene} "${json}")
+  endif()
+  voidspan_scene_test(check_${stem} EXIT 0 ARGS check ${scene} OUT "\"kind\": \"scene\"")
   set(out ${VOIDSPAN_SCENE_OUT}/run_${stem})
   set(extra)
   if(stem MATCHES "^bench_")
     set(extra --steps 10 --threads 2)
   endif()
-  voidspan_scene_test(run_${stem} EXIT 0 ARGS simulate ${f} --out ${out} --json ${extra}
+  voidspan_scene_test(run_${stem} EXIT 0 ARGS simulate ${scene} --out ${out} --json ${extra}
                       KEYS ${VOIDSPAN_SUMMARY_KEYS} FILES ${out}/resolved_config.json)
+endforeach()
+foreach(f ${scene_examples})  # after the loop: the source example's test may come later
+  get_filename_component(stem ${f} NAME_WE)
+  if(DEFINED restart_source_${stem})
+    set_tests_properties(scene_run_${restart_source_${stem}} PROPERTIES FIXTURES_SETUP checkpoint_${stem})
+    set_tests_properties(scene_check_${stem} scene_run_${stem} PROPERTIES FIXTURES_REQUIRED checkpoint_${stem})
+  endif()
 endforeach()
 
 set(s ${VOIDSPAN_SCENE_CASES})

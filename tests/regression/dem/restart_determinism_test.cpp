@@ -70,6 +70,32 @@ TEST(Restart, CheckpointRestartIsBitwiseIdentical) {
   std::remove(path.c_str());
 }
 
+TEST(Restart, AGivenTimeStepOverridesTheCheckpointsAndIsChecked) {
+  const std::string path = temp_path("voidspan_dem_restart_dt.ckpt");
+  Simulation first = build_simulation(mixed_scene(1));
+  steps(first, 50);
+  write_checkpoint(first, path);
+  const double dt0 = time_step_s(first);
+  SceneDef keep = mixed_scene(1);
+  keep.restart_from = path;
+  EXPECT_EQ(time_step_s(build_simulation(keep)), dt0);  // none given: the checkpoint's
+  SceneDef shorter = keep;
+  shorter.time_step.dt_s = 0.5 * dt0;
+  Simulation resumed = build_simulation(shorter);
+  EXPECT_EQ(time_step_s(resumed), 0.5 * dt0);
+  steps(resumed, 20);
+  EXPECT_EQ(step_count(resumed), 70);
+  SceneDef unstable = keep;
+  unstable.time_step.dt_s = 100.0 * dt0;
+  try {
+    build_simulation(unstable);
+    ADD_FAILURE() << "expected SceneError for a dt above the stable limit";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/time_step/dt_s"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
 TEST(Restart, TruncatedOrForeignFilesAreInputErrors) {
   const std::string path = temp_path("voidspan_dem_bad.ckpt");
   Simulation sim = build_simulation(mixed_scene(1));

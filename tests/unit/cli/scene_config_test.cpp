@@ -102,6 +102,7 @@ TEST(SceneConfig, MinimalSceneResolvesWithTheDocumentedDefaults) {
   EXPECT_EQ(r["output"]["csv_every_steps"], 0);
   EXPECT_EQ(r["output"]["checkpoint_every_steps"], 0);
   EXPECT_EQ(r["output"]["contacts_in_vtu"], true);
+  EXPECT_EQ(r["output"]["energy_ledger"], true);
 }
 
 TEST(SceneConfig, MinimalSceneFillsSceneDefInSI) {
@@ -146,7 +147,11 @@ TEST(SceneConfig, MinimalSceneFillsSceneDefInSI) {
   EXPECT_EQ(def.output.csv_every_steps, 0);
   EXPECT_EQ(def.output.checkpoint_every_steps, 0);
   EXPECT_TRUE(def.output.contacts_in_vtu);
+  EXPECT_TRUE(def.output.energy_ledger);
   EXPECT_FALSE(def.restart_from.has_value());
+  Json off = minimal();
+  off["output"] = {{"energy_ledger", false}};
+  EXPECT_FALSE(read_scene_config(off, "test.json").def.output.energy_ledger);
 }
 
 TEST(SceneConfig, ValuesAreTakenAsSIWithoutConversion) {
@@ -396,6 +401,38 @@ TEST(SceneConfig, MoreRangeAndStructureErrors) {
       << joined(lines);
 }
 
+TEST(SceneConfig, ClusterLatticeOrientation) {
+  Json doc = minimal();
+  doc["sources"] = Json::parse(R"([
+    {"kind": "lattice", "shape": "cluster", "orientation": "random", "seed": 9, "origin_m": [0, 0, 0],
+     "counts": [2, 2, 2], "spacing_m": 0.025, "diameter_m": 0.02},
+    {"kind": "lattice", "shape": "cluster", "origin_m": [1, 0, 0], "counts": [2, 2, 2], "spacing_m": 0.03,
+     "diameter_m": 0.02}
+  ])");
+  const dem::SceneDef def = read_scene_config(doc, "t").def;
+  ASSERT_EQ(def.sources.size(), 2u);
+  EXPECT_TRUE(def.sources[0].random_orientation);
+  EXPECT_EQ(def.sources[0].seed, 9u);
+  EXPECT_FALSE(def.sources[1].random_orientation) << "aligned (axis along z) is the default";
+
+  // Random axes only need one member diameter of spacing; aligned clusters need their
+  // length; spheres have no orientation.
+  doc["sources"] = Json::parse(R"([
+    {"kind": "lattice", "shape": "cluster", "orientation": "random", "origin_m": [0, 0, 0],
+     "counts": [2, 2, 2], "spacing_m": 0.019, "diameter_m": 0.02},
+    {"kind": "lattice", "shape": "cluster", "orientation": "aligned", "origin_m": [0, 0, 0],
+     "counts": [2, 2, 2], "spacing_m": 0.025, "diameter_m": 0.02},
+    {"kind": "lattice", "orientation": "random", "origin_m": [0, 0, 0], "counts": [2, 2, 2],
+     "spacing_m": 0.03, "diameter_m": 0.02}
+  ])");
+  const auto lines = error_lines(doc);
+  EXPECT_NE(error_at(lines, "/sources/0/spacing_m").find("largest member diameter"), std::string::npos) << joined(lines);
+  EXPECT_NE(error_at(lines, "/sources/1/spacing_m").find("particle length"), std::string::npos) << joined(lines);
+  EXPECT_NE(error_at(lines, "/sources/2/orientation").find("only applies with \"shape\": \"cluster\""),
+            std::string::npos)
+      << joined(lines);
+}
+
 TEST(SceneConfig, ImpossibleGeneratorRequestsAreInputErrors) {
   Json doc = minimal();
   doc["sources"] = Json::parse(R"([
@@ -536,16 +573,34 @@ TEST_F(SceneConfigPaths, RestartMayOmitTheSources) {
   EXPECT_EQ(cfg.resolved["sources"], Json::array());
 }
 
+/// An example that restarts from a checkpoint another example writes (absent in a
+/// fresh clone) points at an existing placeholder instead: reading a scene only checks
+/// that the file exists, the engine reads it.
+Json load_example(const std::string& path) {
+  Json doc = load_json_file(path);
+  if (doc.contains("restart_from")) {
+    const fs::path placeholder = fs::temp_directory_path() / "voidspan_example_restart_placeholder.bin";
+    std::ofstream(placeholder).put('\n');
+    doc["restart_from"] = placeholder.string();
+  }
+  return doc;
+}
+
 TEST(SceneConfig, BundledExampleScenesAreRead) {
   const std::string dir = std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/";
   for (const char* name : {"settle_small_scene.json", "clusters_small_scene.json", "bench_packed_10000.json",
-                           "bench_clusters_10000.json"}) {
+                           "bench_clusters_settle.json"}) {
     SCOPED_TRACE(name);
     const std::string path = dir + name;
     const SceneConfig cfg = read_scene_config(load_json_file(path), path);
     EXPECT_FALSE(cfg.def.sources.empty());
     EXPECT_EQ(cfg.resolved["kind"], "scene");
   }
+  // The cluster benchmark takes its particles from the settled checkpoint.
+  const std::string clusters = dir + "bench_clusters_10000.json";
+  const SceneConfig restart = read_scene_config(load_example(clusters), clusters);
+  EXPECT_TRUE(restart.def.sources.empty());
+  EXPECT_TRUE(restart.def.restart_from.has_value());
   const std::string packed = dir + "bench_packed_10000.json";
   const SceneConfig cfg = read_scene_config(load_json_file(packed), packed);
   EXPECT_EQ(cfg.def.sources[0].path,
@@ -634,7 +689,7 @@ TEST(SceneConfig, ResolvedConfigOfEveryExampleResolvesToItself) {
   ASSERT_GE(scenes.size(), 4u);
   for (const auto& path : scenes) {
     SCOPED_TRACE(path.string());
-    const Json first = read_scene_config(load_json_file(path.string()), path.string()).resolved;
+    const Json first = read_scene_config(load_example(path.string()), path.string()).resolved;
     // Through text, as a file would go: number formatting must survive too.
     const Json again = parse_json_text(first.dump(2), path.string());
     Json second;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <string>
 
@@ -70,6 +71,50 @@ TEST(SceneInput, ReadsTheBenchmarkFileFormat) {
   ASSERT_TRUE(std::ifstream(s.path).good()) << "the repo ships " << s.path;
   Simulation sim = build_simulation(scene(material(1e6, 5e5, 0.5), {s}));
   EXPECT_EQ(particles(sim).size(), 10000u);
+}
+
+ParticleSourceDef cluster_lattice(double spacing, std::uint64_t seed) {
+  ParticleSourceDef s;
+  s.kind = ParticleSourceDef::Kind::lattice;
+  s.clusters = true;
+  s.random_orientation = true;
+  s.seed = seed;
+  s.counts = {4, 4, 4};
+  s.spacing_m = spacing;
+  s.diameter_m = 0.02;
+  return s;
+}
+
+// A randomly oriented cluster lattice may be denser than the cluster length (1.5 D)
+// allows when aligned: every cluster is turned until it misses the ones before.
+TEST(SceneInput, RandomlyOrientedClusterLatticeHasNoOverlaps) {
+  const Simulation sim = build_simulation(scene(material(1e6, 5e5, 0.5), {cluster_lattice(0.028, 7)}));
+  const ParticleView p = particles(sim);
+  ASSERT_EQ(p.size(), 2u * 64u);
+  double min_gap = 1e300;
+  int tilted = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      if (p.cluster[i] == p.cluster[j]) {  // the two members of one cluster: its axis
+        if (std::abs(p.z[j] - p.z[i]) < 0.99 * 0.01) ++tilted;
+        continue;
+      }
+      const double d = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i], p.z[j] - p.z[i]);
+      min_gap = std::min(min_gap, d - p.radius[i] - p.radius[j]);
+    }
+  EXPECT_GE(min_gap, 0.0) << "members of different clusters overlap";
+  EXPECT_GT(tilted, 32) << "axes should be random, not all along z";
+  // Same seed, same lattice.
+  const Simulation again = build_simulation(scene(material(1e6, 5e5, 0.5), {cluster_lattice(0.028, 7)}));
+  const ParticleView q = particles(again);
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(q.x[i], p.x[i]);
+}
+
+TEST(SceneInput, TooDenseRandomLatticeIsAnInputError) {
+  // At 1.0 D no orientation of a 1.5 D cluster misses all six face neighbours.
+  ParticleSourceDef s = cluster_lattice(0.02, 1);
+  s.max_attempts_per_particle = 50;
+  expect_scene_error(scene(material(1e6, 5e5, 0.5), {s}), "/sources/0: lattice site");
 }
 
 TEST(SceneInput, StageListHoldsOnlyWhatTheSceneContains) {
