@@ -100,6 +100,13 @@ run_voidspan "$spheres_scene" 2 spheres_2
 run_env=(env OMP_WAIT_POLICY=passive)
 run_voidspan "$spheres_scene" 2 spheres_2p
 run_env=(env)
+# LAMMPS keeps no energy ledger; the same scene with output.energy_ledger false does
+# exactly the same mechanics without it (absolute packing path: the copy lives in $WORK).
+noledger_scene=$WORK/bench_packed_10000_noledger.json
+jq --arg p "$ROOT/data/packings/scene_packed_10000.txt" '.output.energy_ledger = false | .sources[0].path = $p' \
+  "$spheres_scene" >"$noledger_scene"
+run_voidspan "$noledger_scene" 1 nol_1
+run_voidspan "$noledger_scene" 2 nol_2
 run_voidspan "$clusters_scene" 1 clusters_1
 run_voidspan "$clusters_scene" 2 clusters_2
 
@@ -109,9 +116,10 @@ row() { printf "%-30s %7s %9s %10s %18s %10s %12s\n" "$@"; }
 row "case" "threads" "steps" "wall_s" "particle-steps/s" "contacts" "E_kin_J"
 row "LAMMPS spheres" "1 rank" $STEPS "$l1_loop" "$(pss "$l1_loop")" "$l1_contacts" "$l1_ke"
 row "LAMMPS spheres (mpirun)" "2 ranks" $STEPS "$l2_loop" "$(pss "$l2_loop")" "$l2_contacts" "$l2_ke"
-for tag in spheres_1 spheres_2 spheres_2p clusters_1 clusters_2; do
+for tag in spheres_1 spheres_2 spheres_2p nol_1 nol_2 clusters_1 clusters_2; do
   name="voidspan ${tag%_*}"
   [[ $tag == *p ]] && name="voidspan spheres, OMP passive"
+  [[ $tag == nol_* ]] && name="voidspan spheres, no ledger"
   [[ $tag == clusters_* ]] && name="voidspan clusters ($(field $tag particles) sph.)"
   row "$name" "$(field $tag threads)" "$(field $tag steps_run)" "$(printf %.3f "$(field $tag wall_time_s)")" \
     "$(printf %.3g "$(field $tag particle_steps_per_s)")" "$(field $tag contacts)" \
@@ -120,6 +128,7 @@ done
 echo
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; }
 echo "speed ratio voidspan / LAMMPS (particle-steps/s): 1 thread $(ratio "$(field spheres_1 particle_steps_per_s)" "$(pss "$l1_loop")"), 2 threads vs 2 ranks $(ratio "$(field spheres_2 particle_steps_per_s)" "$(pss "$l2_loop")")"
+echo "  without the energy ledger (LAMMPS has none): 1 thread $(ratio "$(field nol_1 particle_steps_per_s)" "$(pss "$l1_loop")"), 2 threads vs 2 ranks $(ratio "$(field nol_2 particle_steps_per_s)" "$(pss "$l2_loop")")"
 echo "contacts per sphere: spheres $(ratio "$(field spheres_1 contacts)" "$(field spheres_1 particles)"), clusters $(ratio "$(field clusters_1 contacts)" "$(field clusters_1 particles)") (a cluster is 2 spheres)"
 echo "voidspan scaling 1 -> 2 threads: spheres x$(ratio "$(field spheres_2 particle_steps_per_s)" "$(field spheres_1 particle_steps_per_s)"), clusters x$(ratio "$(field clusters_2 particle_steps_per_s)" "$(field clusters_1 particle_steps_per_s)")"
 echo
