@@ -37,12 +37,7 @@ void expect_identical(const SimulationState& a, const SimulationState& b) {
 }
 
 SceneDef mixed_scene(int threads) {
-  SceneDef d = settling_bed(120, 11, 0.1, true);
-  ParticleSourceDef c = d.sources[0];
-  c.clusters = true;
-  c.count = 30;
-  c.seed = 12;
-  d.sources.push_back(c);
+  SceneDef d = spheres_and_clusters(120, 11, 30, 12);
   d.neighbors.sort_every_rebuilds = 3;  // exercise the spatial sort + history permutation
   d.threads = threads;
   return d;

@@ -17,12 +17,7 @@ namespace {
 using namespace test;
 
 SceneDef clusters_and_spheres(int sort_every) {
-  SceneDef d = settling_bed(80, 31, 0.1, true);
-  ParticleSourceDef c = d.sources[0];
-  c.clusters = true;
-  c.count = 60;
-  c.seed = 32;
-  d.sources.push_back(c);
+  SceneDef d = spheres_and_clusters(80, 31, 60, 32);
   d.neighbors.sort_every_rebuilds = sort_every;
   return d;
 }

@@ -88,6 +88,18 @@ inline SceneDef settling_bed(int count, std::uint64_t seed, double alpha, bool v
   return d;
 }
 
+/// A settling bed of `spheres` spheres plus `clusters` two-sphere clusters (second
+/// random cloud in the same box, its own seed): the mixed scene of the regressions.
+inline SceneDef spheres_and_clusters(int spheres, std::uint64_t seed, int clusters, std::uint64_t cluster_seed) {
+  SceneDef d = settling_bed(spheres, seed, 0.1, true);
+  ParticleSourceDef c = d.sources[0];
+  c.clusters = true;
+  c.count = clusters;
+  c.seed = cluster_seed;
+  d.sources.push_back(c);
+  return d;
+}
+
 inline double norm(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
 
 }  // namespace voidspan::dem::test
