@@ -39,6 +39,7 @@ dem::io::Box SimulateObserver::drawing_box(const dem::Simulation& s) const {
 }
 
 void SimulateObserver::on_start(const dem::Simulation& s) {
+  start_step_ = dem::step_count(s);  // a restart starts counting from its checkpoint
   const auto& o = def_.output;
   if (o.vtu_every_steps > 0) {
     vtu_.emplace((fs::path(dir_) / "vtu").string(), o.contacts_in_vtu);
@@ -62,7 +63,7 @@ void SimulateObserver::on_step(const dem::Simulation& s) {
   if (vtu_ && n % o.vtu_every_steps == 0) write_frame(s);
   if (csv_ && n % o.csv_every_steps == 0) write_row(s);
   if (o.checkpoint_every_steps > 0 && n % o.checkpoint_every_steps == 0) write_checkpoint(s);
-  progress_.update(n, dem::time_s(s));
+  progress_.update(n - start_step_, dem::time_s(s));  // steps of this run, as planned
 }
 
 void SimulateObserver::on_warning(const dem::Simulation& s, const std::string& message) {

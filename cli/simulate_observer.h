@@ -44,6 +44,7 @@ class SimulateObserver final : public dem::Observer {
   std::optional<dem::io::TimeSeriesCsv> csv_;
   std::optional<dem::io::Box> box_;
   std::int64_t last_frame_ = -1, last_row_ = -1;
+  std::int64_t start_step_ = 0;  // step count when the run started (non-zero after a restart)
   std::vector<std::string> files_;
 };
 
