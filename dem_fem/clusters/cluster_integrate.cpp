@@ -136,7 +136,7 @@ void integrate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
 }
 
 template <bool Damped, bool Ledger>
-void cluster_integrate_blocks(SimulationState& s) {
+void cluster_integrate_stage(SimulationState& s) {
   const std::size_t n = s.clusters.size();
   const std::size_t nblocks = (n + kReduceBlock - 1) / kReduceBlock;
   std::vector<BlockSums>& blocks = s.integrate_blocks;  // reused: no allocation per step
@@ -158,11 +158,6 @@ void cluster_integrate_blocks(SimulationState& s) {
     s.neighbors.max_disp2 = std::max(s.neighbors.max_disp2, cs.max_disp2);
     s.left_domain = s.left_domain || cs.outside;
   }
-}
-
-template <bool Damped, bool Ledger>
-void cluster_integrate_stage(SimulationState& s) {
-  cluster_integrate_blocks<Damped, Ledger>(s);
 }
 
 }  // namespace

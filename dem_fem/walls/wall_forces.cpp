@@ -23,8 +23,7 @@ void wall_forces_stage(SimulationState& s) {
   double friction = 0.0, viscous = 0.0, centring = 0.0;
   // Second-order ledger (energy.h): per contact, the normal-spring force k_n delta and
   // the sticking-spring term k_t/2 |v_t dt|^2 of the time-centring.
-  constexpr bool centre = Ledger;
-  if (centre && s.wall_ledger_gn.size() != wc.size()) {
+  if (Ledger && s.wall_ledger_gn.size() != wc.size()) {
     s.wall_ledger_gn.assign(wc.size(), 0.0);
     s.wall_ledger_centring.assign(wc.size(), 0.0);
   }
@@ -90,16 +89,8 @@ void wall_forces_stage(SimulationState& s) {
       if constexpr (Ledger) {
         wc.diss_friction[k] = diss.friction;
         wc.diss_viscous[k] = diss.viscous;
-        if (centre) {
-          s.wall_ledger_gn[k] = pp.kn * delta;
-          // Sticking: the law books -F_t . v_t dt = dE_spring + c_t |v_t|^2 dt + k_t/2 |v_t dt|^2
-          // and keeps the last term out of the heat (it is the spring's quadrature error);
-          // the time-centring of F_t (integrators) contains its opposite, so it is added
-          // here. While sliding the law books all of -F_t . v_t dt, nothing to add.
-          const double vn = kin.vx * kin.nx + kin.vy * kin.ny + kin.vz * kin.nz;
-          const double tx = kin.vx - vn * kin.nx, ty = kin.vy - vn * kin.ny, tz = kin.vz - vn * kin.nz;
-          s.wall_ledger_centring[k] = f.sliding ? 0.0 : 0.5 * pp.kt * (tx * tx + ty * ty + tz * tz) * dt * dt;
-        }
+        s.wall_ledger_gn[k] = pp.kn * delta;
+        s.wall_ledger_centring[k] = diss.centring;  // the law's sticking-spring term (energy.h)
       }
       p.fx[i] += wc.fx[k];
       p.fy[i] += wc.fy[k];

@@ -21,20 +21,6 @@ namespace {
 using namespace test;
 constexpr int kSteps = 1500;  // crosses several rebuilds and spatial sorts
 
-void expect_identical(const SimulationState& a, const SimulationState& b) {
-  ASSERT_EQ(a.step, b.step);
-  EXPECT_TRUE(same(a.p.x, b.p.x) && same(a.p.y, b.p.y) && same(a.p.z, b.p.z)) << "positions";
-  EXPECT_TRUE(same(a.p.vx, b.p.vx) && same(a.p.vy, b.p.vy) && same(a.p.vz, b.p.vz)) << "velocities";
-  EXPECT_TRUE(same(a.p.wx, b.p.wx) && same(a.p.wy, b.p.wy) && same(a.p.wz, b.p.wz)) << "spins";
-  EXPECT_TRUE(same(a.cold.id, b.cold.id)) << "order";
-  EXPECT_TRUE(same(a.pairs.i, b.pairs.i) && same(a.pairs.j, b.pairs.j)) << "pair list";
-  EXPECT_TRUE(same(a.pairs.xix, b.pairs.xix) && same(a.pairs.xiy, b.pairs.xiy) && same(a.pairs.xiz, b.pairs.xiz))
-      << "pair history";
-  EXPECT_TRUE(same(a.wall_contacts.xix, b.wall_contacts.xix) && same(a.wall_contacts.xiz, b.wall_contacts.xiz))
-      << "wall history";
-  EXPECT_TRUE(same(a.clusters.qw, b.clusters.qw) && same(a.clusters.Lx, b.clusters.Lx)) << "clusters";
-  EXPECT_EQ(std::memcmp(&a.energy, &b.energy, sizeof a.energy), 0) << "ledger";
-}
 
 SceneDef mixed_scene(int threads) {
   SceneDef d = spheres_and_clusters(120, 11, 30, 12);
