@@ -304,7 +304,6 @@ void pair_gather_stage(SimulationState& s) {
   ParticleStore& p = s.p;
   const PairStore& ps = s.pairs;
   const std::size_t n = p.size();
-  const std::size_t nblocks = (n + kScatterBlock - 1) / kScatterBlock;
   const std::uint32_t* __restrict ib = ps.i_begin.data();
   const std::uint32_t* __restrict jb = ps.j_begin.data();
   const std::uint32_t* __restrict jsl = ps.j_slots.data();
@@ -315,14 +314,16 @@ void pair_gather_stage(SimulationState& s) {
   double* __restrict tx = p.tx.data();
   double* __restrict ty = p.ty.data();
   double* __restrict tz = p.tz.data();
+  double* __restrict lgx = s.ledger_gx.empty() ? nullptr : s.ledger_gx.data();
+  double* __restrict lgy = s.ledger_gy.data();
+  double* __restrict lgz = s.ledger_gz.data();
   bool bad = false;
   // Same sphere ranges per thread as the pair stage (the forces are in that core's
   // cache). The finite check of the step is fused here: every sphere's force passes.
 #pragma omp parallel num_threads(s.threads) reduction(|| : bad) if (n >= s.parallel_min)
   {
-    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads());
-    const std::size_t last = std::min(n, blast * kScatterBlock);
-    for (std::size_t i = bfirst * kScatterBlock; i < last; ++i) {
+    const auto [first, last] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads());
+    for (std::size_t i = first; i < last; ++i) {
       double Fx = fx[i], Fy = fy[i], Fz = fz[i], Tx = tx[i], Ty = ty[i], Tz = tz[i];
       for (std::uint32_t q = jb[i]; q < jb[i + 1]; ++q) {
         const JSide& o = cjs[jsl[q]];
@@ -332,10 +333,10 @@ void pair_gather_stage(SimulationState& s) {
         Tx += o.tx;
         Ty += o.ty;
         Tz += o.tz;
-        if (!s.ledger_gx.empty()) {
-          s.ledger_gx[i] += o.gx;
-          s.ledger_gy[i] += o.gy;
-          s.ledger_gz[i] += o.gz;
+        if (lgx) {  // normal-spring sums of the second-order ledger
+          lgx[i] += o.gx;
+          lgy[i] += o.gy;
+          lgz[i] += o.gz;
         }
       }
       fx[i] = Fx;
