@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "dem_fem/contacts/block_partition.h"
+#include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/errors.h"
 #include "dem_fem/scene/simulation_state.h"
 
@@ -16,12 +18,21 @@ namespace {
 
 /// Cundall local damping of one force component; returns the damped force.
 /// The sign uses v^{n-1/2} (the classical form, fem-dem §3.4).
+/// Written with sign(v) in {-1, 0, 1} as a product, not a branch, so the integration loop
+/// vectorises; for finite f it is bitwise the branchy f - d / f + d / f.
 inline double local_damp(double f, double v, double alpha) {
   const double d = alpha * std::fabs(f);
-  return v > 0.0 ? f - d : (v < 0.0 ? f + d : f);
+  const double sign = (v > 0.0 ? 1.0 : 0.0) - (v < 0.0 ? 1.0 : 0.0);
+  return f - sign * d;
 }
 
 enum class Dofs { all, translation, vertical };
+
+/// The step's scalars, passed by value into the vectorised loop.
+struct StepConstants {
+  double dt, alpha, gx, gy, gz;
+  double lo[3], hi[3];  // domain box
+};
 
 
 // Second-order ledger: time-centring of the contact work (derivation in energy.h).
@@ -70,36 +81,139 @@ inline void spin(double t_contact, double ii, double dt, double alpha, double& w
   if constexpr (Ledger) bs.centring -= t_contact * (w - w_old) * 0.5 * dt;
 }
 
+/// Pointers into the stores for one integrated range.
+struct SphereArrays {
+  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
+  const double *fx, *fy, *fz, *tx, *ty, *tz, *im, *ii, *x0, *y0, *z0;
+  double *gsx, *gsy, *gsz;  // normal-spring sums (ledger only)
+};
+
+/// Per-sphere terms of one reduce block, written by the update loop and summed after it:
+/// with no reduction inside, the update loop vectorises (the leapfrog is a few flops per
+/// load, so scalar code was latency-bound on its chains of ledger adds).
+struct alignas(64) BlockTerms {
+  double gravity[kReduceBlock], damping[kReduceBlock], centring[kReduceBlock], disp2[kReduceBlock];
+  std::uint8_t outside[kReduceBlock];
+};
+
+/// Integrates spheres [i0, i1) of one reduce block, leaving the per-sphere ledger terms,
+/// squared displacements since the Verlet build and outside flags in t[0 .. i1 - i0).
+template <Dofs D, bool Damped, bool Ledger>
+VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstants& c, std::size_t i0, std::size_t i1,
+                                       BlockTerms& t) {
+  double* __restrict x = a.x;
+  double* __restrict y = a.y;
+  double* __restrict z = a.z;
+  double* __restrict vx = a.vx;
+  double* __restrict vy = a.vy;
+  double* __restrict vz = a.vz;
+  double* __restrict wx = a.wx;
+  double* __restrict wy = a.wy;
+  double* __restrict wz = a.wz;
+  const double* __restrict fx = a.fx;
+  const double* __restrict fy = a.fy;
+  const double* __restrict fz = a.fz;
+  const double* __restrict tx = a.tx;
+  const double* __restrict ty = a.ty;
+  const double* __restrict tz = a.tz;
+  const double* __restrict im_ = a.im;
+  const double* __restrict ii_ = a.ii;
+  const double* __restrict x0 = a.x0;
+  const double* __restrict y0 = a.y0;
+  const double* __restrict z0 = a.z0;
+  double* __restrict gsx = a.gsx;
+  double* __restrict gsy = a.gsy;
+  double* __restrict gsz = a.gsz;
+  double* __restrict tg = t.gravity;
+  double* __restrict td = t.damping;
+  double* __restrict tc = t.centring;
+  double* __restrict t2 = t.disp2;
+  std::uint8_t* __restrict to = t.outside;
+  const double dt = c.dt, alpha = c.alpha;
+#pragma GCC ivdep
+  for (std::size_t i = i0; i < i1; ++i) {
+    const std::size_t q = i - i0;
+    const double im = im_[i];
+    double gs[3] = {0.0, 0.0, 0.0};
+    if constexpr (Ledger) {
+      gs[0] = gsx[i];
+      gs[1] = gsy[i];
+      gs[2] = gsz[i];
+      gsx[i] = gsy[i] = gsz[i] = 0.0;  // cleared for the next step's kernels
+    }
+    BlockSums one;
+    if constexpr (D != Dofs::vertical) {
+      advance<Damped, Ledger>(fx[i], gs[0], im, c.gx, dt, alpha, vx[i], x[i], one);
+      advance<Damped, Ledger>(fy[i], gs[1], im, c.gy, dt, alpha, vy[i], y[i], one);
+    }
+    advance<Damped, Ledger>(fz[i], gs[2], im, c.gz, dt, alpha, vz[i], z[i], one);
+    if constexpr (D == Dofs::all) {
+      const double ii = ii_[i];
+      spin<Damped, Ledger>(tx[i], ii, dt, alpha, wx[i], one);
+      spin<Damped, Ledger>(ty[i], ii, dt, alpha, wy[i], one);
+      spin<Damped, Ledger>(tz[i], ii, dt, alpha, wz[i], one);
+    }
+    if constexpr (Ledger) {
+      tg[q] = one.gravity;
+      td[q] = one.damping;
+      tc[q] = one.centring;
+    }
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+    t2[q] = dx * dx + dy * dy + dz * dz;
+    // & not &&: no branch in the loop (NaN compares false, so it counts as outside).
+    const bool inside = (x[i] >= c.lo[0]) & (x[i] <= c.hi[0]) & (y[i] >= c.lo[1]) & (y[i] <= c.hi[1]) &
+                        (z[i] >= c.lo[2]) & (z[i] <= c.hi[2]);
+    to[q] = inside ? 0 : 1;
+  }
+}
+
+/// Sums the block's per-sphere terms in kLanes interleaved partial sums, combined in lane
+/// order: a fixed order (the blocks do not depend on the thread count) that vectorises.
+template <bool Ledger>
+BlockSums reduce_block(BlockTerms& t, std::size_t nq) {
+  constexpr std::size_t kLanes = 8;
+  const std::size_t padded = (nq + kLanes - 1) / kLanes * kLanes;
+  for (std::size_t q = nq; q < padded; ++q) {
+    t.gravity[q] = t.damping[q] = t.centring[q] = t.disp2[q] = 0.0;
+    t.outside[q] = 0;
+  }
+  double g[kLanes] = {}, d[kLanes] = {}, c[kLanes] = {}, m[kLanes] = {};
+  unsigned o = 0;
+  for (std::size_t q = 0; q < padded; q += kLanes) {
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      if constexpr (Ledger) {
+        g[l] += t.gravity[q + l];
+        d[l] += t.damping[q + l];
+        c[l] += t.centring[q + l];
+      }
+      m[l] = m[l] < t.disp2[q + l] ? t.disp2[q + l] : m[l];
+      o |= t.outside[q + l];
+    }
+  }
+  BlockSums bs;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    bs.gravity += g[l];
+    bs.damping += d[l];
+    bs.centring += c[l];
+    bs.max_disp2 = std::max(bs.max_disp2, m[l]);
+  }
+  bs.outside = o != 0;
+  return bs;
+}
+
 template <Dofs D, bool Damped, bool Ledger>
 void integrate_range(SimulationState& s, std::size_t first, std::size_t last, BlockSums& out) {
   ParticleStore& p = s.p;
   const NeighborState& nb = s.neighbors;
-  const double dt = s.dt, alpha = s.local_alpha, gx = s.gx, gy = s.gy, gz = s.gz;
-  const double lo0 = s.domain_min[0], lo1 = s.domain_min[1], lo2 = s.domain_min[2];
-  const double hi0 = s.domain_max[0], hi1 = s.domain_max[1], hi2 = s.domain_max[2];
-  double* __restrict x = p.x.data();
-  double* __restrict y = p.y.data();
-  double* __restrict z = p.z.data();
-  double* __restrict vx = p.vx.data();
-  double* __restrict vy = p.vy.data();
-  double* __restrict vz = p.vz.data();
-  double* __restrict wx = p.wx.data();
-  double* __restrict wy = p.wy.data();
-  double* __restrict wz = p.wz.data();
-  const double* __restrict fx = p.fx.data();
-  const double* __restrict fy = p.fy.data();
-  const double* __restrict fz = p.fz.data();
-  const double* __restrict tx = p.tx.data();
-  const double* __restrict ty = p.ty.data();
-  const double* __restrict tz = p.tz.data();
-  const double* __restrict im_ = p.inv_mass.data();
-  const double* __restrict ii_ = p.inv_inertia.data();
-  const double* __restrict x0 = nb.x0.data();
-  const double* __restrict y0 = nb.y0.data();
-  const double* __restrict z0 = nb.z0.data();
-  double* __restrict gsx = Ledger ? s.ledger_gx.data() : nullptr;
-  double* __restrict gsy = Ledger ? s.ledger_gy.data() : nullptr;
-  double* __restrict gsz = Ledger ? s.ledger_gz.data() : nullptr;
+  const SphereArrays a{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+                       p.wx.data(), p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(),
+                       p.tx.data(), p.ty.data(), p.tz.data(), p.inv_mass.data(), p.inv_inertia.data(),
+                       nb.x0.data(), nb.y0.data(), nb.z0.data(),
+                       Ledger ? s.ledger_gx.data() : nullptr, Ledger ? s.ledger_gy.data() : nullptr,
+                       Ledger ? s.ledger_gz.data() : nullptr};
+  const StepConstants c{s.dt, s.local_alpha, s.gx, s.gy, s.gz,
+                        {s.domain_min[0], s.domain_min[1], s.domain_min[2]},
+                        {s.domain_max[0], s.domain_max[1], s.domain_max[2]}};
   const long b0 = static_cast<long>(first / kReduceBlock), b1 = static_cast<long>((last + kReduceBlock - 1) / kReduceBlock);
   const long nblk = std::max(0L, b1 - b0);
   std::vector<BlockSums>& blocks = s.integrate_blocks;
@@ -111,49 +225,13 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
     // The pair kernel's split of the spheres (block_partition.h): this core's caches
     // already hold their forces. A reduce block never straddles two threads' ranges.
     const auto [lo, hi] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads());
+    BlockTerms terms;
     for (long b = 0; b < nblk; ++b) {
       const std::size_t start = static_cast<std::size_t>(b0 + b) * kReduceBlock;
       if (start < lo || start >= hi) continue;
-      BlockSums bs;
-    const std::size_t i0 = std::max(first, static_cast<std::size_t>(b0 + b) * kReduceBlock);
-    const std::size_t i1 = std::min(last, static_cast<std::size_t>(b0 + b + 1) * kReduceBlock);
-    double max_d2 = 0.0;
-    bool outside = false;
-    for (std::size_t i = i0; i < i1; ++i) {
-      const double im = im_[i];
-      double gs[3] = {0.0, 0.0, 0.0};
-      if constexpr (Ledger) {
-        gs[0] = gsx[i];
-        gs[1] = gsy[i];
-        gs[2] = gsz[i];
-        gsx[i] = gsy[i] = gsz[i] = 0.0;  // cleared for the next step's kernels
-      }
-      // This sphere's ledger terms are summed apart and added to the block once, which
-      // shortens the chain of dependent adds (integration 119 -> 113 us on the 10k bed).
-      BlockSums one;
-      if constexpr (D != Dofs::vertical) {
-        advance<Damped, Ledger>(fx[i], gs[0], im, gx, dt, alpha, vx[i], x[i], one);
-        advance<Damped, Ledger>(fy[i], gs[1], im, gy, dt, alpha, vy[i], y[i], one);
-      }
-      advance<Damped, Ledger>(fz[i], gs[2], im, gz, dt, alpha, vz[i], z[i], one);
-      if constexpr (D == Dofs::all) {
-        const double ii = ii_[i];
-        spin<Damped, Ledger>(tx[i], ii, dt, alpha, wx[i], one);
-        spin<Damped, Ledger>(ty[i], ii, dt, alpha, wy[i], one);
-        spin<Damped, Ledger>(tz[i], ii, dt, alpha, wz[i], one);
-      }
-      if constexpr (Ledger) {
-        bs.gravity += one.gravity;
-        bs.damping += one.damping;
-        bs.centring += one.centring;
-      }
-      const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
-      max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
-      outside |= !(x[i] >= lo0 && x[i] <= hi0 && y[i] >= lo1 && y[i] <= hi1 && z[i] >= lo2 && z[i] <= hi2);
-    }
-    bs.max_disp2 = max_d2;
-    bs.outside = outside;
-    blocks[static_cast<std::size_t>(b)] = bs;
+      const std::size_t i0 = std::max(first, start), i1 = std::min(last, start + kReduceBlock);
+      update_block<D, Damped, Ledger>(a, c, i0, i1, terms);
+      blocks[static_cast<std::size_t>(b)] = reduce_block<Ledger>(terms, i1 - i0);
     }
   }
   for (const BlockSums& bs : blocks) {
