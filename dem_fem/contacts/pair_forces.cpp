@@ -142,6 +142,10 @@ void pair_forces_stage(SimulationState& s) {
 #pragma omp parallel num_threads(s.threads) if (static_cast<std::size_t>(n) >= s.parallel_min)
   {
     const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads());
+    // Spheres from j_remote on belong to the next thread: their lines sit in the other
+    // core's cache (a 2-core VM here moves a line between cores in ~220 ns).
+    const std::uint32_t j_remote = static_cast<std::uint32_t>(std::min(n, blast * kScatterBlock));
+    const bool has_remote = blast < nblocks;
     for (std::size_t b = bfirst; b < blast; ++b) {
       Chunk c;
       double heat = 0.0, visc = 0.0, cent = 0.0;
@@ -156,6 +160,16 @@ void pair_forces_stage(SimulationState& s) {
       const std::uint32_t kb = ib[i0], ke = ib[i1];
       for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
         const std::uint32_t k1 = std::min(ke, k0 + kChunk);
+        if (has_remote) {
+          // Prefetch the next chunk's remote j spheres: an indexed load the hardware
+          // cannot predict, and a cross-core miss the out-of-order window cannot hide.
+          const std::uint32_t k2 = std::min(ke, k1 + kChunk);
+          for (std::uint32_t k = k1; k < k2; ++k) {
+            const std::uint32_t j = pj[k];
+            if (j < j_remote) continue;
+            for (const double* a : {x, y, z, rad, vx, vy, vz, wx, wy, wz, im}) __builtin_prefetch(a + j, 0, 3);
+          }
+        }
         // 1. Overlap test, branch-free: touching pairs and just-opened pairs are listed by
         //    writing every pair's slot and advancing the count by the test's 0/1 (a branch
         //    per pair would be mispredicted about half the time in a dense bed).

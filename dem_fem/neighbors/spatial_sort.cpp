@@ -87,6 +87,55 @@ void remap_wall_contacts(WallContactStore& wc, const std::vector<std::uint32_t>&
   wc = std::move(out);
 }
 
+/// Re-orders a Morton-sorted run of spheres starting at global index `first` into two
+/// parts split by a plane: the low side first, then the high side with its spheres
+/// within `reach` of the plane leading; each part keeps Morton order. The part boundary
+/// is a scatter-block boundary near the middle, where a 2-thread run splits when the
+/// pair density is even (block_partition.h). Then the spheres one thread reads from the
+/// other (the pair kernel's j side, always the higher index) are the leading layer: a
+/// few contiguous cache lines per array instead of one in three lines of the other
+/// thread's range, which a Morton cut scatters them over (on the 2-core VM a line moves
+/// between cores in ~220 ns, and every such line is pulled back by the owner's next
+/// integration). The order does not depend on the thread count, so results do not.
+void split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, const ParticleStore& p, double reach) {
+  const std::size_t m = idx.size();
+  if (m < 4 * kScatterBlock) return;
+  const std::size_t cut_global = (first + m / 2 + kScatterBlock / 2) / kScatterBlock * kScatterBlock;
+  if (cut_global <= first || cut_global >= first + m) return;
+  const std::size_t n_low = cut_global - first;
+  // Cut across the longest extent: the smallest interface.
+  const std::array<const std::vector<double>*, 3> coord{&p.x, &p.y, &p.z};
+  int axis = 0;
+  double best = -1.0;
+  for (int a = 0; a < 3; ++a) {
+    const auto [lo, hi] = std::minmax_element(idx.begin(), idx.end(), [&](std::uint32_t u, std::uint32_t v) {
+      return (*coord[a])[u] < (*coord[a])[v];
+    });
+    const double ext = (*coord[a])[*hi] - (*coord[a])[*lo];
+    if (ext > best) {
+      best = ext;
+      axis = a;
+    }
+  }
+  const std::vector<double>& c = *coord[static_cast<std::size_t>(axis)];
+  // The n_low-th smallest coordinate, ties broken by index: a strict, stable order.
+  std::vector<std::uint32_t> by_c(idx);
+  const auto less = [&](std::uint32_t u, std::uint32_t v) { return c[u] != c[v] ? c[u] < c[v] : u < v; };
+  std::nth_element(by_c.begin(), by_c.begin() + static_cast<long>(n_low), by_c.end(), less);
+  const std::uint32_t pivot = by_c[n_low];  // first sphere of the high side
+  const double plane = c[pivot];
+  std::vector<std::uint32_t> low, layer, rest;
+  low.reserve(n_low);
+  for (std::uint32_t u : idx) {
+    if (less(u, pivot)) low.push_back(u);
+    else if (c[u] < plane + reach) layer.push_back(u);
+    else rest.push_back(u);
+  }
+  idx = std::move(low);
+  idx.insert(idx.end(), layer.begin(), layer.end());
+  idx.insert(idx.end(), rest.begin(), rest.end());
+}
+
 }  // namespace
 
 void apply_sphere_order(SimulationState& s, const std::vector<std::uint32_t>& order) {
@@ -161,6 +210,9 @@ void spatial_sort(SimulationState& s) {
   std::array<std::vector<std::uint32_t>, SphereRanges::kMembers> spheres;
   for (int r = SphereRanges::kFree; r < SphereRanges::kMembers; ++r)
     spheres[static_cast<std::size_t>(r)] = sorted(s.ranges.first(r), s.ranges.last(r), sphere_key);
+  // The free spheres, the bulk of a scene and the start of the index range, in two
+  // parts (split_in_two); a pair reaches at most 2 r_max + skin across the plane.
+  split_in_two(spheres[SphereRanges::kFree], s.ranges.first(SphereRanges::kFree), s.p, 2.0 * nb.max_radius + nb.skin);
   const ClusterStore& cs = s.clusters;
   std::vector<std::uint64_t> cluster_key(cs.size());
   for (std::size_t c = 0; c < cs.size(); ++c) cluster_key[c] = key(cs.x[c], cs.y[c], cs.z[c]);

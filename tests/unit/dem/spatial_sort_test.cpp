@@ -3,10 +3,12 @@
 // and change the dynamics only at round-off level.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "dem_fem/clusters/quaternion.h"
+#include "dem_fem/contacts/pair_store.h"
 #include "dem_fem/neighbors/spatial_sort.h"
 #include "dem_fem/scene/simulation_state.h"
 #include "validation/dem/dem_scene_helpers.h"
@@ -74,6 +76,35 @@ TEST(SpatialSort, ChangesTheDynamicsOnlyAtRoundOff) {
   }
   EXPECT_NEAR(energies(a).kinetic_translational, energies(b).kinetic_translational,
               1e-9 * energies(b).kinetic_translational);
+}
+
+TEST(SpatialSort, SplitsALargeBedInTwoWithTheInterfaceLayerFirst) {
+  // 24 x 12 x 16 = 4608 touching spheres (>= 4 scatter blocks): the longest extent is x.
+  ParticleSourceDef lat;
+  lat.kind = ParticleSourceDef::Kind::lattice;
+  lat.counts = {24, 12, 16};
+  lat.spacing_m = 0.02;  // touching lattice neighbours: each is a Verlet pair
+  lat.diameter_m = 0.02;
+  lat.origin = {0.01, 0.01, 0.01};
+  Simulation sim = build_simulation(scene(material(1e5, 5e4, 0.5), {lat}));
+  const SimulationState& s = sim.state();
+  const std::size_t n = s.p.size(), cut = 2 * kScatterBlock;  // nearest block boundary to n / 2
+  ASSERT_EQ(n, 4608u);
+  const double plane = *std::min_element(s.p.x.begin() + static_cast<long>(cut), s.p.x.end());
+  for (std::size_t i = 0; i < cut; ++i) ASSERT_LE(s.p.x[i], plane) << "low side of the cut plane first";
+  // Every pair that crosses the cut reaches into the leading layer of the high side,
+  // which is a small, contiguous part of it.
+  std::size_t layer_end = cut;
+  while (layer_end < n && s.p.x[layer_end] < plane + 2.0 * s.neighbors.max_radius + s.neighbors.skin) ++layer_end;
+  for (std::size_t i = layer_end; i < n; ++i) ASSERT_GE(s.p.x[i], plane + 2.0 * s.neighbors.max_radius + s.neighbors.skin);
+  std::size_t crossing = 0;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    if (s.pairs.i[k] >= cut || s.pairs.j[k] < cut) continue;
+    ++crossing;
+    EXPECT_LT(s.pairs.j[k], layer_end);
+  }
+  EXPECT_GT(crossing, 0u);
+  EXPECT_LT(layer_end - cut, (n - cut) / 4) << "the layer is a thin slab next to the plane";
 }
 
 }  // namespace
