@@ -66,6 +66,12 @@ void SimulateObserver::on_step(const dem::Simulation& s) {
   progress_.update(n - start_step_, dem::time_s(s));  // steps of this run, as planned
 }
 
+bool SimulateObserver::needs_contact_forces(const dem::Simulation&, std::int64_t n) const {
+  const auto& o = def_.output;
+  return (vtu_ && n % o.vtu_every_steps == 0) || (csv_ && n % o.csv_every_steps == 0) ||
+         (o.checkpoint_every_steps > 0 && n % o.checkpoint_every_steps == 0);
+}
+
 void SimulateObserver::on_warning(const dem::Simulation& s, const std::string& message) {
   progress_.finish();
   std::cerr << "voidspan: warning at step " << dem::step_count(s) << ": " << message << '\n';

@@ -22,6 +22,7 @@ class SimulateObserver final : public dem::Observer {
 
   void on_start(const dem::Simulation& s) override;
   void on_step(const dem::Simulation& s) override;
+  bool needs_contact_forces(const dem::Simulation& s, std::int64_t step) const override;
   void on_warning(const dem::Simulation& s, const std::string& message) override;
   void on_finish(const dem::Simulation& s, const dem::RunSummary& summary) override;
 

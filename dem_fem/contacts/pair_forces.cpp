@@ -126,6 +126,7 @@ void pair_forces_stage(SimulationState& s) {
   double* __restrict xiz = ps.xiz.data();
   const double* __restrict im = p.inv_mass.data();
   PairForce* __restrict pf = ps.force.data();
+  const bool record = s.record_pair_forces;
   JSide* __restrict cjs = ps.cross_js.data();
   std::uint8_t* __restrict st = ps.state.data();
   double* __restrict fx = p.fx.data();
@@ -247,7 +248,7 @@ void pair_forces_stage(SimulationState& s) {
           xiy[k] = c.xiy[q];
           xiz[k] = c.xiz[q];
           st[k] = c.slide[q] != 0.0 ? 2 : 1;
-          pf[k] = PairForce{c.fx[q], c.fy[q], c.fz[q]};
+          if (record) pf[k] = PairForce{c.fx[q], c.fy[q], c.fz[q]};
           fx[i] -= c.fx[q];
           fy[i] -= c.fy[q];
           fz[i] -= c.fz[q];

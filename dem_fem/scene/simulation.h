@@ -215,6 +215,10 @@ class Observer {
   virtual ~Observer() = default;
   virtual void on_start(const Simulation&) {}
   virtual void on_step(const Simulation&) {}
+  /// Whether on_step after step `step` reads contact forces (contacts(), walls' reports
+  /// excepted: those are always kept) or writes a checkpoint. The default, true, keeps
+  /// them every step; an observer that outputs at intervals says which steps it needs.
+  virtual bool needs_contact_forces(const Simulation&, std::int64_t /*step*/) const { return true; }
   virtual void on_warning(const Simulation&, const std::string& /*message*/) {}
   virtual void on_finish(const Simulation&, const RunSummary&) {}
 };
