@@ -96,7 +96,7 @@ void describe(Archive& a, SimulationState& s) {
   a.vec(s.wall_contacts.w);
   for (auto* v : {&s.wall_contacts.xix, &s.wall_contacts.xiy, &s.wall_contacts.xiz, &s.wall_contacts.fx,
                   &s.wall_contacts.fy, &s.wall_contacts.fz, &s.wall_contacts.tx, &s.wall_contacts.ty,
-                  &s.wall_contacts.tz, &s.wall_contacts.diss_friction, &s.wall_contacts.diss_viscous})
+                  &s.wall_contacts.tz})
     a.vec(*v);
   a.vec(s.wall_contacts.state);
   a.vec(s.neighbors.x0);

@@ -60,14 +60,13 @@ struct WallContactStore {
   std::vector<std::uint32_t> p, w;
   std::vector<double> xix, xiy, xiz;
   std::vector<double> fx, fy, fz, tx, ty, tz;  // on the particle this step
-  std::vector<double> diss_friction, diss_viscous;  // this step, for the ledger
   std::vector<std::uint8_t> state;
 
   std::size_t size() const { return p.size(); }
   void resize(std::size_t n) {
     p.assign(n, 0u);
     w.assign(n, 0u);
-    for (auto* a : {&xix, &xiy, &xiz, &fx, &fy, &fz, &tx, &ty, &tz, &diss_friction, &diss_viscous}) a->assign(n, 0.0);
+    for (auto* a : {&xix, &xiy, &xiz, &fx, &fy, &fz, &tx, &ty, &tz}) a->assign(n, 0.0);
     state.assign(n, 0);
   }
 };

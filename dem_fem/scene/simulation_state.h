@@ -58,7 +58,7 @@ struct SimulationState {
   /// sphere, this step); the integrators read it, book the time-centring of the rest of
   /// the contact force and clear it.
   std::vector<double> ledger_gx, ledger_gy, ledger_gz;
-  std::vector<double> wall_ledger_gn, wall_ledger_centring;  // per wall contact, this step
+  std::vector<double> wall_block_sums;  // wall stage: per scatter block, per-wall force sums and ledger terms
 
   double dt = 0.0;
   std::int64_t step = 0;

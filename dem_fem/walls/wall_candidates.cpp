@@ -37,7 +37,7 @@ void build_wall_candidates(SimulationState& s) {
     }
   }
   const std::size_t n = wc.p.size();
-  for (auto* a : {&wc.fx, &wc.fy, &wc.fz, &wc.tx, &wc.ty, &wc.tz, &wc.diss_friction, &wc.diss_viscous}) a->assign(n, 0.0);
+  for (auto* a : {&wc.fx, &wc.fy, &wc.fz, &wc.tx, &wc.ty, &wc.tz}) a->assign(n, 0.0);
 }
 
 }  // namespace voidspan::dem
