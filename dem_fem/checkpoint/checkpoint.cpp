@@ -104,6 +104,7 @@ void describe(Archive& a, SimulationState& s) {
   a.vec(s.neighbors.z0);
   a.value(s.neighbors.max_disp2);
   a.value(s.neighbors.builds);
+  a.value(s.neighbors.part_cut);
   a.value(s.neighbors.rebuild_requested);
   a.value(s.energy);
   a.value(s.left_domain);

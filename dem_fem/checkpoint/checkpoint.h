@@ -13,7 +13,8 @@ namespace voidspan::dem {
 // 2: also carries the Verlet skin, the largest radius and the domain box.
 // 3: pair forces stored as 3 doubles per pair (the 64-byte per-pair j-side is gone).
 // 4: the energy accumulators carry the time-centring term of the second-order ledger.
-// 5: wall contacts no longer carry per-contact dissipation (summed per sphere block).
+// 5: wall contacts no longer carry per-contact dissipation (summed per sphere block);
+//    the two-part cut of the sphere order is kept.
 inline constexpr unsigned kCheckpointVersion = 5;
 
 }  // namespace voidspan::dem

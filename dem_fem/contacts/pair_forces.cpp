@@ -5,7 +5,6 @@
 #include <utility>
 
 #include <omp.h>
-#include "dem_fem/diag_timer.h"
 
 #include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/contacts/cundall_strack.h"
@@ -143,8 +142,7 @@ void pair_forces_stage(SimulationState& s) {
 
 #pragma omp parallel num_threads(s.threads) if (static_cast<std::size_t>(n) >= s.parallel_min)
   {
-    DIAG_SCOPE("pair")
-    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads());
+    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
     // Spheres from j_remote on belong to the next thread: their lines sit in the other
     // core's cache (a 2-core VM here moves a line between cores in ~220 ns).
     const std::uint32_t j_remote = static_cast<std::uint32_t>(std::min(n, blast * kScatterBlock));
@@ -339,8 +337,7 @@ void pair_gather_stage(SimulationState& s) {
   // cache). The finite check of the step is fused here: every sphere's force passes.
 #pragma omp parallel num_threads(s.threads) reduction(|| : bad) if (n >= s.parallel_min)
   {
-    DIAG_SCOPE("gather")
-    const auto [first, last] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads());
+    const auto [first, last] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
     for (std::size_t i = first; i < last; ++i) {
       double Fx = fx[i], Fy = fy[i], Fz = fz[i], Tx = tx[i], Ty = ty[i], Tz = tz[i];
       for (std::uint32_t q = jb[i]; q < jb[i + 1]; ++q) {

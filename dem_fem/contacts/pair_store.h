@@ -28,7 +28,7 @@ struct JSide {
 /// its `cross_js` slot for the gather, which adds the cross pairs of each sphere in
 /// ascending pair order. Every sphere thus sums the same terms in the same order for
 /// any thread count.
-inline constexpr std::size_t kScatterBlock = 1024;
+inline constexpr std::size_t kScatterBlock = 512;
 inline constexpr std::uint32_t kInBlock = 0xffffffffu;  // slot of a pair inside one block
 
 struct PairStore {

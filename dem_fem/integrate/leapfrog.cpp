@@ -1,7 +1,6 @@
 #include "dem_fem/integrate/leapfrog.h"
 
 #include <omp.h>
-#include "dem_fem/diag_timer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -223,10 +222,9 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
   const std::size_t n = p.size();
 #pragma omp parallel num_threads(s.threads) if ((last - first) >= s.parallel_min_light)
   {
-    DIAG_SCOPE("integ")
     // The pair kernel's split of the spheres (block_partition.h): this core's caches
     // already hold their forces. A reduce block never straddles two threads' ranges.
-    const auto [lo, hi] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads());
+    const auto [lo, hi] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
     BlockTerms terms;
     for (long b = 0; b < nblk; ++b) {
       const std::size_t start = static_cast<std::size_t>(b0 + b) * kReduceBlock;

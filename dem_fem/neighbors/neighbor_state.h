@@ -16,6 +16,9 @@ struct NeighborState {
   bool rebuild_requested = true;
   std::int64_t builds = 0;
   std::int64_t sort_every_builds = 50;  // 0 = never sort
+  /// First sphere of the high part of the two-part order (spatial_sort.cpp), a scatter
+  /// block boundary; 0 when the order has none. A 2-thread run splits there.
+  std::uint32_t part_cut = 0;
   // Scratch kept between builds so a rebuild allocates nothing in the steady state.
   std::vector<std::uint32_t> cell_of, cell_start, cell_items, counts, order;
 };

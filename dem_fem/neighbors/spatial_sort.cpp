@@ -97,11 +97,13 @@ void remap_wall_contacts(WallContactStore& wc, const std::vector<std::uint32_t>&
 /// thread's range, which a Morton cut scatters them over (on the 2-core VM a line moves
 /// between cores in ~220 ns, and every such line is pulled back by the owner's next
 /// integration). The order does not depend on the thread count, so results do not.
-void split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, const ParticleStore& p, double reach) {
+std::uint32_t split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, const ParticleStore& p, double reach) {
   const std::size_t m = idx.size();
-  if (m < 4 * kScatterBlock) return;
-  const std::size_t cut_global = (first + m / 2 + kScatterBlock / 2) / kScatterBlock * kScatterBlock;
-  if (cut_global <= first || cut_global >= first + m) return;
+  if (m < 4 * kScatterBlock) return 0;
+  // The low part's thread also evaluates the pairs across the cut and waits on the
+  // other core's lines for them: it gets the block boundary at or below the middle.
+  const std::size_t cut_global = (first + m / 2) / kScatterBlock * kScatterBlock;
+  if (cut_global <= first || cut_global >= first + m) return 0;
   const std::size_t n_low = cut_global - first;
   // Cut across the longest extent: the smallest interface.
   const std::array<const std::vector<double>*, 3> coord{&p.x, &p.y, &p.z};
@@ -134,6 +136,7 @@ void split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, const Part
   idx = std::move(low);
   idx.insert(idx.end(), layer.begin(), layer.end());
   idx.insert(idx.end(), rest.begin(), rest.end());
+  return static_cast<std::uint32_t>(cut_global);
 }
 
 }  // namespace
@@ -146,6 +149,7 @@ void apply_sphere_order(SimulationState& s, const std::vector<std::uint32_t>& or
   remap_pairs(s.pairs, inv);
   remap_wall_contacts(s.wall_contacts, inv);
   s.neighbors.rebuild_requested = true;
+  s.neighbors.part_cut = 0;  // a new order has no cut unless the sort sets one
 }
 
 void apply_body_order(SimulationState& s, const std::array<std::vector<std::uint32_t>, SphereRanges::kMembers>& spheres,
@@ -212,11 +216,13 @@ void spatial_sort(SimulationState& s) {
     spheres[static_cast<std::size_t>(r)] = sorted(s.ranges.first(r), s.ranges.last(r), sphere_key);
   // The free spheres, the bulk of a scene and the start of the index range, in two
   // parts (split_in_two); a pair reaches at most 2 r_max + skin across the plane.
-  split_in_two(spheres[SphereRanges::kFree], s.ranges.first(SphereRanges::kFree), s.p, 2.0 * nb.max_radius + nb.skin);
+  const std::uint32_t cut =
+      split_in_two(spheres[SphereRanges::kFree], s.ranges.first(SphereRanges::kFree), s.p, 2.0 * nb.max_radius + nb.skin);
   const ClusterStore& cs = s.clusters;
   std::vector<std::uint64_t> cluster_key(cs.size());
   for (std::size_t c = 0; c < cs.size(); ++c) cluster_key[c] = key(cs.x[c], cs.y[c], cs.z[c]);
   apply_body_order(s, spheres, sorted(0, cs.size(), cluster_key));
+  nb.part_cut = cut;
 }
 
 }  // namespace voidspan::dem

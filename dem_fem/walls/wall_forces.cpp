@@ -125,7 +125,7 @@ void wall_forces_stage(SimulationState& s) {
   double* rows = s.wall_block_sums.data();
 #pragma omp parallel num_threads(s.threads) if (nc >= s.parallel_min / 4)
   {
-    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads());
+    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
     auto k = static_cast<std::size_t>(
         std::lower_bound(wc.p.begin(), wc.p.end(), static_cast<std::uint32_t>(bfirst * kScatterBlock)) - wc.p.begin());
     for (std::size_t b = bfirst; b < blast; ++b) {

@@ -88,8 +88,9 @@ TEST(SpatialSort, SplitsALargeBedInTwoWithTheInterfaceLayerFirst) {
   lat.origin = {0.01, 0.01, 0.01};
   Simulation sim = build_simulation(scene(material(1e5, 5e4, 0.5), {lat}));
   const SimulationState& s = sim.state();
-  const std::size_t n = s.p.size(), cut = 2 * kScatterBlock;  // nearest block boundary to n / 2
+  const std::size_t n = s.p.size(), cut = s.neighbors.part_cut;
   ASSERT_EQ(n, 4608u);
+  ASSERT_EQ(cut, 2048u) << "the scatter-block boundary at or below n / 2 (blocks of " << kScatterBlock << ")";
   const double plane = *std::min_element(s.p.x.begin() + static_cast<long>(cut), s.p.x.end());
   for (std::size_t i = 0; i < cut; ++i) ASSERT_LE(s.p.x[i], plane) << "low side of the cut plane first";
   // Every pair that crosses the cut reaches into the leading layer of the high side,
