@@ -6,7 +6,7 @@
 # machine, particle-steps/s, the voidspan/LAMMPS ratio, a physics agreement check
 # (contacts, kinetic energy after the run) and voidspan's stage costs.
 #
-#   bench/bench_dem_vs_lammps.sh [BUILD_DIR]     (default build/; needs a Release build)
+#   [ROUNDS=3] bench/bench_dem_vs_lammps.sh [BUILD_DIR]     (default build/; needs a Release build)
 #
 # The cluster bed is prepared, untimed, by data/examples/bench_clusters_settle.json and
 # cached in $VOIDSPAN_BENCH_CACHE (default /tmp/voidspan_bench_cache), keyed by the
@@ -83,54 +83,60 @@ run_lammps() {  # $1 = ranks; prints "loop_seconds ke contacts max_z"
   final=$(awk '/c_cnsum/{getline; print; exit}' "$log")
   echo "$loop $(echo "$final" | awk '{print $3, $5 / 2, $4}')"
 }
-read -r l1_loop l1_ke l1_contacts l1_zmax <<<"$(run_lammps 1)"
-read -r l2_loop l2_ke l2_contacts l2_zmax <<<"$(run_lammps 2)"
-
-# --- voidspan ---------------------------------------------------------------------------
+# --- timed runs: interleaved rounds ---------------------------------------------------
+# This VM's speed drifts by tens of percent within minutes, for both codes. So the runs
+# are made in ROUNDS (default 3) rounds of LAMMPS and voidspan back to back, each round
+# giving its own ratios; the summary is the median over rounds of the per-round ratio.
+ROUNDS=${ROUNDS:-3}
 run_voidspan() {  # $1 = scene path, $2 = threads, $3 = tag; writes $WORK/$3.json and .err
-  "${run_env[@]}" "$VOIDSPAN" simulate "$1" --json --threads "$2" --out "$WORK/$3" \
+  "$VOIDSPAN" simulate "$1" --json --threads "$2" --out "$WORK/$3" \
     >"$WORK/$3.json" 2>"$WORK/$3.err" || { echo "voidspan failed, see $WORK/$3.err" >&2; exit 1; }
 }
-run_env=(env)
 field() { jq -r ".$2" "$WORK/$1.json"; }
 spheres_scene=$ROOT/data/examples/bench_packed_10000.json
-run_voidspan "$spheres_scene" 1 spheres_1
-run_voidspan "$spheres_scene" 2 spheres_2
-# On a busy machine OpenMP's default spin-waiting starves; passive waiting shows how much.
-run_env=(env OMP_WAIT_POLICY=passive)
-run_voidspan "$spheres_scene" 2 spheres_2p
-run_env=(env)
 # LAMMPS keeps no energy ledger; the same scene with output.energy_ledger false does
 # exactly the same mechanics without it (absolute packing path: the copy lives in $WORK).
 noledger_scene=$WORK/bench_packed_10000_noledger.json
 jq --arg p "$ROOT/data/packings/scene_packed_10000.txt" '.output.energy_ledger = false | .sources[0].path = $p' \
   "$spheres_scene" >"$noledger_scene"
-run_voidspan "$noledger_scene" 1 nol_1
-run_voidspan "$noledger_scene" 2 nol_2
-run_voidspan "$clusters_scene" 1 clusters_1
-run_voidspan "$clusters_scene" 2 clusters_2
-
-# --- report -----------------------------------------------------------------------------
-pss() { awk -v n="$N_SPHERES" -v s="$STEPS" -v t="$1" 'BEGIN{printf "%.3g", n * s / t}'; }
-row() { printf "%-30s %7s %9s %10s %18s %10s %12s\n" "$@"; }
-row "case" "threads" "steps" "wall_s" "particle-steps/s" "contacts" "E_kin_J"
-row "LAMMPS spheres" "1 rank" $STEPS "$l1_loop" "$(pss "$l1_loop")" "$l1_contacts" "$l1_ke"
-row "LAMMPS spheres (mpirun)" "2 ranks" $STEPS "$l2_loop" "$(pss "$l2_loop")" "$l2_contacts" "$l2_ke"
-for tag in spheres_1 spheres_2 spheres_2p nol_1 nol_2 clusters_1 clusters_2; do
-  name="voidspan ${tag%_*}"
-  [[ $tag == *p ]] && name="voidspan spheres, OMP passive"
-  [[ $tag == nol_* ]] && name="voidspan spheres, no ledger"
-  [[ $tag == clusters_* ]] && name="voidspan clusters ($(field $tag particles) sph.)"
-  row "$name" "$(field $tag threads)" "$(field $tag steps_run)" "$(printf %.3f "$(field $tag wall_time_s)")" \
-    "$(printf %.3g "$(field $tag particle_steps_per_s)")" "$(field $tag contacts)" \
-    "$(printf %.4g "$(field $tag kinetic_translational_J)")"
+pss() { awk -v n="$N_SPHERES" -v s="$STEPS" -v t="$1" 'BEGIN{printf "%.4g", n * s / t}'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; }
+median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END{print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
+row() { printf "%-7s %-34s %7s %9s %18s %10s %12s\n" "$@"; }
+row "round" "case" "threads" "wall_s" "particle-steps/s" "contacts" "E_kin_J"
+declare -A ratios
+for ((r = 1; r <= ROUNDS; ++r)); do
+  for t in 1 2; do
+    read -r loop l_ke l_contacts l_zmax <<<"$(run_lammps $t)"
+    [[ $t == 1 ]] && { l1_ke=$l_ke; l1_contacts=$l_contacts; l1_zmax=$l_zmax; }
+    row "$r" "LAMMPS spheres" "$t rank" "$loop" "$(pss "$loop")" "$l_contacts" "$l_ke"
+    for tag in spheres nol; do
+      scene=$spheres_scene
+      [[ $tag == nol ]] && scene=$noledger_scene
+      run_voidspan "$scene" $t ${tag}_$t
+      name="voidspan spheres"
+      [[ $tag == nol ]] && name="voidspan spheres, no ledger"
+      row "$r" "$name" "$t" "$(printf %.3f "$(field ${tag}_$t wall_time_s)")" \
+        "$(printf %.4g "$(field ${tag}_$t particle_steps_per_s)")" "$(field ${tag}_$t contacts)" \
+        "$(printf %.4g "$(field ${tag}_$t kinetic_translational_J)")"
+      ratios[${tag}_$t]+="$(ratio "$(field ${tag}_$t particle_steps_per_s)" "$(pss "$loop")") "
+    done
+  done
+done
+for t in 1 2; do
+  run_voidspan "$clusters_scene" $t clusters_$t
+  row "-" "voidspan clusters ($(field clusters_$t particles) sph.)" "$t" "$(printf %.3f "$(field clusters_$t wall_time_s)")" \
+    "$(printf %.4g "$(field clusters_$t particle_steps_per_s)")" "$(field clusters_$t contacts)" \
+    "$(printf %.4g "$(field clusters_$t kinetic_translational_J)")"
 done
 echo
-ratio() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; }
-echo "speed ratio voidspan / LAMMPS (particle-steps/s): 1 thread $(ratio "$(field spheres_1 particle_steps_per_s)" "$(pss "$l1_loop")"), 2 threads vs 2 ranks $(ratio "$(field spheres_2 particle_steps_per_s)" "$(pss "$l2_loop")")"
-echo "  without the energy ledger (LAMMPS has none): 1 thread $(ratio "$(field nol_1 particle_steps_per_s)" "$(pss "$l1_loop")"), 2 threads vs 2 ranks $(ratio "$(field nol_2 particle_steps_per_s)" "$(pss "$l2_loop")")"
+for key in spheres_1 spheres_2 nol_1 nol_2; do
+  label="ledger on (default)"
+  [[ $key == nol_* ]] && label="no ledger (LAMMPS's work)"
+  echo "speed ratio voidspan / LAMMPS, ${key#*_} thread(s) vs rank(s), $label: median $(echo "${ratios[$key]}" | median) (rounds: ${ratios[$key]% })"
+done
 echo "contacts per sphere: spheres $(ratio "$(field spheres_1 contacts)" "$(field spheres_1 particles)"), clusters $(ratio "$(field clusters_1 contacts)" "$(field clusters_1 particles)") (a cluster is 2 spheres)"
-echo "voidspan scaling 1 -> 2 threads: spheres x$(ratio "$(field spheres_2 particle_steps_per_s)" "$(field spheres_1 particle_steps_per_s)"), clusters x$(ratio "$(field clusters_2 particle_steps_per_s)" "$(field clusters_1 particle_steps_per_s)")"
+echo "voidspan scaling 1 -> 2 threads (last round): spheres x$(ratio "$(field spheres_2 particle_steps_per_s)" "$(field spheres_1 particle_steps_per_s)"), clusters x$(ratio "$(field clusters_2 particle_steps_per_s)" "$(field clusters_1 particle_steps_per_s)")"
 echo
 
 # Physics agreement on the sphere bed (LAMMPS 'ke' is translational only: compare like with like).
@@ -147,7 +153,9 @@ echo "max z: voidspan $v_zmax m, LAMMPS $l1_zmax m; threads agree: contacts $(fi
 echo
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg) (other jobs on the machine slow the 2-thread runs most)"
 stage_table() { grep -v -e '^voidspan: ' "$WORK/$1.err" || true; }
-echo "voidspan stage costs, spheres, 1 thread:"
-stage_table spheres_1
+for tag in spheres_1 spheres_2 nol_1 nol_2; do
+  echo "voidspan stage costs, spheres$([[ $tag == nol_* ]] && echo ", no ledger"), ${tag#*_} thread(s):"
+  stage_table $tag
+done
 echo "voidspan stage costs, clusters, 1 thread:"
 stage_table clusters_1
