@@ -1,18 +1,23 @@
 #include "dem_fem/clusters/cluster_integrate.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 
 #include "dem_fem/clusters/quaternion.h"
+#include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/simulation_state.h"
 
 namespace voidspan::dem {
 
 namespace {
 
+/// Cundall local damping, branch-free (bitwise the branchy form for finite f; the
+/// rotation loop vectorises with it).
 inline double local_damp(double f, double v, double alpha) {
   const double d = alpha * std::fabs(f);
-  return v > 0.0 ? f - d : (v < 0.0 ? f + d : f);
+  const double sign = (v > 0.0 ? 1.0 : 0.0) - (v < 0.0 ? 1.0 : 0.0);
+  return f - sign * d;
 }
 
 /// Members of cluster c from its centroid, orientation and velocities; returns the
@@ -46,8 +51,17 @@ double place_members(SimulationState& s, std::size_t c, bool& outside) {
   return max_d2;
 }
 
+/// Per-cluster terms of one reduce block: the member normal-spring torque about the
+/// centroid (ledger), and the rotation's ledger terms, summed after the vector loop.
+struct alignas(64) ClusterTerms {
+  double tgx[kReduceBlock], tgy[kReduceBlock], tgz[kReduceBlock];
+  double damping[kReduceBlock], centring[kReduceBlock];
+};
+
+/// Translation of cluster c, and (ledger) the sums G, TG of its members' normal-spring
+/// forces and their torques about the centroid at step n (read before the members move).
 template <bool Damped, bool Ledger>
-void integrate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
+void translate_one(SimulationState& s, std::size_t c, std::size_t q, ClusterTerms& t, BlockSums& sums) {
   ClusterStore& cs = s.clusters;
   const double dt = s.dt, alpha = s.local_alpha;
   const auto mob = static_cast<Mobility>(cs.mobility[c]);
@@ -68,6 +82,9 @@ void integrate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
       TG[2] += rx * gy - ry * gx;
       s.ledger_gx[m] = s.ledger_gy[m] = s.ledger_gz[m] = 0.0;
     }
+    t.tgx[q] = TG[0];
+    t.tgy[q] = TG[1];
+    t.tgz[q] = TG[2];
   }
   if (mob == Mobility::fixed) return;
   const double m = cs.mass[c], im = cs.inv_mass[c];
@@ -87,52 +104,160 @@ void integrate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
       if constexpr (Ledger) sums.centring -= (F[a] - G[a]) * (*v[a] - v_old) * 0.5 * dt;
     }
   }
-  if (mob == Mobility::free) {
-    const double T0[3] = {cs.tx[c], cs.ty[c], cs.tz[c]};
+}
+
+/// Rotation of the free clusters of [c0, c1), one vector lane per cluster: no indexed
+/// access and no branch (the others keep their state through selects).
+///   L^n = L^{n-1/2} + dt/2 T,  w_b^n = I^-1 R(q^n)^T L^n,  q^{n+1/2} = q^n + dt/2 * 1/2 q^n (x) w_b^n
+///   L^{n+1/2} = L^{n-1/2} + dt T,  w_b^{n+1/2} = I^-1 R(q^{n+1/2})^T L^{n+1/2}
+///   q^{n+1} = normalise(q^n + dt * 1/2 q^{n+1/2} (x) w_b^{n+1/2}),  w^{n+1/2} = R(q^{n+1}) w_b^{n+1/2}
+/// (fem-dem §3.2). Same operations in the same order as one cluster at a time.
+template <bool Damped, bool Ledger>
+VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::size_t c1, double dt, double alpha,
+                                       ClusterTerms& t) {
+  double* __restrict Lx = cs.Lx.data();
+  double* __restrict Ly = cs.Ly.data();
+  double* __restrict Lz = cs.Lz.data();
+  double* __restrict wx = cs.wx.data();
+  double* __restrict wy = cs.wy.data();
+  double* __restrict wz = cs.wz.data();
+  double* __restrict qw = cs.qw.data();
+  double* __restrict qx = cs.qx.data();
+  double* __restrict qy = cs.qy.data();
+  double* __restrict qz = cs.qz.data();
+  const double* __restrict tx = cs.tx.data();
+  const double* __restrict ty = cs.ty.data();
+  const double* __restrict tz = cs.tz.data();
+  const double* __restrict i1 = cs.inv_i1.data();
+  const double* __restrict i2 = cs.inv_i2.data();
+  const double* __restrict i3 = cs.inv_i3.data();
+  const std::int32_t* __restrict mob = cs.mobility.data();
+  double* __restrict td = t.damping;
+  double* __restrict tc = t.centring;
+  const double* __restrict tgx = t.tgx;
+  const double* __restrict tgy = t.tgy;
+  const double* __restrict tgz = t.tgz;
+#pragma GCC ivdep
+  for (std::size_t c = c0; c < c1; ++c) {
+    const std::size_t q_ = c - c0;
+    const bool free = mob[c] == static_cast<std::int32_t>(Mobility::free);
+    const double T0[3] = {tx[c], ty[c], tz[c]};
     double T[3] = {T0[0], T0[1], T0[2]};
-    const double w_old[3] = {cs.wx[c], cs.wy[c], cs.wz[c]};
+    const double w_old[3] = {wx[c], wy[c], wz[c]};
     if constexpr (Damped)
       for (int a = 0; a < 3; ++a) T[a] = local_damp(T[a], w_old[a], alpha);
-    // Angular-momentum leapfrog with quaternions (fem-dem §3.2):
-    //   L^n = L^{n-1/2} + dt/2 T,  w_b^n = I^-1 R(q^n)^T L^n,  q^{n+1/2} = q^n + dt/2 * 1/2 q^n (x) w_b^n
-    //   L^{n+1/2} = L^{n-1/2} + dt T,  w_b^{n+1/2} = I^-1 R(q^{n+1/2})^T L^{n+1/2}
-    //   q^{n+1} = normalise(q^n + dt * 1/2 q^{n+1/2} (x) w_b^{n+1/2}),  w^{n+1/2} = R(q^{n+1}) w_b^{n+1/2}
-    const Quat q{cs.qw[c], cs.qx[c], cs.qy[c], cs.qz[c]};
-    const double Lh[3] = {cs.Lx[c] + 0.5 * dt * T[0], cs.Ly[c] + 0.5 * dt * T[1], cs.Lz[c] + 0.5 * dt * T[2]};
+    const Quat q{qw[c], qx[c], qy[c], qz[c]};
+    const double Lh[3] = {Lx[c] + 0.5 * dt * T[0], Ly[c] + 0.5 * dt * T[1], Lz[c] + 0.5 * dt * T[2]};
     double bx, by, bz;
     rotate_inverse(q, Lh[0], Lh[1], Lh[2], bx, by, bz);
-    bx *= cs.inv_i1[c];
-    by *= cs.inv_i2[c];
-    bz *= cs.inv_i3[c];
+    bx *= i1[c];
+    by *= i2[c];
+    bz *= i3[c];
     const Quat dq = mul_pure(q, bx, by, bz);
     const double hh = 0.25 * dt;
     const Quat qh{q.w + hh * dq.w, q.x + hh * dq.x, q.y + hh * dq.y, q.z + hh * dq.z};
-    cs.Lx[c] += dt * T[0];
-    cs.Ly[c] += dt * T[1];
-    cs.Lz[c] += dt * T[2];
-    rotate_inverse(qh, cs.Lx[c], cs.Ly[c], cs.Lz[c], bx, by, bz);
-    bx *= cs.inv_i1[c];
-    by *= cs.inv_i2[c];
-    bz *= cs.inv_i3[c];
+    const double L1[3] = {Lx[c] + dt * T[0], Ly[c] + dt * T[1], Lz[c] + dt * T[2]};
+    rotate_inverse(qh, L1[0], L1[1], L1[2], bx, by, bz);
+    bx *= i1[c];
+    by *= i2[c];
+    bz *= i3[c];
     const Quat dq2 = mul_pure(qh, bx, by, bz);
     const Quat qn = normalised(Quat{q.w + 0.5 * dt * dq2.w, q.x + 0.5 * dt * dq2.x, q.y + 0.5 * dt * dq2.y,
                                     q.z + 0.5 * dt * dq2.z});
-    cs.qw[c] = qn.w;
-    cs.qx[c] = qn.x;
-    cs.qy[c] = qn.y;
-    cs.qz[c] = qn.z;
-    rotate(qn, bx, by, bz, cs.wx[c], cs.wy[c], cs.wz[c]);
-    if constexpr (Ledger && Damped) {
-      const double w_new[3] = {cs.wx[c], cs.wy[c], cs.wz[c]};
-      for (int a = 0; a < 3; ++a)
-        sums.damping += (T0[a] - T[a]) * 0.5 * (w_old[a] + w_new[a]) * dt;
-    }
+    double w_new[3];
+    rotate(qn, bx, by, bz, w_new[0], w_new[1], w_new[2]);
+    Lx[c] = free ? L1[0] : Lx[c];
+    Ly[c] = free ? L1[1] : Ly[c];
+    Lz[c] = free ? L1[2] : Lz[c];
+    qw[c] = free ? qn.w : q.w;
+    qx[c] = free ? qn.x : q.x;
+    qy[c] = free ? qn.y : q.y;
+    qz[c] = free ? qn.z : q.z;
+    wx[c] = free ? w_new[0] : w_old[0];
+    wy[c] = free ? w_new[1] : w_old[1];
+    wz[c] = free ? w_new[2] : w_old[2];
     if constexpr (Ledger) {
-      const double w_new[3] = {cs.wx[c], cs.wy[c], cs.wz[c]};
-      for (int a = 0; a < 3; ++a) sums.centring -= (T0[a] - TG[a]) * (w_new[a] - w_old[a]) * 0.5 * dt;
+      double d = 0.0, ce = 0.0;
+      if constexpr (Damped)
+        for (int a = 0; a < 3; ++a) d += (T0[a] - T[a]) * 0.5 * (w_old[a] + w_new[a]) * dt;
+      const double TG[3] = {tgx[q_], tgy[q_], tgz[q_]};
+      for (int a = 0; a < 3; ++a) ce -= (T0[a] - TG[a]) * (w_new[a] - w_old[a]) * 0.5 * dt;
+      td[q_] = free ? d : 0.0;
+      tc[q_] = free ? ce : 0.0;
     }
   }
-  sums.max_disp2 = std::max(sums.max_disp2, place_members(s, c, sums.outside));
+}
+
+/// Members [m0, m1) placed from their clusters (as place_members, in one pass over the
+/// members with the cluster's state as an indexed load; GCC 12 does not vectorise it),
+/// members of fixed clusters left as they are. Returns the largest squared displacement
+/// since the Verlet build; flags leaving.
+double place_member_range(SimulationState& s, std::size_t m0, std::size_t m1, bool& outside) {
+  const ClusterStore& cs = s.clusters;
+  ParticleStore& p = s.p;
+  const NeighborState& nb = s.neighbors;
+  const std::size_t base = cs.member_begin[0];
+  const std::int32_t* __restrict cl = p.cluster.data();
+  const std::int32_t* __restrict mob = cs.mobility.data();
+  const double *__restrict cx = cs.x.data(), *__restrict cy = cs.y.data(), *__restrict cz = cs.z.data();
+  const double *__restrict cvx = cs.vx.data(), *__restrict cvy = cs.vy.data(), *__restrict cvz = cs.vz.data();
+  const double *__restrict cwx = cs.wx.data(), *__restrict cwy = cs.wy.data(), *__restrict cwz = cs.wz.data();
+  const double *__restrict qw = cs.qw.data(), *__restrict qx = cs.qx.data(), *__restrict qy = cs.qy.data(),
+               *__restrict qz = cs.qz.data();
+  const double *__restrict ox = cs.ox.data(), *__restrict oy = cs.oy.data(), *__restrict oz = cs.oz.data();
+  double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
+  double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(), *__restrict vz = p.vz.data();
+  double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(), *__restrict wz = p.wz.data();
+  const double *__restrict x0 = nb.x0.data(), *__restrict y0 = nb.y0.data(), *__restrict z0 = nb.z0.data();
+  const double lo0 = s.domain_min[0], lo1 = s.domain_min[1], lo2 = s.domain_min[2];
+  const double hi0 = s.domain_max[0], hi1 = s.domain_max[1], hi2 = s.domain_max[2];
+  double max_d2 = 0.0;
+  unsigned out = 0;
+#pragma GCC ivdep
+  for (std::size_t m = m0; m < m1; ++m) {
+    const auto c = static_cast<std::size_t>(cl[m]);
+    const bool moves = mob[c] != static_cast<std::int32_t>(Mobility::fixed);
+    double rx, ry, rz;
+    rotate(Quat{qw[c], qx[c], qy[c], qz[c]}, ox[m - base], oy[m - base], oz[m - base], rx, ry, rz);
+    const double px = cx[c] + rx, py = cy[c] + ry, pz = cz[c] + rz;
+    const double old[9] = {x[m], y[m], z[m], vx[m], vy[m], vz[m], wx[m], wy[m], wz[m]};
+    x[m] = moves ? px : old[0];
+    y[m] = moves ? py : old[1];
+    z[m] = moves ? pz : old[2];
+    vx[m] = moves ? cvx[c] + (cwy[c] * rz - cwz[c] * ry) : old[3];
+    vy[m] = moves ? cvy[c] + (cwz[c] * rx - cwx[c] * rz) : old[4];
+    vz[m] = moves ? cvz[c] + (cwx[c] * ry - cwy[c] * rx) : old[5];
+    wx[m] = moves ? cwx[c] : old[6];
+    wy[m] = moves ? cwy[c] : old[7];
+    wz[m] = moves ? cwz[c] : old[8];
+    const double dx = px - x0[m], dy = py - y0[m], dz = pz - z0[m];
+    const double d2 = moves ? dx * dx + dy * dy + dz * dz : 0.0;
+    max_d2 = max_d2 < d2 ? d2 : max_d2;
+    const bool inside = (px >= lo0) & (px <= hi0) & (py >= lo1) & (py <= hi1) & (pz >= lo2) & (pz <= hi2);
+    out |= (moves & !inside) ? 1u : 0u;
+  }
+  outside = outside || out != 0;
+  return max_d2;
+}
+
+template <bool Damped, bool Ledger>
+void integrate_block(SimulationState& s, std::size_t c0, std::size_t c1, BlockSums& sums) {
+  ClusterStore& cs = s.clusters;
+  ClusterTerms t;
+  for (std::size_t c = c0; c < c1; ++c) translate_one<Damped, Ledger>(s, c, c - c0, t, sums);
+  rotate_block<Damped, Ledger>(cs, c0, c1, s.dt, s.local_alpha, t);
+  if constexpr (Ledger) {
+    for (std::size_t q = 0; q < c1 - c0; ++q) {
+      sums.damping += t.damping[q];
+      sums.centring += t.centring[q];
+    }
+  }
+  // The Verlet reference positions exist once the list is built (always, in a step).
+  if (!s.neighbors.x0.empty())
+    sums.max_disp2 = std::max(sums.max_disp2, place_member_range(s, cs.member_begin[c0], cs.member_begin[c1], sums.outside));
+  else
+    for (std::size_t c = c0; c < c1; ++c)
+      if (static_cast<Mobility>(cs.mobility[c]) != Mobility::fixed) place_members(s, c, sums.outside);
 }
 
 template <bool Damped, bool Ledger>
@@ -146,7 +271,7 @@ void cluster_integrate_stage(SimulationState& s) {
   for (long b = 0; b < nb; ++b) {
     BlockSums sums;
     const std::size_t c0 = static_cast<std::size_t>(b) * kReduceBlock, c1 = std::min(n, c0 + kReduceBlock);
-    for (std::size_t c = c0; c < c1; ++c) integrate_one<Damped, Ledger>(s, c, sums);
+    integrate_block<Damped, Ledger>(s, c0, c1, sums);
     blocks[static_cast<std::size_t>(b)] = sums;
   }
   for (const BlockSums& cs : blocks) {
