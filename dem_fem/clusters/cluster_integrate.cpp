@@ -80,7 +80,6 @@ void translate_one(SimulationState& s, std::size_t c, std::size_t q, ClusterTerm
       TG[0] += ry * gz - rz * gy;
       TG[1] += rz * gx - rx * gz;
       TG[2] += rx * gy - ry * gx;
-      s.ledger_gx[m] = s.ledger_gy[m] = s.ledger_gz[m] = 0.0;
     }
     t.tgx[q] = TG[0];
     t.tgy[q] = TG[1];

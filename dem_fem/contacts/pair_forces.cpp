@@ -158,6 +158,11 @@ void pair_forces_stage(SimulationState& s) {
       std::fill(tx + i0, tx + i1, 0.0);
       std::fill(ty + i0, ty + i1, 0.0);
       std::fill(tz + i0, tz + i1, 0.0);
+      if constexpr (Ledger) {  // normal-spring sums start here too (walls and gather add later)
+        std::fill(lgx + i0, lgx + i1, 0.0);
+        std::fill(lgy + i0, lgy + i1, 0.0);
+        std::fill(lgz + i0, lgz + i1, 0.0);
+      }
       const std::uint32_t kb = ib[i0], ke = ib[i1];
       for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
         const std::uint32_t k1 = std::min(ke, k0 + kChunk);

@@ -85,7 +85,7 @@ inline void spin(double t_contact, double ii, double dt, double alpha, double& w
 struct SphereArrays {
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   const double *fx, *fy, *fz, *tx, *ty, *tz, *im, *ii, *x0, *y0, *z0;
-  double *gsx, *gsy, *gsz;  // normal-spring sums (ledger only)
+  const double *gsx, *gsy, *gsz;  // normal-spring sums (ledger only; the pair kernel zeroes them)
 };
 
 /// Per-sphere terms of one reduce block, written by the update loop and summed after it:
@@ -121,9 +121,9 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
   const double* __restrict x0 = a.x0;
   const double* __restrict y0 = a.y0;
   const double* __restrict z0 = a.z0;
-  double* __restrict gsx = a.gsx;
-  double* __restrict gsy = a.gsy;
-  double* __restrict gsz = a.gsz;
+  const double* __restrict gsx = a.gsx;
+  const double* __restrict gsy = a.gsy;
+  const double* __restrict gsz = a.gsz;
   double* __restrict tg = t.gravity;
   double* __restrict td = t.damping;
   double* __restrict tc = t.centring;
@@ -139,7 +139,6 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
       gs[0] = gsx[i];
       gs[1] = gsy[i];
       gs[2] = gsz[i];
-      gsx[i] = gsy[i] = gsz[i] = 0.0;  // cleared for the next step's kernels
     }
     BlockSums one;
     if constexpr (D != Dofs::vertical) {
@@ -254,11 +253,6 @@ void integrate_all_ranges(SimulationState& s, BlockSums& sums) {
   if (r.first(SphereRanges::kVertical) < r.last(SphereRanges::kVertical))
     integrate_range<Dofs::vertical, Damped, Ledger>(s, r.first(SphereRanges::kVertical),
                                                             r.last(SphereRanges::kVertical), sums);
-  if constexpr (Ledger) {  // fixed spheres do not move: their spring sums are only cleared
-    const std::size_t f0 = r.first(SphereRanges::kFixed), f1 = r.last(SphereRanges::kFixed);
-    for (auto* g : {&s.ledger_gx, &s.ledger_gy, &s.ledger_gz})
-      std::fill(g->begin() + static_cast<long>(f0), g->begin() + static_cast<long>(f1), 0.0);
-  }
 }
 
 template <bool Damped, bool Ledger>
@@ -284,9 +278,6 @@ StageFn select_sphere_integrate_stage(bool local_damping, bool ledger) {
 void check_finite_stage(SimulationState& s) {
   const ParticleStore& p = s.p;
   if (!s.nonfinite) return;
-  // The step is abandoned before the integrators clear the kernels' normal-spring sums
-  // (second-order ledger): clear them here, so a rewind and replay sums the same terms.
-  for (auto* g : {&s.ledger_gx, &s.ledger_gy, &s.ledger_gz}) std::fill(g->begin(), g->end(), 0.0);
   std::ostringstream os;
   os << "non-finite force or torque at step " << s.step << " on sphere id(s)";
   int listed = 0;
