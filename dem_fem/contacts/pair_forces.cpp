@@ -343,7 +343,12 @@ void pair_gather_stage(SimulationState& s) {
 #pragma omp parallel num_threads(s.threads) reduction(|| : bad) if (n >= s.parallel_min)
   {
     const auto [first, last] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
+    // The slots are indexed loads, and on 2 threads some were just written by the other
+    // core: fetch those of a sphere kAhead spheres on while this one is summed.
+    constexpr std::size_t kAhead = 16;
     for (std::size_t i = first; i < last; ++i) {
+      if (i + kAhead < last)
+        for (std::uint32_t q = jb[i + kAhead]; q < jb[i + kAhead + 1]; ++q) __builtin_prefetch(&cjs[jsl[q]], 0, 3);
       double Fx = fx[i], Fy = fy[i], Fz = fz[i], Tx = tx[i], Ty = ty[i], Tz = tz[i];
       for (std::uint32_t q = jb[i]; q < jb[i + 1]; ++q) {
         const JSide& o = cjs[jsl[q]];
