@@ -124,6 +124,33 @@ TEST(Determinism, OneAndTwoThreadsAreBitwiseIdentical) {
   std::remove(path.c_str());
 }
 
+TEST(Determinism, TwoThreadsSplitAtTheTwoPartCutAndStayBitwiseIdentical) {
+  // 2592 free spheres (18 x 18 x 8, touching lattice) dropped into a box: large enough
+  // for the two-part sphere order, for the parallel paths of every stage (default
+  // thresholds) and for a wall stage split between the threads (324 floor contacts
+  // plus the side walls).
+  ParticleSourceDef lat;
+  lat.kind = ParticleSourceDef::Kind::lattice;
+  lat.counts = {18, 18, 8};
+  lat.spacing_m = 0.02;
+  lat.diameter_m = 0.02;
+  lat.origin = {0.01, 0.01, 0.0101};
+  const auto make = [&](int threads) {
+    SceneDef d = scene(material(1e5, 5e4, 0.5), {lat}, {box({0, 0, 0}, {0.36, 0.36, 0.4})});
+    d.gravity_m_per_s2 = {0, 0, -9.81};
+    d.damping.local_alpha = 0.1;
+    d.threads = threads;
+    return d;
+  };
+  Simulation a = build_simulation(make(1));
+  Simulation b = build_simulation(make(2));
+  EXPECT_EQ(b.state().neighbors.part_cut, 1024u) << "the block boundary at or below 2592 / 2";
+  steps(a, 250);
+  steps(b, 250);
+  EXPECT_GT(contacts(a).size(), 4000u);
+  expect_identical(a.state(), b.state());
+}
+
 TEST(ContactHistory, SurvivesNeighbourRebuilds) {
   // Forcing a rebuild before every step must not change anything: the merge carries
   // every spring over, and sums run in the same order.
