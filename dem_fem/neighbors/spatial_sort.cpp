@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <numeric>
 
 #include "dem_fem/neighbors/cell_grid.h"
@@ -97,16 +98,19 @@ void remap_wall_contacts(WallContactStore& wc, const std::vector<std::uint32_t>&
 /// thread's range, which a Morton cut scatters them over (on the 2-core VM a line moves
 /// between cores in ~220 ns, and every such line is pulled back by the owner's next
 /// integration). The order does not depend on the thread count, so results do not.
-std::uint32_t split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, const ParticleStore& p, double reach) {
-  const std::size_t m = idx.size();
+/// The items are spheres, or clusters of `per_item` member spheres each (positions:
+/// their centroids); `first` is the global index of the range's first sphere, and the
+/// cut must fall between two items.
+std::uint32_t split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, std::size_t per_item,
+                           const std::array<const std::vector<double>*, 3>& coord, double reach) {
+  const std::size_t m = idx.size() * per_item;
   if (m < 4 * kScatterBlock) return 0;
   // The low part's thread also evaluates the pairs across the cut and waits on the
   // other core's lines for them: it gets the block boundary at or below the middle.
   const std::size_t cut_global = (first + m / 2) / kScatterBlock * kScatterBlock;
-  if (cut_global <= first || cut_global >= first + m) return 0;
-  const std::size_t n_low = cut_global - first;
+  if (cut_global <= first || cut_global >= first + m || (cut_global - first) % per_item != 0) return 0;
+  const std::size_t n_low = (cut_global - first) / per_item;
   // Cut across the longest extent: the smallest interface.
-  const std::array<const std::vector<double>*, 3> coord{&p.x, &p.y, &p.z};
   int axis = 0;
   double best = -1.0;
   for (int a = 0; a < 3; ++a) {
@@ -216,12 +220,27 @@ void spatial_sort(SimulationState& s) {
     spheres[static_cast<std::size_t>(r)] = sorted(s.ranges.first(r), s.ranges.last(r), sphere_key);
   // The free spheres, the bulk of a scene and the start of the index range, in two
   // parts (split_in_two); a pair reaches at most 2 r_max + skin across the plane.
-  const std::uint32_t cut =
-      split_in_two(spheres[SphereRanges::kFree], s.ranges.first(SphereRanges::kFree), s.p, 2.0 * nb.max_radius + nb.skin);
+  std::uint32_t cut = split_in_two(spheres[SphereRanges::kFree], s.ranges.first(SphereRanges::kFree), 1,
+                                   {&s.p.x, &s.p.y, &s.p.z}, 2.0 * nb.max_radius + nb.skin);
   const ClusterStore& cs = s.clusters;
   std::vector<std::uint64_t> cluster_key(cs.size());
   for (std::size_t c = 0; c < cs.size(); ++c) cluster_key[c] = key(cs.x[c], cs.y[c], cs.z[c]);
-  apply_body_order(s, spheres, sorted(0, cs.size(), cluster_key));
+  std::vector<std::uint32_t> clusters = sorted(0, cs.size(), cluster_key);
+  // A scene that is mostly clusters of one shape is cut between clusters instead: a
+  // member reaches at most `extent` from its centroid, so a pair across the plane joins
+  // centroids at most 2 extent + 2 r_max + skin apart.
+  if (cut == 0 && cs.size() > 0 && 2 * cs.ox.size() >= s.p.size()) {
+    const std::size_t per = cs.member_begin[1] - cs.member_begin[0];
+    bool uniform = true;
+    for (std::size_t c = 0; c < cs.size() && uniform; ++c) uniform = cs.member_begin[c + 1] - cs.member_begin[c] == per;
+    double extent = 0.0;
+    for (std::size_t k = 0; k < cs.ox.size(); ++k)
+      extent = std::max(extent, std::sqrt(cs.ox[k] * cs.ox[k] + cs.oy[k] * cs.oy[k] + cs.oz[k] * cs.oz[k]));
+    if (uniform)
+      cut = split_in_two(clusters, s.ranges.first(SphereRanges::kMembers), per, {&cs.x, &cs.y, &cs.z},
+                         2.0 * extent + 2.0 * nb.max_radius + nb.skin);
+  }
+  apply_body_order(s, spheres, clusters);
   nb.part_cut = cut;
 }
 

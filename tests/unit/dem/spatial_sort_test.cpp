@@ -108,5 +108,33 @@ TEST(SpatialSort, SplitsALargeBedInTwoWithTheInterfaceLayerFirst) {
   EXPECT_LT(layer_end - cut, (n - cut) / 4) << "the layer is a thin slab next to the plane";
 }
 
+TEST(SpatialSort, AClusterSceneIsCutBetweenClusters) {
+  // 1200 two-sphere clusters (2400 member spheres, no free spheres): the cut falls at
+  // sphere 1024, i.e. after cluster 512, and the pairs across it reach only the high
+  // part's leading clusters.
+  ParticleSourceDef cloud;
+  cloud.kind = ParticleSourceDef::Kind::random_cloud;
+  cloud.clusters = true;
+  cloud.count = 1200;
+  cloud.seed = 9;
+  cloud.box_max = {0.5, 0.3, 0.3};
+  cloud.diameter_min_m = cloud.diameter_max_m = 0.02;
+  Simulation sim = build_simulation(scene(material(1e5, 5e4, 0.5), {cloud}));
+  const SimulationState& s = sim.state();
+  ASSERT_EQ(s.p.size(), 2400u);
+  const std::size_t cut = s.neighbors.part_cut;
+  ASSERT_EQ(cut, 1024u);
+  const double plane = *std::min_element(s.clusters.x.begin() + 512, s.clusters.x.end());
+  for (std::size_t c = 0; c < 512; ++c) ASSERT_LE(s.clusters.x[c], plane) << "low side first (x is the longest extent)";
+  std::size_t crossing = 0, deepest = 0;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    if (s.pairs.i[k] >= cut || s.pairs.j[k] < cut) continue;
+    ++crossing;
+    deepest = std::max<std::size_t>(deepest, s.pairs.j[k]);
+  }
+  EXPECT_GT(crossing, 0u);
+  EXPECT_LT(deepest - cut, (s.p.size() - cut) / 3) << "crossing pairs reach only the leading layer";
+}
+
 }  // namespace
 }  // namespace voidspan::dem
