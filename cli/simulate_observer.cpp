@@ -57,19 +57,22 @@ void SimulateObserver::on_start(const dem::Simulation& s) {
   write_row(s);
 }
 
+bool SimulateObserver::frame_due(std::int64_t n) const { return vtu_ && n % def_.output.vtu_every_steps == 0; }
+bool SimulateObserver::row_due(std::int64_t n) const { return csv_ && n % def_.output.csv_every_steps == 0; }
+bool SimulateObserver::checkpoint_due(std::int64_t n) const {
+  return def_.output.checkpoint_every_steps > 0 && n % def_.output.checkpoint_every_steps == 0;
+}
+
 void SimulateObserver::on_step(const dem::Simulation& s) {
   const std::int64_t n = dem::step_count(s);
-  const auto& o = def_.output;
-  if (vtu_ && n % o.vtu_every_steps == 0) write_frame(s);
-  if (csv_ && n % o.csv_every_steps == 0) write_row(s);
-  if (o.checkpoint_every_steps > 0 && n % o.checkpoint_every_steps == 0) write_checkpoint(s);
+  if (frame_due(n)) write_frame(s);
+  if (row_due(n)) write_row(s);
+  if (checkpoint_due(n)) write_checkpoint(s);
   progress_.update(n - start_step_, dem::time_s(s));  // steps of this run, as planned
 }
 
 bool SimulateObserver::needs_contact_forces(const dem::Simulation&, std::int64_t n) const {
-  const auto& o = def_.output;
-  return (vtu_ && n % o.vtu_every_steps == 0) || (csv_ && n % o.csv_every_steps == 0) ||
-         (o.checkpoint_every_steps > 0 && n % o.checkpoint_every_steps == 0);
+  return frame_due(n) || row_due(n) || checkpoint_due(n);
 }
 
 void SimulateObserver::on_warning(const dem::Simulation& s, const std::string& message) {
@@ -84,8 +87,7 @@ void SimulateObserver::on_finish(const dem::Simulation& s, const dem::RunSummary
   // restarts from) rarely ends on a multiple of checkpoint_every_steps.
   write_frame(s);
   write_row(s);
-  if (def_.output.checkpoint_every_steps > 0 && dem::step_count(s) % def_.output.checkpoint_every_steps != 0)
-    write_checkpoint(s);
+  if (def_.output.checkpoint_every_steps > 0 && !checkpoint_due(dem::step_count(s))) write_checkpoint(s);
 }
 
 void SimulateObserver::write_frame(const dem::Simulation& s) {

@@ -33,6 +33,10 @@ class SimulateObserver final : public dem::Observer {
   const std::vector<std::string>& files() const { return files_; }
 
  private:
+  /// Whether step n gets a VTU frame, a CSV row, a checkpoint (the output intervals).
+  bool frame_due(std::int64_t n) const;
+  bool row_due(std::int64_t n) const;
+  bool checkpoint_due(std::int64_t n) const;
   void write_frame(const dem::Simulation& s);
   void write_row(const dem::Simulation& s);
   void write_checkpoint(const dem::Simulation& s);

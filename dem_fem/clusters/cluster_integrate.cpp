@@ -6,50 +6,12 @@
 
 #include "dem_fem/clusters/quaternion.h"
 #include "dem_fem/contacts/simd_clones.h"
+#include "dem_fem/integrate/local_damping.h"
 #include "dem_fem/scene/simulation_state.h"
 
 namespace voidspan::dem {
 
 namespace {
-
-/// Cundall local damping, branch-free (bitwise the branchy form for finite f; the
-/// rotation loop vectorises with it).
-inline double local_damp(double f, double v, double alpha) {
-  const double d = alpha * std::fabs(f);
-  const double sign = (v > 0.0 ? 1.0 : 0.0) - (v < 0.0 ? 1.0 : 0.0);
-  return f - sign * d;
-}
-
-/// Members of cluster c from its centroid, orientation and velocities; returns the
-/// largest squared member displacement since the Verlet build and flags leaving.
-double place_members(SimulationState& s, std::size_t c, bool& outside) {
-  ClusterStore& cs = s.clusters;
-  ParticleStore& p = s.p;
-  const NeighborState& nb = s.neighbors;
-  const Quat q{cs.qw[c], cs.qx[c], cs.qy[c], cs.qz[c]};
-  const std::size_t base = cs.member_begin[0];
-  double max_d2 = 0.0;
-  for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) {
-    double rx, ry, rz;
-    rotate(q, cs.ox[m - base], cs.oy[m - base], cs.oz[m - base], rx, ry, rz);
-    p.x[m] = cs.x[c] + rx;
-    p.y[m] = cs.y[c] + ry;
-    p.z[m] = cs.z[c] + rz;
-    p.vx[m] = cs.vx[c] + (cs.wy[c] * rz - cs.wz[c] * ry);
-    p.vy[m] = cs.vy[c] + (cs.wz[c] * rx - cs.wx[c] * rz);
-    p.vz[m] = cs.vz[c] + (cs.wx[c] * ry - cs.wy[c] * rx);
-    p.wx[m] = cs.wx[c];
-    p.wy[m] = cs.wy[c];
-    p.wz[m] = cs.wz[c];
-    if (!nb.x0.empty()) {
-      const double dx = p.x[m] - nb.x0[m], dy = p.y[m] - nb.y0[m], dz = p.z[m] - nb.z0[m];
-      max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
-    }
-    outside = outside || !(p.x[m] >= s.domain_min[0] && p.x[m] <= s.domain_max[0] && p.y[m] >= s.domain_min[1] &&
-                           p.y[m] <= s.domain_max[1] && p.z[m] >= s.domain_min[2] && p.z[m] <= s.domain_max[2]);
-  }
-  return max_d2;
-}
 
 /// Per-cluster terms of one reduce block: the member normal-spring torque about the
 /// centroid (ledger), and the rotation's ledger terms, summed after the vector loop.
@@ -100,7 +62,7 @@ void translate_one(SimulationState& s, std::size_t c, std::size_t q, ClusterTerm
     if constexpr (Ledger) {
       sums.gravity += m * g[a] * 0.5 * (v_old + *v[a]) * dt;  // through vbar (energy.h)
       if constexpr (Damped) sums.damping += (F[a] + m * g[a] - f) * 0.5 * (v_old + *v[a]) * dt;
-      if constexpr (Ledger) sums.centring -= (F[a] - G[a]) * (*v[a] - v_old) * 0.5 * dt;
+      sums.centring -= (F[a] - G[a]) * (*v[a] - v_old) * 0.5 * dt;
     }
   }
 }
@@ -187,11 +149,13 @@ VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::si
   }
 }
 
-/// Members [m0, m1) placed from their clusters (as place_members, in one pass over the
-/// members with the cluster's state as an indexed load; GCC 12 does not vectorise it),
-/// members of fixed clusters left as they are. Returns the largest squared displacement
-/// since the Verlet build; flags leaving.
-double place_member_range(SimulationState& s, std::size_t m0, std::size_t m1, bool& outside) {
+/// Members [m0, m1) from their clusters' centroid, orientation and velocities:
+/// x_m = x_G + R(q) s_m, v_m = v_G + w x (x_m - x_G), w_m = w. Members of fixed clusters
+/// are left as they are unless `all` (build, restart). Returns the largest squared
+/// displacement since the Verlet build (0 before the first build); flags leaving. One
+/// pass over the members, the cluster's state an indexed load (GCC 12 does not
+/// vectorise it).
+double place_member_range(SimulationState& s, std::size_t m0, std::size_t m1, bool all, bool& outside) {
   const ClusterStore& cs = s.clusters;
   ParticleStore& p = s.p;
   const NeighborState& nb = s.neighbors;
@@ -208,6 +172,7 @@ double place_member_range(SimulationState& s, std::size_t m0, std::size_t m1, bo
   double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(), *__restrict vz = p.vz.data();
   double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(), *__restrict wz = p.wz.data();
   const double *__restrict x0 = nb.x0.data(), *__restrict y0 = nb.y0.data(), *__restrict z0 = nb.z0.data();
+  const bool built = !nb.x0.empty();
   const double lo0 = s.domain_min[0], lo1 = s.domain_min[1], lo2 = s.domain_min[2];
   const double hi0 = s.domain_max[0], hi1 = s.domain_max[1], hi2 = s.domain_max[2];
   double max_d2 = 0.0;
@@ -215,7 +180,7 @@ double place_member_range(SimulationState& s, std::size_t m0, std::size_t m1, bo
 #pragma GCC ivdep
   for (std::size_t m = m0; m < m1; ++m) {
     const auto c = static_cast<std::size_t>(cl[m]);
-    const bool moves = mob[c] != static_cast<std::int32_t>(Mobility::fixed);
+    const bool moves = all || mob[c] != static_cast<std::int32_t>(Mobility::fixed);
     double rx, ry, rz;
     rotate(Quat{qw[c], qx[c], qy[c], qz[c]}, ox[m - base], oy[m - base], oz[m - base], rx, ry, rz);
     const double px = cx[c] + rx, py = cy[c] + ry, pz = cz[c] + rz;
@@ -229,7 +194,7 @@ double place_member_range(SimulationState& s, std::size_t m0, std::size_t m1, bo
     wx[m] = moves ? cwx[c] : old[6];
     wy[m] = moves ? cwy[c] : old[7];
     wz[m] = moves ? cwz[c] : old[8];
-    const double dx = px - x0[m], dy = py - y0[m], dz = pz - z0[m];
+    const double dx = built ? px - x0[m] : 0.0, dy = built ? py - y0[m] : 0.0, dz = built ? pz - z0[m] : 0.0;
     const double d2 = moves ? dx * dx + dy * dy + dz * dz : 0.0;
     max_d2 = max_d2 < d2 ? d2 : max_d2;
     const bool inside = (px >= lo0) & (px <= hi0) & (py >= lo1) & (py <= hi1) & (pz >= lo2) & (pz <= hi2);
@@ -251,12 +216,8 @@ void integrate_block(SimulationState& s, std::size_t c0, std::size_t c1, BlockSu
       sums.centring += t.centring[q];
     }
   }
-  // The Verlet reference positions exist once the list is built (always, in a step).
-  if (!s.neighbors.x0.empty())
-    sums.max_disp2 = std::max(sums.max_disp2, place_member_range(s, cs.member_begin[c0], cs.member_begin[c1], sums.outside));
-  else
-    for (std::size_t c = c0; c < c1; ++c)
-      if (static_cast<Mobility>(cs.mobility[c]) != Mobility::fixed) place_members(s, c, sums.outside);
+  sums.max_disp2 =
+      std::max(sums.max_disp2, place_member_range(s, cs.member_begin[c0], cs.member_begin[c1], false, sums.outside));
 }
 
 template <bool Damped, bool Ledger>
@@ -319,7 +280,8 @@ StageFn select_cluster_integrate_stage(bool local_damping, bool ledger) {
 
 void update_cluster_members(SimulationState& s) {
   bool outside = false;
-  for (std::size_t c = 0; c < s.clusters.size(); ++c) place_members(s, c, outside);
+  if (s.clusters.size() > 0)
+    place_member_range(s, s.clusters.member_begin[0], s.clusters.member_begin[s.clusters.size()], true, outside);
 }
 
 }  // namespace voidspan::dem

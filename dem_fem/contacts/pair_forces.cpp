@@ -269,7 +269,9 @@ void pair_forces_stage(SimulationState& s) {
             ty[j] += c.tjy[q];
             tz[j] += c.tjz[q];
           } else {
-            cjs[sl] = JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q], c.gsx[q], c.gsy[q], c.gsz[q]};
+            // The chunk's spring sums exist only with the ledger (not read without it).
+            cjs[sl] = Ledger ? JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q], c.gsx[q], c.gsy[q], c.gsz[q]}
+                             : JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
           }
           if constexpr (Ledger) {
             heat += c.heat[q];

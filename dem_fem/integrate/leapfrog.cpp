@@ -9,22 +9,13 @@
 
 #include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/contacts/simd_clones.h"
+#include "dem_fem/integrate/local_damping.h"
 #include "dem_fem/scene/errors.h"
 #include "dem_fem/scene/simulation_state.h"
 
 namespace voidspan::dem {
 
 namespace {
-
-/// Cundall local damping of one force component; returns the damped force.
-/// The sign uses v^{n-1/2} (the classical form, fem-dem §3.4).
-/// Written with sign(v) in {-1, 0, 1} as a product, not a branch, so the integration loop
-/// vectorises; for finite f it is bitwise the branchy f - d / f + d / f.
-inline double local_damp(double f, double v, double alpha) {
-  const double d = alpha * std::fabs(f);
-  const double sign = (v > 0.0 ? 1.0 : 0.0) - (v < 0.0 ? 1.0 : 0.0);
-  return f - sign * d;
-}
 
 enum class Dofs { all, translation, vertical };
 
@@ -33,7 +24,6 @@ struct StepConstants {
   double dt, alpha, gx, gy, gz;
   double lo[3], hi[3];  // domain box
 };
-
 
 // Second-order ledger: time-centring of the contact work (derivation in energy.h).
 // The leapfrog's kinetic energy changes exactly by
@@ -243,22 +233,16 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
 }
 
 template <bool Damped, bool Ledger>
-void integrate_all_ranges(SimulationState& s, BlockSums& sums) {
-  const SphereRanges& r = s.ranges;
-  integrate_range<Dofs::all, Damped, Ledger>(s, r.first(SphereRanges::kFree), r.last(SphereRanges::kFree),
-                                                     sums);
-  if (r.first(SphereRanges::kNoRotation) < r.last(SphereRanges::kNoRotation))
-    integrate_range<Dofs::translation, Damped, Ledger>(s, r.first(SphereRanges::kNoRotation),
-                                                               r.last(SphereRanges::kNoRotation), sums);
-  if (r.first(SphereRanges::kVertical) < r.last(SphereRanges::kVertical))
-    integrate_range<Dofs::vertical, Damped, Ledger>(s, r.first(SphereRanges::kVertical),
-                                                            r.last(SphereRanges::kVertical), sums);
-}
-
-template <bool Damped, bool Ledger>
 void integrate_spheres_stage(SimulationState& s) {
   BlockSums sums;
-  integrate_all_ranges<Damped, Ledger>(s, sums);
+  const SphereRanges& r = s.ranges;
+  integrate_range<Dofs::all, Damped, Ledger>(s, r.first(SphereRanges::kFree), r.last(SphereRanges::kFree), sums);
+  if (r.first(SphereRanges::kNoRotation) < r.last(SphereRanges::kNoRotation))
+    integrate_range<Dofs::translation, Damped, Ledger>(s, r.first(SphereRanges::kNoRotation),
+                                                       r.last(SphereRanges::kNoRotation), sums);
+  if (r.first(SphereRanges::kVertical) < r.last(SphereRanges::kVertical))
+    integrate_range<Dofs::vertical, Damped, Ledger>(s, r.first(SphereRanges::kVertical),
+                                                    r.last(SphereRanges::kVertical), sums);
   if constexpr (Ledger) {
     s.energy.gravity += sums.gravity;
     s.energy.local_damping += sums.damping;

@@ -113,22 +113,23 @@ TEST(EnergyBalance, WallContactLedgerIsSecondOrder) {
   EXPECT_GT(r1 / r4, kOrderRatio * kOrderRatio) << "r(dt) = " << r1 << ", r(dt/4) = " << r4;
 }
 
-// The same with sphere-sphere contacts: a damped, viscous, frictional settling bed.
-TEST(EnergyBalance, SettlingLedgerIsSecondOrder) {
-  const SceneDef d = settling_bed(60, 3, 0.2, true);
+/// A settling bed's residual after 0.25 s at the default dt is below `bound` and drops
+/// by more than kOrderRatio when dt is halved.
+void expect_settling_second_order(const SceneDef& d, double bound) {
   const double dt = default_dt(d);
   const double r1 = residual_at(d, dt, 0.25), r2 = residual_at(d, 0.5 * dt, 0.25);
-  EXPECT_LT(r1, 3e-3);  // 1.5e-3 measured (r(dt/2) 3.9e-4, r(dt/4) 1.1e-4)
+  EXPECT_LT(r1, bound);
   EXPECT_GT(r1 / r2, kOrderRatio) << "r(dt) = " << r1 << ", r(dt/2) = " << r2;
 }
 
+// The same with sphere-sphere contacts: a damped, viscous, frictional settling bed.
+// Measured: r(dt) 1.5e-3, r(dt/2) 3.9e-4, r(dt/4) 1.1e-4.
+TEST(EnergyBalance, SettlingLedgerIsSecondOrder) { expect_settling_second_order(settling_bed(60, 3, 0.2, true), 3e-3); }
+
 // Undamped, frictional: slip heat only (was 10 % at safety 0.2, halving with dt).
+// Measured: r(dt) 5.7e-4, r(dt/2) 2.1e-5, r(dt/4) 6.0e-6.
 TEST(EnergyBalance, FrictionalUndampedLedgerIsSecondOrder) {
-  const SceneDef d = settling_bed(60, 5, 0.0, false);
-  const double dt = default_dt(d);
-  const double r1 = residual_at(d, dt, 0.25), r2 = residual_at(d, 0.5 * dt, 0.25);
-  EXPECT_LT(r1, 1.5e-3);  // 5.7e-4 measured (r(dt/2) 2.1e-5, r(dt/4) 6.0e-6)
-  EXPECT_GT(r1 / r2, kOrderRatio) << "r(dt) = " << r1 << ", r(dt/2) = " << r2;
+  expect_settling_second_order(settling_bed(60, 5, 0.0, false), 1.5e-3);
 }
 
 // A state read with overlaps (e.g. a packing file) stores elastic energy before any
