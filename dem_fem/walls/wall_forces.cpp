@@ -7,6 +7,7 @@
 
 #include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/simulation_state.h"
 
 namespace voidspan::dem {
@@ -28,80 +29,194 @@ struct WallRow {
   std::size_t nonfinite() const { return 4 * walls + 4; }
 };
 
-/// The wall contacts of spheres [i0, i1): forces and torques added to the spheres in
-/// contact order, the per-wall and ledger sums into `row`.
-template <bool Viscous, bool Zeta, bool Ledger>
+/// Candidates are tested kChunk at a time; the touching ones go through the law together
+/// (as the pair kernel: the law vectorises over packed arrays, the indexed loads and
+/// stores stay in scalar loops around it, and no branch is taken per contact).
+constexpr std::size_t kChunk = 64;
+
+/// Packed inputs and outputs of the touching wall contacts of one chunk.
+struct alignas(64) WallChunk {
+  std::uint32_t k[kChunk];                            // candidate index
+  double nx[kChunk], ny[kChunk], nz[kChunk], delta[kChunk];
+  double vx[kChunk], vy[kChunk], vz[kChunk], wx[kChunk], wy[kChunk], wz[kChunk];
+  double ri[kChunk], im[kChunk], Vx[kChunk], Vy[kChunk], Vz[kChunk];
+  double xix[kChunk], xiy[kChunk], xiz[kChunk];       // spring: stored in, updated out
+  double kn[kChunk], kt[kChunk], mu[kChunk], inv_kt[kChunk];  // several materials only
+  double gn[kChunk], gt[kChunk], zn[kChunk], zt[kChunk];
+  // Results: force and torque on the sphere, slip flag, ledger terms.
+  double fx[kChunk], fy[kChunk], fz[kChunk], tx[kChunk], ty[kChunk], tz[kChunk], slide[kChunk];
+  double heat[kChunk], visc[kChunk], cent[kChunk], gs[kChunk];
+};
+
+/// The law on nt packed wall contacts, one vector lane per contact: kinematics at the
+/// contact point, Cundall-Strack, torque.
+template <bool Viscous, bool Zeta, bool Ledger, bool Single>
+VOIDSPAN_SIMD_CLONES void wall_law_chunk(WallChunk& c, std::size_t nt, const PairParams single, double dt) {
+  for (std::size_t q = 0; q < nt; ++q) {
+    ContactKinematics kin;
+    kin.nx = c.nx[q];
+    kin.ny = c.ny[q];
+    kin.nz = c.nz[q];
+    kin.delta = c.delta[q];
+    const double a = c.ri[q] - 0.5 * kin.delta;
+    // v_rel = v_p + w_p x (-a n) - V_wall
+    kin.vx = c.vx[q] - c.Vx[q] - a * (c.wy[q] * kin.nz - c.wz[q] * kin.ny);
+    kin.vy = c.vy[q] - c.Vy[q] - a * (c.wz[q] * kin.nx - c.wx[q] * kin.nz);
+    kin.vz = c.vz[q] - c.Vz[q] - a * (c.wx[q] * kin.ny - c.wy[q] * kin.nx);
+    kin.m_eff = 1.0 / c.im[q];
+    PairParams pp = single;
+    if constexpr (!Single)
+      pp = PairParams{c.kn[q], c.kt[q], c.mu[q], c.inv_kt[q], c.gn[q], c.gt[q], c.zn[q], c.zt[q]};
+    ContactDissipation diss;
+    double xix = c.xix[q], xiy = c.xiy[q], xiz = c.xiz[q];
+    const ContactForce f = cundall_strack<Viscous, Zeta, Ledger>(pp, kin, dt, xix, xiy, xiz, diss);
+    c.xix[q] = xix;
+    c.xiy[q] = xiy;
+    c.xiz[q] = xiz;
+    c.slide[q] = f.sliding ? 1.0 : 0.0;
+    c.fx[q] = f.fx;
+    c.fy[q] = f.fy;
+    c.fz[q] = f.fz;
+    c.tx[q] = -a * (kin.ny * f.ftz - kin.nz * f.fty);
+    c.ty[q] = -a * (kin.nz * f.ftx - kin.nx * f.ftz);
+    c.tz[q] = -a * (kin.nx * f.fty - kin.ny * f.ftx);
+    if constexpr (Ledger) {
+      c.heat[q] = diss.friction;
+      c.visc[q] = diss.viscous;
+      c.cent[q] = diss.centring;
+      c.gs[q] = pp.kn * kin.delta;
+    }
+  }
+}
+
+/// The wall contacts [k0, k1) of one scatter block: forces and torques added to the
+/// spheres in contact order, the per-wall and ledger sums into `row` in contact order.
+template <bool Viscous, bool Zeta, bool Ledger, bool Single>
 void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, const WallRow& L, double* row) {
   ParticleStore& p = s.p;
   WallContactStore& wc = s.wall_contacts;
   const WallStore& ws = s.walls;
+  const MaterialTable& mt = s.materials;
+  const PairParams single = mt.pairs.empty() ? PairParams{} : mt.pairs[0];
   const double dt = s.dt;
   std::fill(row, row + L.size(), 0.0);
   bool nonfinite = false;
-  for (std::size_t k = k0; k < k1; ++k) {
-    const std::uint32_t i = wc.p[k], w = wc.w[k];
-    const auto& pt = ws.point[w];
-    const auto& nv = ws.normal[w];
-    const double dist = (p.x[i] - pt[0]) * nv[0] + (p.y[i] - pt[1]) * nv[1] + (p.z[i] - pt[2]) * nv[2];
-    const double delta = p.radius[i] - dist;
-    const PairParams& pp = s.materials.get(static_cast<std::size_t>(ws.material[w]), static_cast<std::size_t>(p.material[i]));
-    if (delta <= 0.0) {
-      // Contact just opened: the tangential spring is released, its energy leaves the
-      // elastic term and is booked as friction heat. With dashpots F_n = k_n delta -
-      // c_n v_n is not small at separation, so neither is the capped spring (without
-      // this the ledger misses an O(1) amount per contact, whatever dt).
-      if (Ledger && wc.state[k] != 0)
-        row[L.friction()] += 0.5 * pp.kt * (wc.xix[k] * wc.xix[k] + wc.xiy[k] * wc.xiy[k] + wc.xiz[k] * wc.xiz[k]);
+  WallChunk c;
+  double heat[kChunk];  // friction heat per candidate, summed in contact order
+  for (std::size_t c0 = k0; c0 < k1; c0 += kChunk) {
+    const std::size_t c1 = std::min(k1, c0 + kChunk);
+    // 1. Overlap test, branch-free: the touching candidates and those just opened are
+    //    listed by writing every slot and advancing the counts by the tests' 0/1.
+    std::size_t nt = 0, no = 0;
+    std::uint32_t opened[kChunk];
+    for (std::size_t k = c0; k < c1; ++k) {
+      const std::uint32_t i = wc.p[k], w = wc.w[k];
+      const auto& pt = ws.point[w];
+      const auto& nv = ws.normal[w];
+      const double dist = (p.x[i] - pt[0]) * nv[0] + (p.y[i] - pt[1]) * nv[1] + (p.z[i] - pt[2]) * nv[2];
+      const double delta = p.radius[i] - dist;
+      const std::size_t touch = delta > 0.0 ? 1u : 0u;
+      c.k[nt] = static_cast<std::uint32_t>(k);
+      c.delta[nt] = delta;
+      nt += touch;
+      opened[no] = static_cast<std::uint32_t>(k);
+      no += (wc.state[k] != 0 ? 1u : 0u) & (touch ^ 1u);
+      heat[k - c0] = 0.0;
+    }
+    // Contacts just opened: the tangential spring is released, its energy leaves the
+    // elastic term and is booked as friction heat. With dashpots F_n = k_n delta - c_n v_n
+    // is not small at separation, so neither is the capped spring (without this the
+    // ledger misses an O(1) amount per contact, whatever dt).
+    for (std::size_t o = 0; o < no; ++o) {
+      const std::uint32_t k = opened[o];
+      if constexpr (Ledger) {
+        const double kt = Single ? single.kt
+                                 : mt.get(static_cast<std::size_t>(ws.material[wc.w[k]]),
+                                          static_cast<std::size_t>(p.material[wc.p[k]])).kt;
+        heat[k - c0] = 0.5 * kt * (wc.xix[k] * wc.xix[k] + wc.xiy[k] * wc.xiy[k] + wc.xiz[k] * wc.xiz[k]);
+      }
       wc.state[k] = 0;
       wc.xix[k] = wc.xiy[k] = wc.xiz[k] = 0.0;
-      continue;
     }
-    ContactKinematics kin;
-    kin.nx = nv[0];
-    kin.ny = nv[1];
-    kin.nz = nv[2];
-    kin.delta = delta;
-    const double a = p.radius[i] - 0.5 * delta;
-    const auto& V = ws.velocity[w];
-    // v_rel = v_p + w_p x (-a n) - V_wall
-    kin.vx = p.vx[i] - V[0] - a * (p.wy[i] * kin.nz - p.wz[i] * kin.ny);
-    kin.vy = p.vy[i] - V[1] - a * (p.wz[i] * kin.nx - p.wx[i] * kin.nz);
-    kin.vz = p.vz[i] - V[2] - a * (p.wx[i] * kin.ny - p.wy[i] * kin.nx);
-    kin.m_eff = 1.0 / p.inv_mass[i];
-    ContactDissipation diss;
-    const ContactForce f = cundall_strack<Viscous, Zeta, Ledger>(pp, kin, dt, wc.xix[k], wc.xiy[k], wc.xiz[k], diss);
-    wc.state[k] = f.sliding ? 2 : 1;
-    wc.fx[k] = f.fx;
-    wc.fy[k] = f.fy;
-    wc.fz[k] = f.fz;
-    wc.tx[k] = -a * (kin.ny * f.ftz - kin.nz * f.fty);
-    wc.ty[k] = -a * (kin.nz * f.ftx - kin.nx * f.ftz);
-    wc.tz[k] = -a * (kin.nx * f.fty - kin.ny * f.ftx);
-    p.fx[i] += wc.fx[k];
-    p.fy[i] += wc.fy[k];
-    p.fz[i] += wc.fz[k];
-    p.tx[i] += wc.tx[k];
-    p.ty[i] += wc.ty[k];
-    p.tz[i] += wc.tz[k];
-    double* F = row + L.force(w);
-    F[0] -= f.fx;
-    F[1] -= f.fy;
-    F[2] -= f.fz;
-    row[L.count(w)] += 1.0;
-    // Wall terms arrive after the pair gather's finite check: check them here.
-    nonfinite = nonfinite || !std::isfinite(f.fx + f.fy + f.fz + wc.tx[k] + wc.ty[k] + wc.tz[k]);
-    if constexpr (Ledger) {
-      // Second-order ledger (energy.h): the normal-spring force k_n delta n for the
-      // time-centring, and the law's sticking-spring term.
-      const double gn = pp.kn * delta;
-      s.ledger_gx[i] += gn * nv[0];
-      s.ledger_gy[i] += gn * nv[1];
-      s.ledger_gz[i] += gn * nv[2];
-      row[L.work()] += (f.fx * V[0] + f.fy * V[1] + f.fz * V[2]) * dt;
-      row[L.friction()] += diss.friction;
-      row[L.viscous()] += diss.viscous;
-      row[L.centring()] += diss.centring;
+    // 2. Gather the touching contacts' state into the chunk.
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::uint32_t k = c.k[t], i = wc.p[k], w = wc.w[k];
+      const auto& nv = ws.normal[w];
+      const auto& V = ws.velocity[w];
+      c.nx[t] = nv[0];
+      c.ny[t] = nv[1];
+      c.nz[t] = nv[2];
+      c.vx[t] = p.vx[i];
+      c.vy[t] = p.vy[i];
+      c.vz[t] = p.vz[i];
+      c.wx[t] = p.wx[i];
+      c.wy[t] = p.wy[i];
+      c.wz[t] = p.wz[i];
+      c.Vx[t] = V[0];
+      c.Vy[t] = V[1];
+      c.Vz[t] = V[2];
+      c.ri[t] = p.radius[i];
+      c.im[t] = p.inv_mass[i];
+      c.xix[t] = wc.xix[k];
+      c.xiy[t] = wc.xiy[k];
+      c.xiz[t] = wc.xiz[k];
+      if constexpr (!Single) {
+        const PairParams& pp = mt.get(static_cast<std::size_t>(ws.material[w]), static_cast<std::size_t>(p.material[i]));
+        c.kn[t] = pp.kn;
+        c.kt[t] = pp.kt;
+        c.mu[t] = pp.mu;
+        c.inv_kt[t] = pp.inv_kt;
+        c.gn[t] = pp.gamma_n;
+        c.gt[t] = pp.gamma_t;
+        c.zn[t] = pp.zeta_n;
+        c.zt[t] = pp.zeta_t;
+      }
     }
+    // 3. The law, vectorised over the chunk.
+    wall_law_chunk<Viscous, Zeta, Ledger, Single>(c, nt, single, dt);
+    // 4. Scatter in contact order.
+    for (std::size_t q = 0; q < nt; ++q) {
+      const std::size_t k = c.k[q];
+      const std::uint32_t i = wc.p[k], w = wc.w[k];
+      wc.xix[k] = c.xix[q];
+      wc.xiy[k] = c.xiy[q];
+      wc.xiz[k] = c.xiz[q];
+      wc.state[k] = c.slide[q] != 0.0 ? 2 : 1;
+      wc.fx[k] = c.fx[q];
+      wc.fy[k] = c.fy[q];
+      wc.fz[k] = c.fz[q];
+      wc.tx[k] = c.tx[q];
+      wc.ty[k] = c.ty[q];
+      wc.tz[k] = c.tz[q];
+      p.fx[i] += c.fx[q];
+      p.fy[i] += c.fy[q];
+      p.fz[i] += c.fz[q];
+      p.tx[i] += c.tx[q];
+      p.ty[i] += c.ty[q];
+      p.tz[i] += c.tz[q];
+      double* F = row + L.force(w);
+      F[0] -= c.fx[q];
+      F[1] -= c.fy[q];
+      F[2] -= c.fz[q];
+      row[L.count(w)] += 1.0;
+      // Wall terms arrive after the pair gather's finite check: check them here.
+      nonfinite = nonfinite || !std::isfinite(c.fx[q] + c.fy[q] + c.fz[q] + c.tx[q] + c.ty[q] + c.tz[q]);
+      if constexpr (Ledger) {
+        // Second-order ledger (energy.h): the normal-spring force k_n delta n for the
+        // time-centring, and the law's sticking-spring term.
+        const auto& nv = ws.normal[w];
+        const auto& V = ws.velocity[w];
+        s.ledger_gx[i] += c.gs[q] * nv[0];
+        s.ledger_gy[i] += c.gs[q] * nv[1];
+        s.ledger_gz[i] += c.gs[q] * nv[2];
+        row[L.work()] += (c.fx[q] * V[0] + c.fy[q] * V[1] + c.fz[q] * V[2]) * dt;
+        heat[k - c0] = c.heat[q];
+        row[L.viscous()] += c.visc[q];
+        row[L.centring()] += c.cent[q];
+      }
+    }
+    if constexpr (Ledger)
+      for (std::size_t k = c0; k < c1; ++k) row[L.friction()] += heat[k - c0];
   }
   row[L.nonfinite()] = nonfinite ? 1.0 : 0.0;
 }
@@ -123,6 +238,7 @@ void wall_forces_stage(SimulationState& s) {
   // spheres), hence the lower threshold.
   const std::uint32_t* ib = s.pairs.i_begin.data();
   double* rows = s.wall_block_sums.data();
+  const bool single = s.materials.count == 1;
 #pragma omp parallel num_threads(s.threads) if (nc >= s.parallel_min / 4)
   {
     const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
@@ -132,7 +248,8 @@ void wall_forces_stage(SimulationState& s) {
       const auto end = static_cast<std::uint32_t>(std::min(n, (b + 1) * kScatterBlock));
       const auto k1 = static_cast<std::size_t>(
           std::lower_bound(wc.p.begin() + static_cast<long>(k), wc.p.end(), end) - wc.p.begin());
-      block_wall_contacts<Viscous, Zeta, Ledger>(s, k, k1, L, rows + b * L.size());
+      if (single) block_wall_contacts<Viscous, Zeta, Ledger, true>(s, k, k1, L, rows + b * L.size());
+      else block_wall_contacts<Viscous, Zeta, Ledger, false>(s, k, k1, L, rows + b * L.size());
       k = k1;
     }
   }
