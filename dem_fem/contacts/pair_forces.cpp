@@ -35,7 +35,7 @@ struct alignas(64) Chunk {
   // Results: force on j (i gets the opposite), torques on i (subtracted) and j (added).
   double fx[kChunk], fy[kChunk], fz[kChunk];
   double tix[kChunk], tiy[kChunk], tiz[kChunk], tjx[kChunk], tjy[kChunk], tjz[kChunk];
-  double slide[kChunk];                              // 1 sliding, 0 sticking
+  double slide[kChunk];                              // state: 2 sliding, 1 sticking
   double heat[kChunk], visc[kChunk];                 // ledger terms of this step
   double cent[kChunk], gsx[kChunk], gsy[kChunk], gsz[kChunk];  // centring, k_n delta n
 };
@@ -70,7 +70,7 @@ VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams
     c.xix[q] = xix;
     c.xiy[q] = xiy;
     c.xiz[q] = xiz;
-    c.slide[q] = f.sliding ? 1.0 : 0.0;
+    c.slide[q] = f.sliding ? 2.0 : 1.0;  // the pair's next state
     // Torques -a (n x F_t) on both sides (x_c - x_j = -a_j n, force -F on i).
     const double cx = kin.ny * f.ftz - kin.nz * f.fty;
     const double cy = kin.nz * f.ftx - kin.nx * f.ftz;
@@ -252,7 +252,7 @@ void pair_forces_stage(SimulationState& s) {
           xix[k] = c.xix[q];
           xiy[k] = c.xiy[q];
           xiz[k] = c.xiz[q];
-          st[k] = c.slide[q] != 0.0 ? 2 : 1;
+          st[k] = static_cast<std::uint8_t>(c.slide[q]);
           if (record) pf[k] = PairForce{c.fx[q], c.fy[q], c.fz[q]};
           fx[i] -= c.fx[q];
           fy[i] -= c.fy[q];
