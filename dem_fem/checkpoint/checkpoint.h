@@ -15,6 +15,8 @@ namespace voidspan::dem {
 // 4: the energy accumulators carry the time-centring term of the second-order ledger.
 // 5: wall contacts no longer carry per-contact dissipation (summed per sphere block);
 //    the two-part cut of the sphere order is kept.
-inline constexpr unsigned kCheckpointVersion = 5;
+// 6: the energy accumulators carry the offset of the work of gravity (a state function)
+//    instead of its per-step sum.
+inline constexpr unsigned kCheckpointVersion = 6;
 
 }  // namespace voidspan::dem

@@ -60,7 +60,6 @@ void translate_one(SimulationState& s, std::size_t c, std::size_t q, ClusterTerm
     *v[a] = v_old + dt * f * im;
     *x[a] += dt * *v[a];
     if constexpr (Ledger) {
-      sums.gravity += m * g[a] * 0.5 * (v_old + *v[a]) * dt;  // through vbar (energy.h)
       if constexpr (Damped) sums.damping += (F[a] + m * g[a] - f) * 0.5 * (v_old + *v[a]) * dt;
       sums.centring -= (F[a] - G[a]) * (*v[a] - v_old) * 0.5 * dt;
     }
@@ -236,7 +235,6 @@ void cluster_integrate_stage(SimulationState& s) {
   }
   for (const BlockSums& cs : blocks) {
     if constexpr (Ledger) {
-      s.energy.gravity += cs.gravity;
       s.energy.local_damping += cs.damping;
       s.energy.centring += cs.centring;
     }

@@ -68,6 +68,35 @@ double elastic_energy(const SimulationState& s) {
   return e;
 }
 
+// Work of gravity without a per-step term. Through vbar (energy.h) gravity does
+// m g.(v^{n-1/2} + v^{n+1/2}) dt/2 in step n; with x^{n+1} = x^n + dt v^{n+1/2} the sum
+// over the steps telescopes to Phi^N - Phi^start, Phi = m g.(x - dt/2 v) taken between
+// steps (x^{N+1}, v^{N+1/2}): exact up to round-off, and the integrators need neither
+// the product nor the mass. Bodies that leave (policy "remove") and a change of dt bank
+// their Phi in EnergyAccumulators::gravity_offset. Blocked DOFs keep x and v, so their
+// terms are constant and cancel; fixed bodies are left out (no work, no finite mass).
+double gravity_term_of_sphere(const SimulationState& s, std::size_t i) {
+  const ParticleStore& p = s.p;
+  if (!(p.inv_mass[i] > 0)) return 0.0;
+  const double h = 0.5 * s.dt;
+  return (s.gx * (p.x[i] - h * p.vx[i]) + s.gy * (p.y[i] - h * p.vy[i]) + s.gz * (p.z[i] - h * p.vz[i])) / p.inv_mass[i];
+}
+
+double gravity_term_of_cluster(const SimulationState& s, std::size_t c) {
+  const ClusterStore& cs = s.clusters;
+  if (!(cs.inv_mass[c] > 0)) return 0.0;
+  const double h = 0.5 * s.dt;
+  return cs.mass[c] * (s.gx * (cs.x[c] - h * cs.vx[c]) + s.gy * (cs.y[c] - h * cs.vy[c]) + s.gz * (cs.z[c] - h * cs.vz[c]));
+}
+
+double gravity_potential_term(const SimulationState& s) {
+  if (s.gx == 0.0 && s.gy == 0.0 && s.gz == 0.0) return 0.0;
+  double e = 0.0;
+  for (std::size_t i = 0; i < s.ranges.last(SphereRanges::kVertical); ++i) e += gravity_term_of_sphere(s, i);
+  for (std::size_t c = 0; c < s.clusters.size(); ++c) e += gravity_term_of_cluster(s, c);
+  return e;
+}
+
 EnergyLedger compute_ledger(const SimulationState& s) {
   EnergyLedger L;
   L.kinetic_translational = kinetic_translational(s);
@@ -76,7 +105,7 @@ EnergyLedger compute_ledger(const SimulationState& s) {
   L.friction_dissipation = s.energy.friction;
   L.viscous_dissipation = s.energy.viscous;
   L.local_damping_dissipation = s.energy.local_damping;
-  L.work_gravity = s.energy.gravity;
+  L.work_gravity = gravity_potential_term(s) + s.energy.gravity_offset;
   L.work_walls = s.energy.walls;
   L.contact_time_centring = s.energy.centring;
   L.initial_kinetic = s.energy.initial_kinetic;
@@ -88,6 +117,7 @@ void start_energy_ledger(SimulationState& s) {
   s.energy = EnergyAccumulators{};
   s.energy.initial_kinetic = kinetic_translational(s) + kinetic_rotational(s);
   s.energy.initial_elastic = elastic_energy(s);
+  s.energy.gravity_offset = -gravity_potential_term(s);
 }
 
 double compute_unbalanced_force_ratio(const SimulationState& s) {

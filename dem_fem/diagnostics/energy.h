@@ -6,8 +6,9 @@
 // The leapfrog (v^{n+1/2} = v^{n-1/2} + dt a^n, x^{n+1} = x^n + dt v^{n+1/2}) changes the
 // half-step kinetic energy by exactly
 //   K^{n+1/2} - K^{n-1/2} = (m/2)(v^+ + v^-).(v^+ - v^-) = F^n . vbar^n dt,  vbar^n = (v^- + v^+)/2,
-// so every force works through the time-centred vbar^n (gravity and Cundall damping are
-// booked that way, exactly). The contact law, run before the kick, only sees v^- =
+// so every force works through the time-centred vbar^n (Cundall damping is booked that
+// way, exactly; for gravity the sum telescopes to a state function, see energy.cpp).
+// The contact law, run before the kick, only sees v^- =
 // v^{n-1/2} and books its heat (dashpots c v^-.v^- dt, slip -F_t.v_t^- dt - dE_spring)
 // with it. Per step the difference, F_c . (vbar - v^-) dt = F_c . (v^+ - v^-) dt/2, is
 // O(dt^2) and does not telescope over a contact (dashpot: ~ (c dt/4)(v_end^2 - v_0^2)
@@ -38,6 +39,12 @@ namespace voidspan::dem {
 double kinetic_translational(const SimulationState& s);
 double kinetic_rotational(const SimulationState& s);
 double elastic_energy(const SimulationState& s);
+/// Phi = sum m g.(x - dt/2 v) over the moving bodies (spheres, clusters): the work of
+/// gravity since the start is Phi - Phi(start) (energy.cpp); the per-body terms are
+/// for banking bodies that leave the run.
+double gravity_potential_term(const SimulationState& s);
+double gravity_term_of_sphere(const SimulationState& s, std::size_t i);
+double gravity_term_of_cluster(const SimulationState& s, std::size_t c);
 EnergyLedger compute_ledger(const SimulationState& s);
 /// Records the initial kinetic and elastic energy (build time).
 void start_energy_ledger(SimulationState& s);

@@ -52,11 +52,8 @@ inline void advance(double f_contact, [[maybe_unused]] double g_spring, double i
   v = v_old + dt * a;
   x += dt * v;
   if constexpr (Ledger) {
-    const double m = 1.0 / im;
-    // Through vbar like every force (energy.h): sums to m g.(x^{N+1} + x^N)/2, the
-    // potential at the half step N+1/2 where K^{N+1/2} lives.
-    bs.gravity += m * g * 0.5 * (v_old + v) * dt;
-    if constexpr (Damped) bs.damping += m * (a_free - a) * 0.5 * (v_old + v) * dt;
+    // Gravity's work needs no term here: it is a state function (energy.cpp).
+    if constexpr (Damped) bs.damping += (1.0 / im) * (a_free - a) * 0.5 * (v_old + v) * dt;
     bs.centring -= (f_contact - g_spring) * (v - v_old) * 0.5 * dt;
   }
 }
@@ -82,7 +79,7 @@ struct SphereArrays {
 /// with no reduction inside, the update loop vectorises (the leapfrog is a few flops per
 /// load, so scalar code was latency-bound on its chains of ledger adds).
 struct alignas(64) BlockTerms {
-  double gravity[kReduceBlock], damping[kReduceBlock], centring[kReduceBlock], disp2[kReduceBlock];
+  double damping[kReduceBlock], centring[kReduceBlock], disp2[kReduceBlock];
   std::uint8_t outside[kReduceBlock];
 };
 
@@ -114,7 +111,6 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
   const double* __restrict gsx = a.gsx;
   const double* __restrict gsy = a.gsy;
   const double* __restrict gsz = a.gsz;
-  double* __restrict tg = t.gravity;
   double* __restrict td = t.damping;
   double* __restrict tc = t.centring;
   double* __restrict t2 = t.disp2;
@@ -143,8 +139,7 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
       spin<Damped, Ledger>(tz[i], ii, dt, alpha, wz[i], one);
     }
     if constexpr (Ledger) {
-      tg[q] = one.gravity;
-      td[q] = one.damping;
+      if constexpr (Damped) td[q] = one.damping;
       tc[q] = one.centring;
     }
     const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
@@ -158,30 +153,26 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
 
 /// Sums the block's per-sphere terms in kLanes interleaved partial sums, combined in lane
 /// order: a fixed order (the blocks do not depend on the thread count) that vectorises.
-template <bool Ledger>
+template <bool Damped, bool Ledger>
 BlockSums reduce_block(BlockTerms& t, std::size_t nq) {
   constexpr std::size_t kLanes = 8;
   const std::size_t padded = (nq + kLanes - 1) / kLanes * kLanes;
   for (std::size_t q = nq; q < padded; ++q) {
-    t.gravity[q] = t.damping[q] = t.centring[q] = t.disp2[q] = 0.0;
+    t.damping[q] = t.centring[q] = t.disp2[q] = 0.0;
     t.outside[q] = 0;
   }
-  double g[kLanes] = {}, d[kLanes] = {}, c[kLanes] = {}, m[kLanes] = {};
+  double d[kLanes] = {}, c[kLanes] = {}, m[kLanes] = {};
   unsigned o = 0;
   for (std::size_t q = 0; q < padded; q += kLanes) {
     for (std::size_t l = 0; l < kLanes; ++l) {
-      if constexpr (Ledger) {
-        g[l] += t.gravity[q + l];
-        d[l] += t.damping[q + l];
-        c[l] += t.centring[q + l];
-      }
+      if constexpr (Ledger && Damped) d[l] += t.damping[q + l];
+      if constexpr (Ledger) c[l] += t.centring[q + l];
       m[l] = m[l] < t.disp2[q + l] ? t.disp2[q + l] : m[l];
       o |= t.outside[q + l];
     }
   }
   BlockSums bs;
   for (std::size_t l = 0; l < kLanes; ++l) {
-    bs.gravity += g[l];
     bs.damping += d[l];
     bs.centring += c[l];
     bs.max_disp2 = std::max(bs.max_disp2, m[l]);
@@ -220,11 +211,10 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
       if (start < lo || start >= hi) continue;
       const std::size_t i0 = std::max(first, start), i1 = std::min(last, start + kReduceBlock);
       update_block<D, Damped, Ledger>(a, c, i0, i1, terms);
-      blocks[static_cast<std::size_t>(b)] = reduce_block<Ledger>(terms, i1 - i0);
+      blocks[static_cast<std::size_t>(b)] = reduce_block<Damped, Ledger>(terms, i1 - i0);
     }
   }
   for (const BlockSums& bs : blocks) {
-    out.gravity += bs.gravity;
     out.damping += bs.damping;
     out.centring += bs.centring;
     out.max_disp2 = std::max(out.max_disp2, bs.max_disp2);
@@ -244,7 +234,6 @@ void integrate_spheres_stage(SimulationState& s) {
     integrate_range<Dofs::vertical, Damped, Ledger>(s, r.first(SphereRanges::kVertical),
                                                     r.last(SphereRanges::kVertical), sums);
   if constexpr (Ledger) {
-    s.energy.gravity += sums.gravity;
     s.energy.local_damping += sums.damping;
     s.energy.centring += sums.centring;
   }

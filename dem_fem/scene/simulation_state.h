@@ -21,7 +21,10 @@ namespace voidspan::dem {
 
 /// Cumulative energy terms updated by the stages (only when the ledger is on).
 struct EnergyAccumulators {
-  double friction = 0.0, viscous = 0.0, local_damping = 0.0, gravity = 0.0, walls = 0.0;
+  double friction = 0.0, viscous = 0.0, local_damping = 0.0, walls = 0.0;
+  /// The work of gravity is a state function of the leapfrog (energy.cpp,
+  /// gravity_potential_term): W_g = Phi(state) + gravity_offset, no per-step term.
+  double gravity_offset = 0.0;
   double initial_kinetic = 0.0, initial_elastic = 0.0;
   /// Time-centring of the contact work (energy.h, "second-order ledger"): what the
   /// dissipation terms booked at v^{n-1/2} miss against the leapfrog's v-bar^n.
@@ -30,7 +33,7 @@ struct EnergyAccumulators {
 
 /// Partial sums of one block of the integrators.
 struct BlockSums {
-  double gravity = 0.0, damping = 0.0, centring = 0.0;
+  double damping = 0.0, centring = 0.0;
   double max_disp2 = 0.0;
   bool outside = false;
 };

@@ -169,5 +169,60 @@ TEST(EnergyBalance, MovingWallWorkEntersTheLedger) {
   EXPECT_GT(w.back().force[2], 0.0) << "particles push the piston up";
 }
 
+// The work of gravity is a state function of the leapfrog (dem_fem/diagnostics/energy.cpp):
+// in free fall it must equal the kinetic energy change to round-off, also across a change
+// of dt and after a sphere has left the run (policy "remove"), which banks its share.
+SceneDef free_fall(DomainDef::LeavePolicy policy) {
+  SceneDef d = scene(material(1e6, 5e5, 0.5),
+                     {list_source({item({0, 0, 0.2}, 0.02, {0.3, 0, 0.0}), item({1, 0, 0.9}, 0.03, {0, -0.2, 5.0})})});
+  d.gravity_m_per_s2 = {0, 0, -9.81};
+  d.domain.min = Vec3d{-0.5, -0.5, -0.1};
+  d.domain.max = Vec3d{1.5, 0.5, 5.0};
+  d.domain.leave_policy = policy;
+  d.time_step.dt_s = 1e-4;
+  return d;
+}
+
+double sphere_kinetic(const ParticleView& v, std::size_t i, double mass) {
+  return 0.5 * mass * (v.vx[i] * v.vx[i] + v.vy[i] * v.vy[i] + v.vz[i] * v.vz[i]);
+}
+
+TEST(EnergyBalance, GravityWorkIsExactAcrossATimeStepChange) {
+  Simulation sim = build_simulation(free_fall(DomainDef::LeavePolicy::error));
+  const double k0 = energies(sim).kinetic();
+  for (int k = 0; k < 1500; ++k) step(sim);
+  set_time_step(sim, 0.37e-4, false);
+  for (int k = 0; k < 1500; ++k) step(sim);
+  const EnergyLedger e = energies(sim);
+  ASSERT_GT(std::fabs(e.work_gravity), 0.1);  // one sphere falls, the other rises
+  EXPECT_NEAR(e.work_gravity, e.kinetic() - k0, 1e-12 * std::fabs(e.work_gravity));
+}
+
+TEST(EnergyBalance, GravityWorkOfARemovedSphereStays) {
+  Simulation sim = build_simulation(free_fall(DomainDef::LeavePolicy::remove));
+  const auto& st = sim.state();
+  const double m0 = 1.0 / st.p.inv_mass[0], m1 = 1.0 / st.p.inv_mass[1];
+  const auto id_of = [&](std::size_t i) { return particles(sim).id[i]; };
+  const std::size_t a = id_of(0) == 0 ? 0 : 1, b = 1 - a;
+  const double ka0 = sphere_kinetic(particles(sim), a, a == 0 ? m0 : m1);
+  const double kb0 = sphere_kinetic(particles(sim), b, b == 0 ? m0 : m1);
+  const double mb = b == 0 ? m0 : m1;
+  // Sphere id 0 falls below z = -0.1 after ~2470 steps and is removed; its kinetic energy when it left is
+  // that of the step before plus the last kick (free fall).
+  double ka_left = -1.0;
+  for (int k = 0; k < 4000 && ka_left < 0; ++k) {
+    const ParticleView before = particles(sim);
+    std::size_t ia = before.id[0] == 0 ? 0 : 1;
+    const double vx = before.vx[ia], vy = before.vy[ia], vz = before.vz[ia] - 9.81 * time_step_s(sim);
+    step(sim);
+    if (particles(sim).size() == 1) ka_left = 0.5 * (a == 0 ? m0 : m1) * (vx * vx + vy * vy + vz * vz);
+  }
+  ASSERT_GT(ka_left, 0.0) << "sphere 0 must leave the domain";
+  ASSERT_EQ(particles(sim).id[0], 1);
+  for (int k = 0; k < 200; ++k) step(sim);
+  const double expected = (ka_left - ka0) + (sphere_kinetic(particles(sim), 0, mb) - kb0);
+  EXPECT_NEAR(energies(sim).work_gravity, expected, 1e-11 * std::fabs(expected));
+}
+
 }  // namespace
 }  // namespace voidspan::dem
