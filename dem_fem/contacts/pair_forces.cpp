@@ -22,7 +22,7 @@ constexpr std::uint32_t kChunk = 64;
 /// contiguous arrays, so it vectorises; the indexed loads and stores stay in two scalar
 /// loops around it (gather, scatter).
 struct alignas(64) Chunk {
-  std::uint32_t k[kChunk];                           // pair index
+  std::uint32_t k[kChunk], i[kChunk], j[kChunk];     // pair index, its spheres
   double dx[kChunk], dy[kChunk], dz[kChunk], r2[kChunk];  // x_j - x_i, |x_j - x_i|^2
   double ri[kChunk], rj[kChunk];
   double dvx[kChunk], dvy[kChunk], dvz[kChunk];      // v_j - v_i
@@ -188,6 +188,8 @@ void pair_forces_stage(SimulationState& s) {
           const double r2 = dx * dx + dy * dy + dz * dz;
           const std::uint32_t t = r2 < rs * rs ? 1u : 0u;
           c.k[nt] = k;
+          c.i[nt] = i;
+          c.j[nt] = j;
           c.dx[nt] = dx;
           c.dy[nt] = dy;
           c.dz[nt] = dz;
@@ -212,7 +214,7 @@ void pair_forces_stage(SimulationState& s) {
         }
         // 2. Gather the touching pairs' state into the chunk.
         for (std::uint32_t q = 0; q < nt; ++q) {
-          const std::uint32_t k = c.k[q], i = pi[k], j = pj[k];
+          const std::uint32_t k = c.k[q], i = c.i[q], j = c.j[q];
           c.dvx[q] = vx[j] - vx[i];
           c.dvy[q] = vy[j] - vy[i];
           c.dvz[q] = vz[j] - vz[i];
@@ -248,7 +250,7 @@ void pair_forces_stage(SimulationState& s) {
         //    pairs; cross-block terms are added by the gather. The same order for any
         //    thread count.
         for (std::uint32_t q = 0; q < nt; ++q) {
-          const std::uint32_t k = c.k[q], i = pi[k], j = pj[k];
+          const std::uint32_t k = c.k[q], i = c.i[q], j = c.j[q];
           xix[k] = c.xix[q];
           xiy[k] = c.xiy[q];
           xiz[k] = c.xiz[q];
