@@ -28,12 +28,10 @@ void remove_spheres(SimulationState& s, const std::vector<std::size_t>& gone) {
     if (s.p.cluster[i] >= 0) drop_cluster[static_cast<std::size_t>(s.p.cluster[i])] = 1;
   }
   // The work gravity did on them stays in the ledger (energy.cpp: W_g = Phi + offset).
-  if (s.ledger) {
-    for (std::size_t i = 0; i < s.ranges.last(SphereRanges::kVertical); ++i)
-      if (drop[i]) s.energy.gravity_offset += gravity_term_of_sphere(s, i);
-    for (std::size_t c = 0; c < s.clusters.size(); ++c)
-      if (drop_cluster[c]) s.energy.gravity_offset += gravity_term_of_cluster(s, c);
-  }
+  for (std::size_t i = 0; i < s.ranges.last(SphereRanges::kVertical); ++i)
+    if (drop[i]) s.energy.gravity_offset += gravity_term_of_sphere(s, i);
+  for (std::size_t c = 0; c < s.clusters.size(); ++c)
+    if (drop_cluster[c]) s.energy.gravity_offset += gravity_term_of_cluster(s, c);
   const ClusterStore& cs = s.clusters;
   std::vector<std::uint32_t> keep_c;
   for (std::size_t c = 0; c < cs.size(); ++c)

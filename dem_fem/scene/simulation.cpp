@@ -171,9 +171,10 @@ void set_time_step(Simulation& sim, double dt, bool allow_unstable) {
   // Phi (energy.cpp) depends on dt: bank the difference so the work of gravity stays
   // continuous and the telescoping holds with the new dt from here on.
   SimulationState& s = sim.state();
-  const double before = s.ledger ? gravity_potential_term(s) : 0.0;
+  // Costs nothing per step, so the gravity-work column stays right without the ledger too.
+  const double before = gravity_potential_term(s);
   s.dt = dt;
-  if (s.ledger) s.energy.gravity_offset += before - gravity_potential_term(s);
+  s.energy.gravity_offset += before - gravity_potential_term(s);
 }
 
 std::vector<StageTiming> stage_timings(const Simulation& sim) {

@@ -188,14 +188,18 @@ double sphere_kinetic(const ParticleView& v, std::size_t i, double mass) {
 }
 
 TEST(EnergyBalance, GravityWorkIsExactAcrossATimeStepChange) {
-  Simulation sim = build_simulation(free_fall(DomainDef::LeavePolicy::error));
-  const double k0 = energies(sim).kinetic();
-  for (int k = 0; k < 1500; ++k) step(sim);
-  set_time_step(sim, 0.37e-4, false);
-  for (int k = 0; k < 1500; ++k) step(sim);
-  const EnergyLedger e = energies(sim);
-  ASSERT_GT(std::fabs(e.work_gravity), 0.1);  // one sphere falls, the other rises
-  EXPECT_NEAR(e.work_gravity, e.kinetic() - k0, 1e-12 * std::fabs(e.work_gravity));
+  for (const bool ledger : {true, false}) {  // a state function: exact without the ledger too
+    SceneDef d = free_fall(DomainDef::LeavePolicy::error);
+    d.output.energy_ledger = ledger;
+    Simulation sim = build_simulation(d);
+    const double k0 = energies(sim).kinetic();
+    for (int k = 0; k < 1500; ++k) step(sim);
+    set_time_step(sim, 0.37e-4, false);
+    for (int k = 0; k < 1500; ++k) step(sim);
+    const EnergyLedger e = energies(sim);
+    ASSERT_GT(std::fabs(e.work_gravity), 0.1) << "ledger " << ledger;  // one sphere falls, the other rises
+    EXPECT_NEAR(e.work_gravity, e.kinetic() - k0, 1e-12 * std::fabs(e.work_gravity)) << "ledger " << ledger;
+  }
 }
 
 TEST(EnergyBalance, GravityWorkOfARemovedSphereStays) {
