@@ -8,6 +8,7 @@
 
 #include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/contacts/packed_params.h"
 #include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/simulation_state.h"
 
@@ -29,9 +30,7 @@ struct alignas(64) Chunk {
   double wix[kChunk], wiy[kChunk], wiz[kChunk], wjx[kChunk], wjy[kChunk], wjz[kChunk];
   double imi[kChunk], imj[kChunk];                   // inverse masses
   double xix[kChunk], xiy[kChunk], xiz[kChunk];      // spring: stored in, updated out
-  // Per-contact parameters, only filled when the scene has several materials.
-  double kn[kChunk], kt[kChunk], mu[kChunk], inv_kt[kChunk];
-  double gn[kChunk], gt[kChunk], zn[kChunk], zt[kChunk];
+  PackedParams<kChunk> params;  // several materials only
   // Results: force on j (i gets the opposite), torques on i (subtracted) and j (added).
   double fx[kChunk], fy[kChunk], fz[kChunk];
   double tix[kChunk], tiy[kChunk], tiz[kChunk], tjx[kChunk], tjy[kChunk], tjz[kChunk];
@@ -61,16 +60,9 @@ VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams
     kin.vy = c.dvy[q] - (sz * kin.nx - sx * kin.nz);
     kin.vz = c.dvz[q] - (sx * kin.ny - sy * kin.nx);
     kin.m_eff = Viscous ? 1.0 / (c.imi[q] + c.imj[q]) : 0.0;  // m_i m_j / (m_i + m_j)
-    PairParams pp = single;
-    if constexpr (!Single)
-      pp = PairParams{c.kn[q], c.kt[q], c.mu[q], c.inv_kt[q], c.gn[q], c.gt[q], c.zn[q], c.zt[q]};
+    PairParams pp;
     ContactDissipation diss;
-    double xix = c.xix[q], xiy = c.xiy[q], xiz = c.xiz[q];
-    const ContactForce f = cundall_strack<Viscous, Zeta, Ledger>(pp, kin, dt, xix, xiy, xiz, diss);
-    c.xix[q] = xix;
-    c.xiy[q] = xiy;
-    c.xiz[q] = xiz;
-    c.slide[q] = f.sliding ? 2.0 : 1.0;  // the pair's next state
+    const ContactForce f = law_on_slot<Viscous, Zeta, Ledger, Single>(c, q, single, kin, dt, pp, diss);
     // Torques -a (n x F_t) on both sides (x_c - x_j = -a_j n, force -F on i).
     const double cx = kin.ny * f.ftz - kin.nz * f.fty;
     const double cy = kin.nz * f.ftx - kin.nx * f.ftz;
@@ -231,17 +223,8 @@ void pair_forces_stage(SimulationState& s) {
           c.xix[q] = xix[k];
           c.xiy[q] = xiy[k];
           c.xiz[q] = xiz[k];
-          if constexpr (!Single) {
-            const PairParams& pp = mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
-            c.kn[q] = pp.kn;
-            c.kt[q] = pp.kt;
-            c.mu[q] = pp.mu;
-            c.inv_kt[q] = pp.inv_kt;
-            c.gn[q] = pp.gamma_n;
-            c.gt[q] = pp.gamma_t;
-            c.zn[q] = pp.zeta_n;
-            c.zt[q] = pp.zeta_t;
-          }
+          if constexpr (!Single)
+            c.params.put(q, mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j])));
         }
         // 3. The law, vectorised over the chunk.
         law_chunk<Viscous, Zeta, Ledger, Single>(c, nt, single, dt);

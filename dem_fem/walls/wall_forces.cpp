@@ -7,6 +7,7 @@
 
 #include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/contacts/packed_params.h"
 #include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/simulation_state.h"
 
@@ -41,8 +42,7 @@ struct alignas(64) WallChunk {
   double vx[kChunk], vy[kChunk], vz[kChunk], wx[kChunk], wy[kChunk], wz[kChunk];
   double ri[kChunk], im[kChunk], Vx[kChunk], Vy[kChunk], Vz[kChunk];
   double xix[kChunk], xiy[kChunk], xiz[kChunk];       // spring: stored in, updated out
-  double kn[kChunk], kt[kChunk], mu[kChunk], inv_kt[kChunk];  // several materials only
-  double gn[kChunk], gt[kChunk], zn[kChunk], zt[kChunk];
+  PackedParams<kChunk> params;                        // several materials only
   // Results: force and torque on the sphere, slip flag, ledger terms.
   double fx[kChunk], fy[kChunk], fz[kChunk], tx[kChunk], ty[kChunk], tz[kChunk], slide[kChunk];
   double heat[kChunk], visc[kChunk], cent[kChunk], gs[kChunk];
@@ -64,16 +64,9 @@ VOIDSPAN_SIMD_CLONES void wall_law_chunk(WallChunk& c, std::size_t nt, const Pai
     kin.vy = c.vy[q] - c.Vy[q] - a * (c.wz[q] * kin.nx - c.wx[q] * kin.nz);
     kin.vz = c.vz[q] - c.Vz[q] - a * (c.wx[q] * kin.ny - c.wy[q] * kin.nx);
     kin.m_eff = 1.0 / c.im[q];
-    PairParams pp = single;
-    if constexpr (!Single)
-      pp = PairParams{c.kn[q], c.kt[q], c.mu[q], c.inv_kt[q], c.gn[q], c.gt[q], c.zn[q], c.zt[q]};
+    PairParams pp;
     ContactDissipation diss;
-    double xix = c.xix[q], xiy = c.xiy[q], xiz = c.xiz[q];
-    const ContactForce f = cundall_strack<Viscous, Zeta, Ledger>(pp, kin, dt, xix, xiy, xiz, diss);
-    c.xix[q] = xix;
-    c.xiy[q] = xiy;
-    c.xiz[q] = xiz;
-    c.slide[q] = f.sliding ? 1.0 : 0.0;
+    const ContactForce f = law_on_slot<Viscous, Zeta, Ledger, Single>(c, q, single, kin, dt, pp, diss);
     c.fx[q] = f.fx;
     c.fy[q] = f.fy;
     c.fz[q] = f.fz;
@@ -160,17 +153,8 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       c.xix[t] = wc.xix[k];
       c.xiy[t] = wc.xiy[k];
       c.xiz[t] = wc.xiz[k];
-      if constexpr (!Single) {
-        const PairParams& pp = mt.get(static_cast<std::size_t>(ws.material[w]), static_cast<std::size_t>(p.material[i]));
-        c.kn[t] = pp.kn;
-        c.kt[t] = pp.kt;
-        c.mu[t] = pp.mu;
-        c.inv_kt[t] = pp.inv_kt;
-        c.gn[t] = pp.gamma_n;
-        c.gt[t] = pp.gamma_t;
-        c.zn[t] = pp.zeta_n;
-        c.zt[t] = pp.zeta_t;
-      }
+      if constexpr (!Single)
+        c.params.put(t, mt.get(static_cast<std::size_t>(ws.material[w]), static_cast<std::size_t>(p.material[i])));
     }
     // 3. The law, vectorised over the chunk.
     wall_law_chunk<Viscous, Zeta, Ledger, Single>(c, nt, single, dt);
@@ -181,7 +165,7 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       wc.xix[k] = c.xix[q];
       wc.xiy[k] = c.xiy[q];
       wc.xiz[k] = c.xiz[q];
-      wc.state[k] = c.slide[q] != 0.0 ? 2 : 1;
+      wc.state[k] = static_cast<std::uint8_t>(c.slide[q]);
       wc.fx[k] = c.fx[q];
       wc.fy[k] = c.fy[q];
       wc.fz[k] = c.fz[q];
