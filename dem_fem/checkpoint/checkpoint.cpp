@@ -132,7 +132,7 @@ void restore_payload(Simulation& sim, const char* payload, std::size_t len, cons
   if (!a.done()) throw SceneError(what + " has trailing payload bytes (corrupt file)");
   // Slots and offsets are derived. The cross-block j-sides need no saving: each
   // force evaluation rewrites those of touching pairs, and the others are zero.
-  build_pair_derived(s.pairs, s.p);
+  build_pair_derived(s.pairs, s.p, s.neighbors.part_cut);
   s.dt_estimate.chosen_s = s.dt;
 }
 

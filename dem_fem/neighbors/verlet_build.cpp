@@ -78,7 +78,7 @@ void build_pairs(SimulationState& s, const CellGrid& g, PairStore& old) {
     }
   }
 
-  build_pair_derived(ps, s.p);
+  build_pair_derived(ps, s.p, s.neighbors.part_cut);
 }
 
 }  // namespace

@@ -106,6 +106,14 @@ TEST(SpatialSort, SplitsALargeBedInTwoWithTheInterfaceLayerFirst) {
   }
   EXPECT_GT(crossing, 0u);
   EXPECT_LT(layer_end - cut, (n - cut) / 4) << "the layer is a thin slab next to the plane";
+  // The slots of the pairs across the cut (written by one thread, read by the other)
+  // are the last ones, so they share no cache line with slots that stay in one core.
+  const std::size_t slots = s.pairs.cross_js.size();
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    if (s.pairs.slot[k] == kInBlock) continue;
+    const bool across = s.pairs.i[k] < cut && s.pairs.j[k] >= cut;
+    EXPECT_EQ(s.pairs.slot[k] >= slots - crossing, across) << "pair " << k;
+  }
 }
 
 TEST(SpatialSort, AClusterSceneIsCutBetweenClusters) {
