@@ -118,7 +118,7 @@ void pair_forces_stage(SimulationState& s) {
   double* __restrict xiz = ps.xiz.data();
   const double* __restrict im = p.inv_mass.data();
   PairForce* __restrict pf = ps.force.data();
-  const bool record = s.record_pair_forces;
+  const bool record = s.record_contact_forces;
   JSide* __restrict cjs = ps.cross_js.data();
   std::uint8_t* __restrict st = ps.state.data();
   double* __restrict fx = p.fx.data();

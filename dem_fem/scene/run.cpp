@@ -25,14 +25,14 @@ constexpr std::int64_t kSnapshotEvery = 1000;
 
 void rewind_to_step(Simulation& sim, const std::string& snapshot, std::int64_t failed_at) {
   restore_snapshot(sim, snapshot);
-  sim.state().record_pair_forces = true;  // the last good state is written out with its forces
+  sim.state().record_contact_forces = true;  // the last good state is written out with its forces
   while (sim.state().step < failed_at) step(sim);
 }
 
 /// Leaves the pair-force recording on (step() outside run() keeps every step's forces).
-struct RecordPairForcesOnExit {
+struct RecordContactForcesOnExit {
   SimulationState& s;
-  ~RecordPairForcesOnExit() { s.record_pair_forces = true; }
+  ~RecordContactForcesOnExit() { s.record_contact_forces = true; }
 };
 
 void pass_warnings(Simulation& sim, Observer& obs) {
@@ -61,11 +61,11 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
   std::size_t sphere_steps = 0;
   std::string snapshot;
   const bool ratio_stop = def.unbalanced_force_ratio && !def.steps && !def.time_s;
-  RecordPairForcesOnExit keep_recording{s};
+  RecordContactForcesOnExit keep_recording{s};
   while (s.step < target) {
     if ((s.step - start) % kSnapshotEvery == 0) state_snapshot(sim, snapshot);
     const std::int64_t next = s.step + 1;
-    s.record_pair_forces = next >= target || (ratio_stop && (next - start) % kRatioCheckEvery == 0) ||
+    s.record_contact_forces = next >= target || (ratio_stop && (next - start) % kRatioCheckEvery == 0) ||
                            obs.needs_contact_forces(sim, next);
     try {
       step(sim);

@@ -82,11 +82,12 @@ struct SimulationState {
   TimeStepEstimate dt_estimate;
   bool left_domain = false;  // set by the integrators, handled by the domain stage
   bool nonfinite = false;    // a force/torque was NaN/Inf this step (gather, wall stage)
-  /// Whether the pair kernel stores each touching pair's force (PairStore::force) this
-  /// step. Only outputs, checkpoints and the unbalanced-force ratio read it; run() turns
-  /// it off for the steps after which none of them looks (saves 24 B of writes per
-  /// contact and step). true outside run(), so step() keeps every step's forces.
-  bool record_pair_forces = true;
+  /// Whether the contact kernels store each touching contact's force this step
+  /// (PairStore::force; WallContactStore fx..tz). Only outputs, checkpoints and the
+  /// unbalanced-force ratio read them; run() turns it off for the steps after which none
+  /// of them looks (saves 24 B of writes per pair contact and 48 B per wall contact and
+  /// step). true outside run(), so step() keeps every step's forces.
+  bool record_contact_forces = true;
   std::vector<std::string> warnings;
   std::set<std::int64_t> warned_ids;  // leave policy "warn": each sphere once
   std::size_t warnings_reported = 0;  // how many run() already passed to the observer

@@ -92,6 +92,7 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
   const MaterialTable& mt = s.materials;
   const PairParams single = mt.pairs.empty() ? PairParams{} : mt.pairs[0];
   const double dt = s.dt;
+  const bool record = s.record_contact_forces;
   std::fill(row, row + L.size(), 0.0);
   bool nonfinite = false;
   WallChunk c;
@@ -114,7 +115,7 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       nt += touch;
       opened[no] = static_cast<std::uint32_t>(k);
       no += (wc.state[k] != 0 ? 1u : 0u) & (touch ^ 1u);
-      heat[k - c0] = 0.0;
+      if constexpr (Ledger) heat[k - c0] = 0.0;
     }
     // Contacts just opened: the tangential spring is released, its energy leaves the
     // elastic term and is booked as friction heat. With dashpots F_n = k_n delta - c_n v_n
@@ -166,12 +167,14 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       wc.xiy[k] = c.xiy[q];
       wc.xiz[k] = c.xiz[q];
       wc.state[k] = static_cast<std::uint8_t>(c.slide[q]);
-      wc.fx[k] = c.fx[q];
-      wc.fy[k] = c.fy[q];
-      wc.fz[k] = c.fz[q];
-      wc.tx[k] = c.tx[q];
-      wc.ty[k] = c.ty[q];
-      wc.tz[k] = c.tz[q];
+      if (record) {  // read only by outputs, checkpoints and the unbalanced-force ratio
+        wc.fx[k] = c.fx[q];
+        wc.fy[k] = c.fy[q];
+        wc.fz[k] = c.fz[q];
+        wc.tx[k] = c.tx[q];
+        wc.ty[k] = c.ty[q];
+        wc.tz[k] = c.tz[q];
+      }
       p.fx[i] += c.fx[q];
       p.fy[i] += c.fy[q];
       p.fz[i] += c.fz[q];
