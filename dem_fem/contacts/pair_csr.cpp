@@ -1,5 +1,7 @@
 #include "dem_fem/contacts/pair_csr.h"
 
+#include <algorithm>
+
 namespace voidspan::dem {
 
 void build_i_offsets(PairStore& ps, std::size_t n) {
@@ -30,6 +32,14 @@ void build_j_side(PairStore& ps, std::size_t n, std::uint32_t part_cut) {
   for (std::size_t k = 0; k < ps.size(); ++k)
     if (ps.slot[k] != kInBlock) ps.j_slots[fill[ps.j[k]]++] = ps.slot[k];
   ps.cross_js.assign(cross, JSide{});
+  ps.block_min_i.assign((n + kScatterBlock - 1) / kScatterBlock, kInBlock);
+  ps.block_max_j.assign(ps.block_min_i.size(), 0);
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    std::uint32_t& lo = ps.block_min_i[ps.j[k] / kScatterBlock];
+    lo = std::min(lo, ps.i[k]);
+    std::uint32_t& hi = ps.block_max_j[ps.i[k] / kScatterBlock];
+    hi = std::max(hi, ps.j[k]);
+  }
 }
 
 void build_pair_derived(PairStore& ps, const ParticleStore& p, std::uint32_t part_cut) {

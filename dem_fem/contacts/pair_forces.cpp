@@ -4,9 +4,7 @@
 #include <cmath>
 #include <utility>
 
-#include <omp.h>
 
-#include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/contacts/cundall_strack.h"
 #include "dem_fem/contacts/packed_params.h"
 #include "dem_fem/contacts/simd_clones.h"
@@ -89,12 +87,10 @@ VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams
 }
 
 template <bool Viscous, bool Zeta, bool Ledger, bool Single>
-void pair_forces_stage(SimulationState& s) {
+void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
   ParticleStore& p = s.p;
   PairStore& ps = s.pairs;
   const std::size_t n = p.size();
-  const std::size_t nblocks = (n + kScatterBlock - 1) / kScatterBlock;
-  s.block_scratch.assign(3 * nblocks, 0.0);
   const double dt = s.dt;
   const MaterialTable& mt = s.materials;
   const PairParams single = mt.pairs.empty() ? PairParams{} : mt.pairs[0];
@@ -132,170 +128,169 @@ void pair_forces_stage(SimulationState& s) {
   double* __restrict lgy = s.ledger_gy.data();
   double* __restrict lgz = s.ledger_gz.data();
 
-#pragma omp parallel num_threads(s.threads) if (static_cast<std::size_t>(n) >= s.parallel_min)
-  {
-    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
-    // Spheres from j_remote on belong to the next thread: their lines sit in the other
-    // core's cache (a 2-core VM here moves a line between cores in ~220 ns).
-    const std::uint32_t j_remote = static_cast<std::uint32_t>(std::min(n, blast * kScatterBlock));
-    const bool has_remote = blast < nblocks;
-    for (std::size_t b = bfirst; b < blast; ++b) {
-      Chunk c;
-      double heat = 0.0, visc = 0.0, cent = 0.0;
-      const std::size_t i0 = b * kScatterBlock;
-      const std::size_t i1 = std::min(n, i0 + kScatterBlock);
-      std::fill(fx + i0, fx + i1, 0.0);
-      std::fill(fy + i0, fy + i1, 0.0);
-      std::fill(fz + i0, fz + i1, 0.0);
-      std::fill(tx + i0, tx + i1, 0.0);
-      std::fill(ty + i0, ty + i1, 0.0);
-      std::fill(tz + i0, tz + i1, 0.0);
-      if constexpr (Ledger) {  // normal-spring sums start here too (walls and gather add later)
-        std::fill(lgx + i0, lgx + i1, 0.0);
-        std::fill(lgy + i0, lgy + i1, 0.0);
-        std::fill(lgz + i0, lgz + i1, 0.0);
+  // Spheres from j_remote on belong to the next thread: their lines sit in the other
+  // core's cache (a 2-core VM here moves a line between cores in ~220 ns).
+  const bool has_remote = j_remote < n;
+  Chunk c;
+  double heat = 0.0, visc = 0.0, cent = 0.0;
+  const std::size_t i0 = b * kScatterBlock;
+  const std::size_t i1 = std::min(n, i0 + kScatterBlock);
+  std::fill(fx + i0, fx + i1, 0.0);
+  std::fill(fy + i0, fy + i1, 0.0);
+  std::fill(fz + i0, fz + i1, 0.0);
+  std::fill(tx + i0, tx + i1, 0.0);
+  std::fill(ty + i0, ty + i1, 0.0);
+  std::fill(tz + i0, tz + i1, 0.0);
+  if constexpr (Ledger) {  // normal-spring sums start here too (walls and gather add later)
+    std::fill(lgx + i0, lgx + i1, 0.0);
+    std::fill(lgy + i0, lgy + i1, 0.0);
+    std::fill(lgz + i0, lgz + i1, 0.0);
+  }
+  const std::uint32_t kb = ib[i0], ke = ib[i1];
+  for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
+    const std::uint32_t k1 = std::min(ke, k0 + kChunk);
+    if (has_remote) {
+      // Prefetch the next chunk's remote j spheres: an indexed load the hardware
+      // cannot predict, and a cross-core miss the out-of-order window cannot hide.
+      const std::uint32_t k2 = std::min(ke, k1 + kChunk);
+      for (std::uint32_t k = k1; k < k2; ++k) {
+        const std::uint32_t j = pj[k];
+        if (j < j_remote) continue;
+        for (const double* a : {x, y, z, rad, vx, vy, vz, wx, wy, wz, im}) __builtin_prefetch(a + j, 0, 3);
       }
-      const std::uint32_t kb = ib[i0], ke = ib[i1];
-      for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
-        const std::uint32_t k1 = std::min(ke, k0 + kChunk);
-        if (has_remote) {
-          // Prefetch the next chunk's remote j spheres: an indexed load the hardware
-          // cannot predict, and a cross-core miss the out-of-order window cannot hide.
-          const std::uint32_t k2 = std::min(ke, k1 + kChunk);
-          for (std::uint32_t k = k1; k < k2; ++k) {
-            const std::uint32_t j = pj[k];
-            if (j < j_remote) continue;
-            for (const double* a : {x, y, z, rad, vx, vy, vz, wx, wy, wz, im}) __builtin_prefetch(a + j, 0, 3);
-          }
-        }
-        // 1. Overlap test, branch-free: touching pairs and just-opened pairs are listed by
-        //    writing every pair's slot and advancing the count by the test's 0/1 (a branch
-        //    per pair would be mispredicted about half the time in a dense bed).
-        std::uint32_t nt = 0, no = 0;
-        std::uint32_t opened[kChunk];
-        for (std::uint32_t k = k0; k < k1; ++k) {
-          const std::uint32_t i = pi[k], j = pj[k];
-          const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-          const double rs = rad[i] + rad[j];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          const std::uint32_t t = r2 < rs * rs ? 1u : 0u;
-          c.k[nt] = k;
-          c.i[nt] = i;
-          c.j[nt] = j;
-          c.dx[nt] = dx;
-          c.dy[nt] = dy;
-          c.dz[nt] = dz;
-          c.r2[nt] = r2;
-          c.ri[nt] = rad[i];
-          c.rj[nt] = rad[j];
-          nt += t;
-          opened[no] = k;
-          no += (st[k] != 0 ? 1u : 0u) & (t ^ 1u);
-        }
-        for (std::uint32_t q = 0; q < no; ++q) {  // contact just opened: the spring is released
-          const std::uint32_t k = opened[q];
-          if constexpr (Ledger) {  // released tangential spring: friction heat (energy.h)
-            const double kt = Single ? single.kt : mt.get(static_cast<std::size_t>(mat[pi[k]]),
-                                                          static_cast<std::size_t>(mat[pj[k]])).kt;
-            heat += 0.5 * kt * (xix[k] * xix[k] + xiy[k] * xiy[k] + xiz[k] * xiz[k]);
-          }
-          st[k] = 0;
-          xix[k] = xiy[k] = xiz[k] = 0.0;
-          pf[k] = PairForce{};
-          if (slot[k] != kInBlock) cjs[slot[k]] = JSide{};
-        }
-        // 2. Gather the touching pairs' state into the chunk.
-        for (std::uint32_t q = 0; q < nt; ++q) {
-          const std::uint32_t k = c.k[q], i = c.i[q], j = c.j[q];
-          c.dvx[q] = vx[j] - vx[i];
-          c.dvy[q] = vy[j] - vy[i];
-          c.dvz[q] = vz[j] - vz[i];
-          c.wix[q] = wx[i];
-          c.wiy[q] = wy[i];
-          c.wiz[q] = wz[i];
-          c.wjx[q] = wx[j];
-          c.wjy[q] = wy[j];
-          c.wjz[q] = wz[j];
-          if constexpr (Viscous) {
-            c.imi[q] = im[i];
-            c.imj[q] = im[j];
-          }
-          c.xix[q] = xix[k];
-          c.xiy[q] = xiy[k];
-          c.xiz[q] = xiz[k];
-          if constexpr (!Single)
-            c.params.put(q, mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j])));
-        }
-        // 3. The law, vectorised over the chunk.
-        law_chunk<Viscous, Zeta, Ledger, Single>(c, nt, single, dt);
-        // 4. Scatter in pair order. Sphere i receives, in this order: the in-block j-side
-        //    terms of pairs (i' < i, i) (all earlier in the sorted list), then its own
-        //    pairs; cross-block terms are added by the gather. The same order for any
-        //    thread count.
-        for (std::uint32_t q = 0; q < nt; ++q) {
-          const std::uint32_t k = c.k[q], i = c.i[q], j = c.j[q];
-          xix[k] = c.xix[q];
-          xiy[k] = c.xiy[q];
-          xiz[k] = c.xiz[q];
-          st[k] = static_cast<std::uint8_t>(c.slide[q]);
-          if (record) pf[k] = PairForce{c.fx[q], c.fy[q], c.fz[q]};
-          fx[i] -= c.fx[q];
-          fy[i] -= c.fy[q];
-          fz[i] -= c.fz[q];
-          tx[i] -= c.tix[q];
-          ty[i] -= c.tiy[q];
-          tz[i] -= c.tiz[q];
-          const std::uint32_t sl = slot[k];
-          if (sl == kInBlock) {  // j in this block: owned by this thread
-            fx[j] += c.fx[q];
-            fy[j] += c.fy[q];
-            fz[j] += c.fz[q];
-            tx[j] += c.tjx[q];
-            ty[j] += c.tjy[q];
-            tz[j] += c.tjz[q];
-          } else {
-            // The chunk's spring sums exist only with the ledger (not read without it).
-            cjs[sl] = Ledger ? JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q], c.gsx[q], c.gsy[q], c.gsz[q]}
-                             : JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
-          }
-          if constexpr (Ledger) {
-            heat += c.heat[q];
-            visc += c.visc[q];
-            cent += c.cent[q];
-            lgx[i] -= c.gsx[q];
-            lgy[i] -= c.gsy[q];
-            lgz[i] -= c.gsz[q];
-            if (sl == kInBlock) {
-              lgx[j] += c.gsx[q];
-              lgy[j] += c.gsy[q];
-              lgz[j] += c.gsz[q];
-            }
-          }
-        }
+    }
+    // 1. Overlap test, branch-free: touching pairs and just-opened pairs are listed by
+    //    writing every pair's slot and advancing the count by the test's 0/1 (a branch
+    //    per pair would be mispredicted about half the time in a dense bed).
+    std::uint32_t nt = 0, no = 0;
+    std::uint32_t opened[kChunk];
+    for (std::uint32_t k = k0; k < k1; ++k) {
+      const std::uint32_t i = pi[k], j = pj[k];
+      const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+      const double rs = rad[i] + rad[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const std::uint32_t t = r2 < rs * rs ? 1u : 0u;
+      c.k[nt] = k;
+      c.i[nt] = i;
+      c.j[nt] = j;
+      c.dx[nt] = dx;
+      c.dy[nt] = dy;
+      c.dz[nt] = dz;
+      c.r2[nt] = r2;
+      c.ri[nt] = rad[i];
+      c.rj[nt] = rad[j];
+      nt += t;
+      opened[no] = k;
+      no += (st[k] != 0 ? 1u : 0u) & (t ^ 1u);
+    }
+    for (std::uint32_t q = 0; q < no; ++q) {  // contact just opened: the spring is released
+      const std::uint32_t k = opened[q];
+      if constexpr (Ledger) {  // released tangential spring: friction heat (energy.h)
+        const double kt = Single ? single.kt : mt.get(static_cast<std::size_t>(mat[pi[k]]),
+                                                      static_cast<std::size_t>(mat[pj[k]])).kt;
+        heat += 0.5 * kt * (xix[k] * xix[k] + xiy[k] * xiy[k] + xiz[k] * xiz[k]);
+      }
+      st[k] = 0;
+      xix[k] = xiy[k] = xiz[k] = 0.0;
+      pf[k] = PairForce{};
+      if (slot[k] != kInBlock) cjs[slot[k]] = JSide{};
+    }
+    // 2. Gather the touching pairs' state into the chunk.
+    for (std::uint32_t q = 0; q < nt; ++q) {
+      const std::uint32_t k = c.k[q], i = c.i[q], j = c.j[q];
+      c.dvx[q] = vx[j] - vx[i];
+      c.dvy[q] = vy[j] - vy[i];
+      c.dvz[q] = vz[j] - vz[i];
+      c.wix[q] = wx[i];
+      c.wiy[q] = wy[i];
+      c.wiz[q] = wz[i];
+      c.wjx[q] = wx[j];
+      c.wjy[q] = wy[j];
+      c.wjz[q] = wz[j];
+      if constexpr (Viscous) {
+        c.imi[q] = im[i];
+        c.imj[q] = im[j];
+      }
+      c.xix[q] = xix[k];
+      c.xiy[q] = xiy[k];
+      c.xiz[q] = xiz[k];
+      if constexpr (!Single)
+        c.params.put(q, mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j])));
+    }
+    // 3. The law, vectorised over the chunk.
+    law_chunk<Viscous, Zeta, Ledger, Single>(c, nt, single, dt);
+    // 4. Scatter in pair order. Sphere i receives, in this order: the in-block j-side
+    //    terms of pairs (i' < i, i) (all earlier in the sorted list), then its own
+    //    pairs; cross-block terms are added by the gather. The same order for any
+    //    thread count.
+    for (std::uint32_t q = 0; q < nt; ++q) {
+      const std::uint32_t k = c.k[q], i = c.i[q], j = c.j[q];
+      xix[k] = c.xix[q];
+      xiy[k] = c.xiy[q];
+      xiz[k] = c.xiz[q];
+      st[k] = static_cast<std::uint8_t>(c.slide[q]);
+      if (record) pf[k] = PairForce{c.fx[q], c.fy[q], c.fz[q]};
+      fx[i] -= c.fx[q];
+      fy[i] -= c.fy[q];
+      fz[i] -= c.fz[q];
+      tx[i] -= c.tix[q];
+      ty[i] -= c.tiy[q];
+      tz[i] -= c.tiz[q];
+      const std::uint32_t sl = slot[k];
+      if (sl == kInBlock) {  // j in this block: owned by this thread
+        fx[j] += c.fx[q];
+        fy[j] += c.fy[q];
+        fz[j] += c.fz[q];
+        tx[j] += c.tjx[q];
+        ty[j] += c.tjy[q];
+        tz[j] += c.tjz[q];
+      } else {
+        // The chunk's spring sums exist only with the ledger (not read without it).
+        cjs[sl] = Ledger ? JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q], c.gsx[q], c.gsy[q], c.gsz[q]}
+                         : JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
       }
       if constexpr (Ledger) {
-        blk[3 * b] = heat;
-        blk[3 * b + 1] = visc;
-        blk[3 * b + 2] = cent;
+        heat += c.heat[q];
+        visc += c.visc[q];
+        cent += c.cent[q];
+        lgx[i] -= c.gsx[q];
+        lgy[i] -= c.gsy[q];
+        lgz[i] -= c.gsz[q];
+        if (sl == kInBlock) {
+          lgx[j] += c.gsx[q];
+          lgy[j] += c.gsy[q];
+          lgz[j] += c.gsz[q];
+        }
       }
     }
   }
   if constexpr (Ledger) {
-    for (std::size_t b = 0; b < nblocks; ++b) {
-      s.energy.friction += blk[3 * b];
-      s.energy.viscous += blk[3 * b + 1];
-      s.energy.centring += blk[3 * b + 2];
-    }
+    blk[3 * b] = heat;
+    blk[3 * b + 1] = visc;
+    blk[3 * b + 2] = cent;
+  }
+}
+
+void pair_prepare(SimulationState& s) { s.block_scratch.assign(3 * ((s.p.size() + kScatterBlock - 1) / kScatterBlock), 0.0); }
+
+/// The ledger's friction, dashpot and centring terms of the blocks, in block order.
+void pair_finish_ledger(SimulationState& s) {
+  const double* blk = s.block_scratch.data();
+  for (std::size_t b = 0; 3 * b < s.block_scratch.size(); ++b) {
+    s.energy.friction += blk[3 * b];
+    s.energy.viscous += blk[3 * b + 1];
+    s.energy.centring += blk[3 * b + 2];
   }
 }
 
 template <bool Viscous, bool Zeta, bool Ledger>
-StageFn pick_single(bool single) {
-  return single ? &pair_forces_stage<Viscous, Zeta, Ledger, true> : &pair_forces_stage<Viscous, Zeta, Ledger, false>;
+BlockPhase pick_single(bool single) {
+  return BlockPhase{&pair_prepare, single ? &pair_block<Viscous, Zeta, Ledger, true> : &pair_block<Viscous, Zeta, Ledger, false>,
+                    Ledger ? &pair_finish_ledger : nullptr};
 }
 
 template <bool Ledger>
-StageFn pick_damping(const MaterialTable& m) {
+BlockPhase pick_damping(const MaterialTable& m) {
   const bool single = m.count == 1;
   if (!m.any_viscous) return pick_single<false, false, Ledger>(single);
   return m.any_zeta ? pick_single<true, true, Ledger>(single) : pick_single<true, false, Ledger>(single);
@@ -303,15 +298,17 @@ StageFn pick_damping(const MaterialTable& m) {
 
 }  // namespace
 
-StageFn select_pair_forces_stage(const MaterialTable& m, bool ledger) {
+BlockPhase select_pair_phase(const MaterialTable& m, bool ledger) {
   return ledger ? pick_damping<true>(m) : pick_damping<false>(m);
 }
 
-void pair_gather_stage(SimulationState& s) {
+namespace {
+
+/// Block b's spheres: their cross slots in ascending pair order, after the in-block
+/// terms; the finite check of the step is fused here (every sphere's force passes).
+void gather_block(SimulationState& s, std::size_t b, std::uint32_t) {
   ParticleStore& p = s.p;
   const PairStore& ps = s.pairs;
-  const std::size_t n = p.size();
-  const std::uint32_t* __restrict ib = ps.i_begin.data();
   const std::uint32_t* __restrict jb = ps.j_begin.data();
   const std::uint32_t* __restrict jsl = ps.j_slots.data();
   const JSide* __restrict cjs = ps.cross_js.data();
@@ -324,43 +321,48 @@ void pair_gather_stage(SimulationState& s) {
   double* __restrict lgx = s.ledger_gx.empty() ? nullptr : s.ledger_gx.data();
   double* __restrict lgy = s.ledger_gy.data();
   double* __restrict lgz = s.ledger_gz.data();
+  const std::size_t first = b * kScatterBlock, last = std::min(p.size(), first + kScatterBlock);
   bool bad = false;
-  // Same sphere ranges per thread as the pair stage (the forces are in that core's
-  // cache). The finite check of the step is fused here: every sphere's force passes.
-#pragma omp parallel num_threads(s.threads) reduction(|| : bad) if (n >= s.parallel_min)
-  {
-    const auto [first, last] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
-    // The slots are indexed loads, and on 2 threads some were just written by the other
-    // core: fetch those of a sphere kAhead spheres on while this one is summed.
-    constexpr std::size_t kAhead = 16;
-    for (std::size_t i = first; i < last; ++i) {
-      if (i + kAhead < last)
-        for (std::uint32_t q = jb[i + kAhead]; q < jb[i + kAhead + 1]; ++q) __builtin_prefetch(&cjs[jsl[q]], 0, 3);
-      double Fx = fx[i], Fy = fy[i], Fz = fz[i], Tx = tx[i], Ty = ty[i], Tz = tz[i];
-      for (std::uint32_t q = jb[i]; q < jb[i + 1]; ++q) {
-        const JSide& o = cjs[jsl[q]];
-        Fx += o.fx;
-        Fy += o.fy;
-        Fz += o.fz;
-        Tx += o.tx;
-        Ty += o.ty;
-        Tz += o.tz;
-        if (lgx) {  // normal-spring sums of the second-order ledger
-          lgx[i] += o.gx;
-          lgy[i] += o.gy;
-          lgz[i] += o.gz;
-        }
+  // The slots are indexed loads, and on 2 threads some were just written by the other
+  // core: fetch those of a sphere kAhead spheres on while this one is summed.
+  constexpr std::size_t kAhead = 16;
+  for (std::size_t i = first; i < last; ++i) {
+    if (i + kAhead < last)
+      for (std::uint32_t q = jb[i + kAhead]; q < jb[i + kAhead + 1]; ++q) __builtin_prefetch(&cjs[jsl[q]], 0, 3);
+    double Fx = fx[i], Fy = fy[i], Fz = fz[i], Tx = tx[i], Ty = ty[i], Tz = tz[i];
+    for (std::uint32_t q = jb[i]; q < jb[i + 1]; ++q) {
+      const JSide& o = cjs[jsl[q]];
+      Fx += o.fx;
+      Fy += o.fy;
+      Fz += o.fz;
+      Tx += o.tx;
+      Ty += o.ty;
+      Tz += o.tz;
+      if (lgx) {  // normal-spring sums of the second-order ledger
+        lgx[i] += o.gx;
+        lgy[i] += o.gy;
+        lgz[i] += o.gz;
       }
-      fx[i] = Fx;
-      fy[i] = Fy;
-      fz[i] = Fz;
-      tx[i] = Tx;
-      ty[i] = Ty;
-      tz[i] = Tz;
-      bad = bad || !std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz);
     }
+    fx[i] = Fx;
+    fy[i] = Fy;
+    fz[i] = Fz;
+    tx[i] = Tx;
+    ty[i] = Ty;
+    tz[i] = Tz;
+    bad = bad || !std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz);
   }
-  s.nonfinite = s.nonfinite || bad;
+  s.block_nonfinite[b] = bad ? 1 : 0;
 }
+
+void gather_prepare(SimulationState& s) { s.block_nonfinite.assign((s.p.size() + kScatterBlock - 1) / kScatterBlock, 0); }
+
+void gather_finish(SimulationState& s) {
+  for (const std::uint8_t f : s.block_nonfinite) s.nonfinite = s.nonfinite || f != 0;
+}
+
+}  // namespace
+
+BlockPhase pair_gather_phase() { return BlockPhase{&gather_prepare, &gather_block, &gather_finish}; }
 
 }  // namespace voidspan::dem

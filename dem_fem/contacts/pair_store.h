@@ -41,6 +41,11 @@ struct PairStore {
   std::vector<std::uint32_t> j_begin;  // cross slots of sphere p as j: j_slots[j_begin[p] .. j_begin[p+1]]
   std::vector<std::uint32_t> j_slots;
   std::vector<JSide> cross_js;         // per cross pair, in pair order
+  /// Per scatter block: the lowest i of the pairs whose j is in the block, and the
+  /// highest j of the pairs whose i is in it (kInBlock / 0 without pairs). They tell a
+  /// thread which of its blocks other threads' kernels reach and which of its blocks
+  /// reach other threads (scene/sphere_pipeline.cpp).
+  std::vector<std::uint32_t> block_min_i, block_max_j;
 
   std::size_t size() const { return i.size(); }
   const PairForce& on_j(std::size_t k) const { return force[k]; }

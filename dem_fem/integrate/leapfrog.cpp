@@ -1,13 +1,12 @@
 #include "dem_fem/integrate/leapfrog.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <sstream>
 
-#include "dem_fem/contacts/block_partition.h"
+#include "dem_fem/contacts/pair_store.h"
 #include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/integrate/local_damping.h"
 #include "dem_fem/scene/errors.h"
@@ -181,8 +180,12 @@ BlockSums reduce_block(BlockTerms& t, std::size_t nq) {
   return bs;
 }
 
+/// The integrated mobility ranges, in the order their block sums are added.
+constexpr SphereRanges::Range kIntegrated[] = {SphereRanges::kFree, SphereRanges::kNoRotation, SphereRanges::kVertical};
+constexpr std::size_t kRanges = std::size(kIntegrated);
+
 template <Dofs D, bool Damped, bool Ledger>
-void integrate_range(SimulationState& s, std::size_t first, std::size_t last, BlockSums& out) {
+void integrate_part(SimulationState& s, std::size_t i0, std::size_t i1, BlockSums& out) {
   ParticleStore& p = s.p;
   const NeighborState& nb = s.neighbors;
   const SphereArrays a{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
@@ -194,45 +197,48 @@ void integrate_range(SimulationState& s, std::size_t first, std::size_t last, Bl
   const StepConstants c{s.dt, s.local_alpha, s.gx, s.gy, s.gz,
                         {s.domain_min[0], s.domain_min[1], s.domain_min[2]},
                         {s.domain_max[0], s.domain_max[1], s.domain_max[2]}};
-  const long b0 = static_cast<long>(first / kReduceBlock), b1 = static_cast<long>((last + kReduceBlock - 1) / kReduceBlock);
-  const long nblk = std::max(0L, b1 - b0);
-  std::vector<BlockSums>& blocks = s.integrate_blocks;
-  blocks.assign(static_cast<std::size_t>(nblk), BlockSums{});
-  const std::uint32_t* ib = s.pairs.i_begin.data();
-  const std::size_t n = p.size();
-#pragma omp parallel num_threads(s.threads) if ((last - first) >= s.parallel_min_light)
-  {
-    // The pair kernel's split of the spheres (block_partition.h): this core's caches
-    // already hold their forces. A reduce block never straddles two threads' ranges.
-    const auto [lo, hi] = thread_spheres(ib, n, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
-    BlockTerms terms;
-    for (long b = 0; b < nblk; ++b) {
-      const std::size_t start = static_cast<std::size_t>(b0 + b) * kReduceBlock;
-      if (start < lo || start >= hi) continue;
-      const std::size_t i0 = std::max(first, start), i1 = std::min(last, start + kReduceBlock);
-      update_block<D, Damped, Ledger>(a, c, i0, i1, terms);
-      blocks[static_cast<std::size_t>(b)] = reduce_block<Damped, Ledger>(terms, i1 - i0);
-    }
-  }
-  for (const BlockSums& bs : blocks) {
-    out.damping += bs.damping;
-    out.centring += bs.centring;
-    out.max_disp2 = std::max(out.max_disp2, bs.max_disp2);
-    out.outside = out.outside || bs.outside;
+  BlockTerms terms;
+  update_block<D, Damped, Ledger>(a, c, i0, i1, terms);
+  out = reduce_block<Damped, Ledger>(terms, i1 - i0);
+}
+
+/// Block b's part of each integrated range: one set of partial sums per (range, block).
+template <bool Damped, bool Ledger>
+void integrate_block(SimulationState& s, std::size_t b, std::uint32_t) {
+  static_assert(kReduceBlock == kScatterBlock, "the integration's reduce blocks are the scatter blocks");
+  const std::size_t nblocks = s.integrate_blocks.size() / kRanges;
+  const std::size_t start = b * kReduceBlock, end = start + kReduceBlock;
+  for (std::size_t r = 0; r < kRanges; ++r) {
+    const std::size_t i0 = std::max(start, s.ranges.first(kIntegrated[r])), i1 = std::min(end, s.ranges.last(kIntegrated[r]));
+    if (i0 >= i1) continue;
+    BlockSums& out = s.integrate_blocks[r * nblocks + b];
+    if (r == 0) integrate_part<Dofs::all, Damped, Ledger>(s, i0, i1, out);
+    else if (r == 1) integrate_part<Dofs::translation, Damped, Ledger>(s, i0, i1, out);
+    else integrate_part<Dofs::vertical, Damped, Ledger>(s, i0, i1, out);
   }
 }
 
-template <bool Damped, bool Ledger>
-void integrate_spheres_stage(SimulationState& s) {
+void integrate_prepare(SimulationState& s) {
+  s.integrate_blocks.assign(kRanges * ((s.p.size() + kReduceBlock - 1) / kReduceBlock), BlockSums{});
+}
+
+/// The blocks' sums, range by range in block order (a fixed order: the blocks do not
+/// depend on the thread count).
+template <bool Ledger>
+void integrate_finish(SimulationState& s) {
+  const std::size_t nblocks = s.integrate_blocks.size() / kRanges;
   BlockSums sums;
-  const SphereRanges& r = s.ranges;
-  integrate_range<Dofs::all, Damped, Ledger>(s, r.first(SphereRanges::kFree), r.last(SphereRanges::kFree), sums);
-  if (r.first(SphereRanges::kNoRotation) < r.last(SphereRanges::kNoRotation))
-    integrate_range<Dofs::translation, Damped, Ledger>(s, r.first(SphereRanges::kNoRotation),
-                                                       r.last(SphereRanges::kNoRotation), sums);
-  if (r.first(SphereRanges::kVertical) < r.last(SphereRanges::kVertical))
-    integrate_range<Dofs::vertical, Damped, Ledger>(s, r.first(SphereRanges::kVertical),
-                                                    r.last(SphereRanges::kVertical), sums);
+  for (std::size_t r = 0; r < kRanges; ++r) {
+    const std::size_t first = s.ranges.first(kIntegrated[r]), last = s.ranges.last(kIntegrated[r]);
+    if (first >= last) continue;
+    for (std::size_t b = first / kReduceBlock; b < (last + kReduceBlock - 1) / kReduceBlock; ++b) {
+      const BlockSums& bs = s.integrate_blocks[r * nblocks + b];
+      sums.damping += bs.damping;
+      sums.centring += bs.centring;
+      sums.max_disp2 = std::max(sums.max_disp2, bs.max_disp2);
+      sums.outside = sums.outside || bs.outside;
+    }
+  }
   if constexpr (Ledger) {
     s.energy.local_damping += sums.damping;
     s.energy.centring += sums.centring;
@@ -241,11 +247,16 @@ void integrate_spheres_stage(SimulationState& s) {
   s.left_domain = s.left_domain || sums.outside;
 }
 
+template <bool Damped, bool Ledger>
+BlockPhase integrate_phase() {
+  return BlockPhase{&integrate_prepare, &integrate_block<Damped, Ledger>, &integrate_finish<Ledger>};
+}
+
 }  // namespace
 
-StageFn select_sphere_integrate_stage(bool local_damping, bool ledger) {
-  if (local_damping) return ledger ? &integrate_spheres_stage<true, true> : &integrate_spheres_stage<true, false>;
-  return ledger ? &integrate_spheres_stage<false, true> : &integrate_spheres_stage<false, false>;
+BlockPhase select_sphere_integrate_phase(bool local_damping, bool ledger) {
+  if (local_damping) return ledger ? integrate_phase<true, true>() : integrate_phase<true, false>();
+  return ledger ? integrate_phase<false, true>() : integrate_phase<false, false>();
 }
 
 void check_finite_stage(SimulationState& s) {

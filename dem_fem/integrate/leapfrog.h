@@ -7,15 +7,18 @@
 // sphere left the domain, so neither needs a pass of its own.
 #pragma once
 
+#include "dem_fem/scene/block_phase.h"
 #include "dem_fem/scene/stage_list.h"
 
 namespace voidspan::dem {
 
-StageFn select_sphere_integrate_stage(bool local_damping, bool ledger);
+/// The sphere-integration phase of the fused sphere stage (scene/sphere_pipeline.h).
+BlockPhase select_sphere_integrate_phase(bool local_damping, bool ledger);
 
-/// Stage "check_finite": fails the step (SimulationFailure naming step and sphere ids)
-/// when a force or torque is NaN/Inf, before integration, so the stores still hold
-/// the last good positions and velocities.
+/// Stage "check_finite": fails the step (NonFiniteFailure naming step and sphere ids)
+/// when a force or torque was NaN/Inf. The spheres were integrated with it already (the
+/// fused sphere stage integrates each block as soon as its forces are complete), so the
+/// stores hold a broken state: run() rewinds to the step before (scene/run.cpp).
 void check_finite_stage(SimulationState& s);
 
 }  // namespace voidspan::dem

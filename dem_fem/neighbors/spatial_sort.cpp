@@ -130,16 +130,19 @@ std::uint32_t split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, s
   std::nth_element(by_c.begin(), by_c.begin() + static_cast<long>(n_low), by_c.end(), less);
   const std::uint32_t pivot = by_c[n_low];  // first sphere of the high side
   const double plane = c[pivot];
-  std::vector<std::uint32_t> low, layer, rest;
+  // Low part: the rest, then its layer within reach of the plane; high part: its layer,
+  // then the rest. The pairs across the cut join the two layers, so the low thread's
+  // kernel reaches the other part from its last blocks only (sphere_pipeline.cpp runs
+  // those first and the other thread never waits for it).
+  std::vector<std::uint32_t> low, low_layer, layer, rest;
   low.reserve(n_low);
   for (std::uint32_t u : idx) {
-    if (less(u, pivot)) low.push_back(u);
+    if (less(u, pivot)) (c[u] > plane - reach ? low_layer : low).push_back(u);
     else if (c[u] < plane + reach) layer.push_back(u);
     else rest.push_back(u);
   }
   idx = std::move(low);
-  idx.insert(idx.end(), layer.begin(), layer.end());
-  idx.insert(idx.end(), rest.begin(), rest.end());
+  for (const auto* part : {&low_layer, &layer, &rest}) idx.insert(idx.end(), part->begin(), part->end());
   return static_cast<std::uint32_t>(cut_global);
 }
 

@@ -18,6 +18,7 @@
 #include "dem_fem/scene/errors.h"
 #include "dem_fem/scene/particle_sources.h"
 #include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/scene/sphere_pipeline.h"
 #include "dem_fem/scene/validate_scene.h"
 #include "dem_fem/walls/wall_forces.h"
 
@@ -228,13 +229,12 @@ void build_stages(SimulationState& s) {
   const bool has_walls = s.walls.size() > 0;
   const bool damped = s.local_alpha > 0.0;
   L.add("neighbors", &refresh_neighbors_stage);
-  L.add("pair_forces", select_pair_forces_stage(s.materials, s.ledger));
-  L.add("pair_gather", &pair_gather_stage);
-  if (has_walls) L.add("wall_forces", select_wall_forces_stage(s.materials, s.ledger));
+  const bool integrated = s.ranges.first(SphereRanges::kFree) < s.ranges.last(SphereRanges::kVertical);
+  add_sphere_pipeline_stage(s, {select_pair_phase(s.materials, s.ledger), pair_gather_phase(),
+                                has_walls ? select_wall_phase(s.materials, s.ledger) : BlockPhase{},
+                                integrated ? select_sphere_integrate_phase(damped, s.ledger) : BlockPhase{}});
   if (s.clusters.size() > 0) L.add("cluster_reduce", &cluster_reduce_stage);
   L.add("check_finite", &check_finite_stage);
-  if (s.ranges.first(SphereRanges::kFree) < s.ranges.last(SphereRanges::kVertical))
-    L.add("integrate_spheres", select_sphere_integrate_stage(damped, s.ledger));
   if (s.clusters.size() > 0) L.add("integrate_clusters", select_cluster_integrate_stage(damped, s.ledger));
   if (has_walls && s.walls.any_moving()) L.add("walls_move", &walls_move_stage);
   L.add("domain", &domain_check_stage);

@@ -13,8 +13,8 @@
 //   try {
 //     RunSummary sum = run(sim, def.run, writer);    // or step(sim) in your own loop
 //   } catch (const SimulationFailure& e) {           // NaN/Inf, particle left the domain:
-//     // NaN/Inf: `sim` holds the last good positions/velocities (the failing step is
-//     // detected before integration; only its contact-history update has happened).
+//     // NaN/Inf: after run(), `sim` holds the exact state before the failing step
+//     // (run() replays it from a snapshot); after step(), the failing step's state.
 //     // Leaving the domain: the state after the step. Write it, exit 1.
 //   }
 //   std::cout << format_stage_table(stage_timings(sim));
@@ -72,8 +72,9 @@ class Simulation {
 /// from the checkpoint, the stage list and dt estimate from the restored state.
 Simulation build_simulation(const SceneDef& def);
 
-/// Advances one time step. Throws SimulationFailure (state restored to the last good
-/// step) on NaN/Inf or a particle leaving the domain under policy "error".
+/// Advances one time step. Throws SimulationFailure on NaN/Inf (the spheres are already
+/// advanced with the bad force: run() restores the state before the step) or a particle
+/// leaving the domain under policy "error".
 void step(Simulation& sim);
 
 /// Per-sphere state (member spheres of clusters included, with `cluster` >= 0).

@@ -13,6 +13,7 @@
 #include "dem_fem/neighbors/neighbor_state.h"
 #include "dem_fem/particles/particle_store.h"
 #include "dem_fem/scene/scene_def.h"
+#include "dem_fem/scene/sphere_pipeline.h"
 #include "dem_fem/scene/simulation.h"
 #include "dem_fem/scene/stage_list.h"
 #include "dem_fem/walls/wall_store.h"
@@ -71,10 +72,6 @@ struct SimulationState {
   // Loops over fewer items run serially: thread wake-up and barriers cost more than the
   // work. Results do not depend on it (fixed-order sums and block reductions).
   std::size_t parallel_min = 2048;
-  // Same for the light per-sphere loops (gather, integration: a few ns per sphere).
-  // Kept separate because their break-even depends most on how busy the machine is
-  // (10k spheres: parallel wins on an idle machine, loses when cores are shared).
-  std::size_t parallel_min_light = 2048;
   double gx = 0.0, gy = 0.0, gz = 0.0;
   double local_alpha = 0.0;
   double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
@@ -95,6 +92,8 @@ struct SimulationState {
   // Per-block partial sums (scratch for deterministic reductions).
   std::vector<double> block_scratch;
   std::vector<BlockSums> integrate_blocks;
+  std::vector<std::uint8_t> block_nonfinite;  // pair gather: a non-finite force in the block
+  SpherePipeline pipeline;
 };
 
 }  // namespace voidspan::dem

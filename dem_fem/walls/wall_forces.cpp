@@ -1,11 +1,9 @@
 #include "dem_fem/walls/wall_forces.h"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/contacts/cundall_strack.h"
 #include "dem_fem/contacts/packed_params.h"
 #include "dem_fem/contacts/simd_clones.h"
@@ -208,38 +206,32 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
   row[L.nonfinite()] = nonfinite ? 1.0 : 0.0;
 }
 
-template <bool Viscous, bool Zeta, bool Ledger>
-void wall_forces_stage(SimulationState& s) {
-  const WallContactStore& wc = s.wall_contacts;
+/// Block b's wall contacts. Each block takes the contacts of its own spheres (the
+/// candidates are sorted by sphere), adds them to those spheres in contact order and
+/// sums its per-wall forces and ledger terms in a row of its own; the rows are added in
+/// block order afterwards. So no sphere's or contact's data moves to another core and
+/// no sum depends on the thread count.
+template <bool Viscous, bool Zeta, bool Ledger, bool Single>
+void wall_block(SimulationState& s, std::size_t b, std::uint32_t) {
+  const std::vector<std::uint32_t>& cp = s.wall_contacts.p;
+  const auto begin = static_cast<std::uint32_t>(b * kScatterBlock);
+  const auto end = static_cast<std::uint32_t>(std::min(s.p.size(), (b + 1) * kScatterBlock));
+  const auto k0 = static_cast<std::size_t>(std::lower_bound(cp.begin(), cp.end(), begin) - cp.begin());
+  const auto k1 = static_cast<std::size_t>(std::lower_bound(cp.begin() + static_cast<long>(k0), cp.end(), end) - cp.begin());
+  const WallRow L{s.walls.size()};
+  block_wall_contacts<Viscous, Zeta, Ledger, Single>(s, k0, k1, L, s.wall_block_sums.data() + b * L.size());
+}
+
+void wall_prepare(SimulationState& s) {
+  s.wall_block_sums.resize((s.p.size() + kScatterBlock - 1) / kScatterBlock * WallRow{s.walls.size()}.size());
+}
+
+template <bool Ledger>
+void wall_finish(SimulationState& s) {
   WallStore& ws = s.walls;
-  const std::size_t n = s.p.size(), nc = wc.size();
-  const std::size_t nblocks = (n + kScatterBlock - 1) / kScatterBlock;
   const WallRow L{ws.size()};
-  s.wall_block_sums.resize(nblocks * L.size());
-  // Each thread takes the contacts of its own spheres, one scatter block at a time (the
-  // pair kernel's split, block_partition.h; candidates are sorted by sphere), adds them
-  // to those spheres in contact order and sums each block's per-wall forces and ledger
-  // terms in its own row; the rows are then added in block order. So no sphere's or
-  // contact's data moves to another core and no sum depends on the thread count. A wall
-  // contact costs about what the pairs of four spheres do (parallel_min counts
-  // spheres), hence the lower threshold.
-  const std::uint32_t* ib = s.pairs.i_begin.data();
-  double* rows = s.wall_block_sums.data();
-  const bool single = s.materials.count == 1;
-#pragma omp parallel num_threads(s.threads) if (nc >= s.parallel_min / 4)
-  {
-    const auto [bfirst, blast] = thread_blocks(ib, n, nblocks, omp_get_thread_num(), omp_get_num_threads(), s.neighbors.part_cut);
-    auto k = static_cast<std::size_t>(
-        std::lower_bound(wc.p.begin(), wc.p.end(), static_cast<std::uint32_t>(bfirst * kScatterBlock)) - wc.p.begin());
-    for (std::size_t b = bfirst; b < blast; ++b) {
-      const auto end = static_cast<std::uint32_t>(std::min(n, (b + 1) * kScatterBlock));
-      const auto k1 = static_cast<std::size_t>(
-          std::lower_bound(wc.p.begin() + static_cast<long>(k), wc.p.end(), end) - wc.p.begin());
-      if (single) block_wall_contacts<Viscous, Zeta, Ledger, true>(s, k, k1, L, rows + b * L.size());
-      else block_wall_contacts<Viscous, Zeta, Ledger, false>(s, k, k1, L, rows + b * L.size());
-      k = k1;
-    }
-  }
+  const std::size_t nblocks = s.wall_block_sums.size() / L.size();
+  const double* rows = s.wall_block_sums.data();
   for (std::size_t w = 0; w < ws.size(); ++w) {
     ws.force[w] = {0.0, 0.0, 0.0};
     ws.contact_count[w] = 0;
@@ -262,15 +254,23 @@ void wall_forces_stage(SimulationState& s) {
   s.nonfinite = s.nonfinite || nonfinite;
 }
 
+template <bool Viscous, bool Zeta, bool Ledger>
+BlockPhase pick_single(bool single) {
+  return BlockPhase{&wall_prepare, single ? &wall_block<Viscous, Zeta, Ledger, true> : &wall_block<Viscous, Zeta, Ledger, false>,
+                    &wall_finish<Ledger>};
+}
+
+template <bool Ledger>
+BlockPhase pick_damping(const MaterialTable& m) {
+  const bool single = m.count == 1;
+  if (!m.any_viscous) return pick_single<false, false, Ledger>(single);
+  return m.any_zeta ? pick_single<true, true, Ledger>(single) : pick_single<true, false, Ledger>(single);
+}
+
 }  // namespace
 
-StageFn select_wall_forces_stage(const MaterialTable& m, bool ledger) {
-  if (ledger) {
-    if (!m.any_viscous) return &wall_forces_stage<false, false, true>;
-    return m.any_zeta ? &wall_forces_stage<true, true, true> : &wall_forces_stage<true, false, true>;
-  }
-  if (!m.any_viscous) return &wall_forces_stage<false, false, false>;
-  return m.any_zeta ? &wall_forces_stage<true, true, false> : &wall_forces_stage<true, false, false>;
+BlockPhase select_wall_phase(const MaterialTable& m, bool ledger) {
+  return ledger ? pick_damping<true>(m) : pick_damping<false>(m);
 }
 
 void walls_move_stage(SimulationState& s) {

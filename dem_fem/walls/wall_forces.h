@@ -4,13 +4,15 @@
 // in contact order (deterministic).
 #pragma once
 
+#include "dem_fem/scene/block_phase.h"
 #include "dem_fem/scene/stage_list.h"
 
 namespace voidspan::dem {
 
 struct MaterialTable;
 
-StageFn select_wall_forces_stage(const MaterialTable& m, bool ledger);
+/// The wall-contact phase of the fused sphere stage (scene/sphere_pipeline.h).
+BlockPhase select_wall_phase(const MaterialTable& m, bool ledger);
 void walls_move_stage(SimulationState& s);
 
 }  // namespace voidspan::dem

@@ -116,7 +116,6 @@ TEST(Determinism, OneAndTwoThreadsAreBitwiseIdentical) {
   Simulation a = build_simulation(one);
   Simulation b = build_simulation(two);
   b.state().parallel_min = 0;  // really split these small loops between the threads
-  b.state().parallel_min_light = 0;
   steps(a, 60);
   steps(b, 60);
   EXPECT_GT(contacts(a).size(), 0u) << "the continued state must have contacts";

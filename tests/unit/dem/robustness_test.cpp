@@ -17,14 +17,18 @@ namespace {
 using namespace test;
 
 TEST(Robustness, CoincidentCentresAreANonFiniteFailureKeepingTheState) {
-  // Two spheres at the same centre: the contact normal is 0/0.
+  // Two spheres at the same centre: the contact normal is 0/0. The fused sphere stage
+  // has integrated the spheres with that force when check_finite fails the step; run()
+  // gives back the state before it.
   SceneDef d = scene(material(1e6, 5e5, 0.5), {list_source({item({0, 0, 0}, 0.02), item({0, 0, 0}, 0.02)})});
   d.time_step.dt_s = 1e-6;
   Simulation sim = build_simulation(d);
+  RunDef r;
+  r.steps = 5;
   try {
-    step(sim);
-    FAIL() << "expected SimulationFailure";
-  } catch (const SimulationFailure& e) {
+    run(sim, r);
+    FAIL() << "expected NonFiniteFailure";
+  } catch (const NonFiniteFailure& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("step 0"), std::string::npos) << msg;
     EXPECT_NE(msg.find(" 0 1"), std::string::npos) << msg;
