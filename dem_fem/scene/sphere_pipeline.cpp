@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <thread>
 
 #include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/scene/simulation_state.h"
@@ -13,9 +14,14 @@ namespace voidspan::dem {
 
 namespace {
 
-/// Spins until `flag` reaches `epoch` (acquire: the writer's stores are then visible).
+/// Spins until `flag` reaches `epoch` (acquire: the writer's stores are then visible);
+/// yields after a while, in case the thread it waits for is not running (more threads
+/// than cores).
 void wait_for(const std::atomic<std::int64_t>& flag, std::int64_t epoch) {
-  while (flag.load(std::memory_order_acquire) < epoch) __builtin_ia32_pause();
+  for (int spins = 0; flag.load(std::memory_order_acquire) < epoch; ++spins) {
+    if (spins < 4096) __builtin_ia32_pause();
+    else std::this_thread::yield();
+  }
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "dem_fem/contacts/block_partition.h"
 #include "dem_fem/scene/errors.h"
 #include "dem_fem/scene/simulation_state.h"
 #include "regression/dem/bitwise_compare.h"
@@ -104,17 +105,18 @@ TEST(Restart, TruncatedOrForeignFilesAreInputErrors) {
   std::remove(path.c_str());
 }
 
-TEST(Determinism, OneAndTwoThreadsAreBitwiseIdentical) {
-  // Settle on one thread, then continue the same contact-rich state on 1 and on 2
-  // threads (few steps: thread wake-ups dominate such a small scene).
-  const std::string path = temp_path("voidspan_dem_threads.ckpt");
+/// Settles the mixed scene on one thread, then continues the same contact-rich state
+/// on 1 and on `threads` threads (few steps: thread wake-ups dominate such a small
+/// scene) and compares bitwise.
+void expect_threads_identical(int threads, const char* file) {
+  const std::string path = temp_path(file);
   Simulation settle = build_simulation(mixed_scene(1));
   steps(settle, kSteps);
   write_checkpoint(settle, path);
-  SceneDef one = mixed_scene(1), two = mixed_scene(2);
-  one.restart_from = two.restart_from = path;
+  SceneDef one = mixed_scene(1), more = mixed_scene(threads);
+  one.restart_from = more.restart_from = path;
   Simulation a = build_simulation(one);
-  Simulation b = build_simulation(two);
+  Simulation b = build_simulation(more);
   b.state().parallel_min = 0;  // really split these small loops between the threads
   steps(a, 60);
   steps(b, 60);
@@ -123,30 +125,51 @@ TEST(Determinism, OneAndTwoThreadsAreBitwiseIdentical) {
   std::remove(path.c_str());
 }
 
-TEST(Determinism, TwoThreadsSplitAtTheTwoPartCutAndStayBitwiseIdentical) {
-  // 2592 free spheres (18 x 18 x 8, touching lattice) dropped into a box: large enough
-  // for the two-part sphere order, for the parallel paths of every stage (default
-  // thresholds) and for a wall stage split between the threads (324 floor contacts
-  // plus the side walls).
+TEST(Determinism, OneAndTwoThreadsAreBitwiseIdentical) { expect_threads_identical(2, "voidspan_dem_threads.ckpt"); }
+
+
+
+/// 2592 free spheres (18 x 18 x 8, touching lattice) dropped into a box: large enough
+/// for the two-part sphere order, for the parallel paths of every stage (default
+/// thresholds) and for a wall stage split between the threads (324 floor contacts plus
+/// the side walls).
+SceneDef dropped_lattice(int threads) {
   ParticleSourceDef lat;
   lat.kind = ParticleSourceDef::Kind::lattice;
   lat.counts = {18, 18, 8};
   lat.spacing_m = 0.02;
   lat.diameter_m = 0.02;
   lat.origin = {0.01, 0.01, 0.0101};
-  const auto make = [&](int threads) {
-    SceneDef d = scene(material(1e5, 5e4, 0.5), {lat}, {box({0, 0, 0}, {0.36, 0.36, 0.4})});
-    d.gravity_m_per_s2 = {0, 0, -9.81};
-    d.damping.local_alpha = 0.1;
-    d.threads = threads;
-    return d;
-  };
-  Simulation a = build_simulation(make(1));
-  Simulation b = build_simulation(make(2));
+  SceneDef d = scene(material(1e5, 5e4, 0.5), {lat}, {box({0, 0, 0}, {0.36, 0.36, 0.4})});
+  d.gravity_m_per_s2 = {0, 0, -9.81};
+  d.damping.local_alpha = 0.1;
+  d.threads = threads;
+  return d;
+}
+
+TEST(Determinism, TwoThreadsSplitAtTheTwoPartCutAndStayBitwiseIdentical) {
+  Simulation a = build_simulation(dropped_lattice(1));
+  Simulation b = build_simulation(dropped_lattice(2));
   EXPECT_EQ(b.state().neighbors.part_cut, 1024u) << "the block boundary at or below 2592 / 2";
   steps(a, 250);
   steps(b, 250);
   EXPECT_GT(contacts(a).size(), 4000u);
+  expect_identical(a.state(), b.state());
+}
+
+TEST(Determinism, ThreeThreadsOnTwoCoresStayBitwiseIdentical) {
+  // Three threads split the 6 scatter blocks by pair count; the fused sphere stage
+  // completes the blocks that an earlier thread's pairs reach only after that thread's
+  // flag, and that thread may not even be running (2 cores).
+  Simulation a = build_simulation(dropped_lattice(1));
+  Simulation b = build_simulation(dropped_lattice(3));
+  const PairStore& ps = b.state().pairs;
+  const auto [first, last] = thread_blocks(ps.i_begin.data(), b.state().p.size(), ps.block_min_i.size(), 1, 3, 0);
+  bool reached = false;
+  for (std::size_t blk = first; blk < last; ++blk) reached = reached || ps.block_min_i[blk] < first * kScatterBlock;
+  EXPECT_TRUE(reached) << "thread 1 must own a block that thread 0's pairs reach";
+  steps(a, 250);
+  steps(b, 250);
   expect_identical(a.state(), b.state());
 }
 

@@ -78,7 +78,7 @@ TEST(SpatialSort, ChangesTheDynamicsOnlyAtRoundOff) {
               1e-9 * energies(b).kinetic_translational);
 }
 
-TEST(SpatialSort, SplitsALargeBedInTwoWithTheInterfaceLayerFirst) {
+TEST(SpatialSort, SplitsALargeBedInTwoWithTheInterfaceLayersAtTheCut) {
   // 24 x 12 x 16 = 4608 touching spheres (>= 4 scatter blocks): the longest extent is x.
   ParticleSourceDef lat;
   lat.kind = ParticleSourceDef::Kind::lattice;
@@ -98,14 +98,25 @@ TEST(SpatialSort, SplitsALargeBedInTwoWithTheInterfaceLayerFirst) {
   std::size_t layer_end = cut;
   while (layer_end < n && s.p.x[layer_end] < plane + 2.0 * s.neighbors.max_radius + s.neighbors.skin) ++layer_end;
   for (std::size_t i = layer_end; i < n; ++i) ASSERT_GE(s.p.x[i], plane + 2.0 * s.neighbors.max_radius + s.neighbors.skin);
+  // The low side ends with its own layer within reach of the plane.
+  std::size_t layer_begin = cut;
+  while (layer_begin > 0 && s.p.x[layer_begin - 1] > plane - 2.0 * s.neighbors.max_radius - s.neighbors.skin) --layer_begin;
+  for (std::size_t i = 0; i < layer_begin; ++i) ASSERT_LE(s.p.x[i], plane - 2.0 * s.neighbors.max_radius - s.neighbors.skin);
   std::size_t crossing = 0;
   for (std::size_t k = 0; k < s.pairs.size(); ++k) {
     if (s.pairs.i[k] >= cut || s.pairs.j[k] < cut) continue;
     ++crossing;
     EXPECT_LT(s.pairs.j[k], layer_end);
+    EXPECT_GE(s.pairs.i[k], layer_begin);
   }
   EXPECT_GT(crossing, 0u);
   EXPECT_LT(layer_end - cut, (n - cut) / 4) << "the layer is a thin slab next to the plane";
+  EXPECT_LT(cut - layer_begin, cut / 4) << "so is the low side's";
+  // So only the low side's last blocks reach the high side (the fused stage runs those
+  // first), and only the high side's first blocks are reached from the low side.
+  const std::size_t last_low_block = (cut - 1) / kScatterBlock, first_low_reaching = layer_begin / kScatterBlock;
+  for (std::size_t b = 0; b < first_low_reaching; ++b) EXPECT_LT(s.pairs.block_max_j[b], cut) << "block " << b;
+  EXPECT_GE(s.pairs.block_max_j[last_low_block], cut);
   // The slots of the pairs across the cut (written by one thread, read by the other)
   // are the last ones, so they share no cache line with slots that stay in one core.
   const std::size_t slots = s.pairs.cross_js.size();
