@@ -21,8 +21,10 @@
 //     T.(w^+ - w^-) dt/2, with F, T the contact force and torque of the step and G the
 //     normal-spring part k_n delta n (kernels add it to ledger_g*). The normal spring is
 //     left out because its own v^- work error (sum of k_n/2 (v_n dt)^2, several times the
-//     gravity work at safety 0.2!) and its centring cancel exactly over a contact; both
-//     are large, so an approximate split would not do;
+//     gravity work at safety 0.2!) and its centring cancel over a contact (summation by
+//     parts: k_n delta^n (v_n^+ - v_n^-) dt/2 sums to minus the k_n/2 (v_n dt)^2 terms,
+//     up to terms of that size at onset and separation); both are large, so an
+//     approximate split would not do;
 //  2. kernels, sticking contacts: + k_t/2 |v_t dt|^2 (the law's incremental spring books
 //     -F_t.v_t dt = dE_spring + c_t v_t^2 dt + k_t/2 |v_t dt|^2 and drops the last term;
 //     the centring of F_t in 1. contains its opposite).

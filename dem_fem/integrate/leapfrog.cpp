@@ -35,7 +35,8 @@ struct StepConstants {
 // here, where both half-step velocities are at hand (one fma per DOF). Torques come
 // only from tangential forces, so all of T is centred. The normal spring is left out:
 // its v^{n-1/2} work error (k_n/2 |v_n dt|^2 per step, large) cancels its own
-// centring exactly over the contact, and both are left out together.
+// centring over the contact up to onset and separation terms of the same size as one
+// step's (energy.h), and both are left out together.
 
 /// One translational DOF: kick, drift, ledger terms. Written with the acceleration
 /// a = F/m + g, so Cundall damping of the total force, F - alpha |F| sign(v), becomes
