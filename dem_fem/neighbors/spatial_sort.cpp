@@ -89,8 +89,9 @@ void remap_wall_contacts(WallContactStore& wc, const std::vector<std::uint32_t>&
 }
 
 /// Re-orders a Morton-sorted run of spheres starting at global index `first` into two
-/// parts split by a plane: the low side first, then the high side with its spheres
-/// within `reach` of the plane leading; each part keeps Morton order. The part boundary
+/// parts split by a plane: the low side first, ending with its spheres within reach of
+/// the plane, then the high side with its spheres within reach leading; each piece keeps
+/// Morton order. Reach: `reach`, plus the item's own radius when `radius` is given. The part boundary
 /// is a scatter-block boundary near the middle, where a 2-thread run splits when the
 /// pair density is even (block_partition.h). Then the spheres one thread reads from the
 /// other (the pair kernel's j side, always the higher index) are the leading layer: a
@@ -102,7 +103,8 @@ void remap_wall_contacts(WallContactStore& wc, const std::vector<std::uint32_t>&
 /// their centroids); `first` is the global index of the range's first sphere, and the
 /// cut must fall between two items.
 std::uint32_t split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, std::size_t per_item,
-                           const std::array<const std::vector<double>*, 3>& coord, double reach) {
+                           const std::array<const std::vector<double>*, 3>& coord, double reach,
+                           const std::vector<double>* radius = nullptr) {
   const std::size_t m = idx.size() * per_item;
   if (m < 4 * kScatterBlock) return 0;
   // The low part's thread also evaluates the pairs across the cut and waits on the
@@ -137,8 +139,9 @@ std::uint32_t split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, s
   std::vector<std::uint32_t> low, low_layer, layer, rest;
   low.reserve(n_low);
   for (std::uint32_t u : idx) {
-    if (less(u, pivot)) (c[u] > plane - reach ? low_layer : low).push_back(u);
-    else if (c[u] < plane + reach) layer.push_back(u);
+    const double r = reach + (radius ? (*radius)[u] : 0.0);
+    if (less(u, pivot)) (c[u] > plane - r ? low_layer : low).push_back(u);
+    else if (c[u] < plane + r) layer.push_back(u);
     else rest.push_back(u);
   }
   idx = std::move(low);
@@ -222,9 +225,10 @@ void spatial_sort(SimulationState& s) {
   for (int r = SphereRanges::kFree; r < SphereRanges::kMembers; ++r)
     spheres[static_cast<std::size_t>(r)] = sorted(s.ranges.first(r), s.ranges.last(r), sphere_key);
   // The free spheres, the bulk of a scene and the start of the index range, in two
-  // parts (split_in_two); a pair reaches at most 2 r_max + skin across the plane.
+  // parts (split_in_two); a pair (distance < R_i + R_j + skin) reaches a sphere of
+  // radius R at most R + r_max + skin across the plane.
   std::uint32_t cut = split_in_two(spheres[SphereRanges::kFree], s.ranges.first(SphereRanges::kFree), 1,
-                                   {&s.p.x, &s.p.y, &s.p.z}, 2.0 * nb.max_radius + nb.skin);
+                                   {&s.p.x, &s.p.y, &s.p.z}, nb.max_radius + nb.skin, &s.p.radius);
   const ClusterStore& cs = s.clusters;
   std::vector<std::uint64_t> cluster_key(cs.size());
   for (std::size_t c = 0; c < cs.size(); ++c) cluster_key[c] = key(cs.x[c], cs.y[c], cs.z[c]);
