@@ -6,6 +6,7 @@
 
 
 #include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/contacts/law_variant.h"
 #include "dem_fem/contacts/packed_params.h"
 #include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/simulation_state.h"
@@ -283,23 +284,12 @@ void pair_finish_ledger(SimulationState& s) {
   }
 }
 
-template <bool Viscous, bool Zeta, bool Ledger>
-BlockPhase pick_single(bool single) {
-  return BlockPhase{&pair_prepare, single ? &pair_block<Viscous, Zeta, Ledger, true> : &pair_block<Viscous, Zeta, Ledger, false>,
-                    Ledger ? &pair_finish_ledger : nullptr};
-}
-
-template <bool Ledger>
-BlockPhase pick_damping(const MaterialTable& m) {
-  const bool single = m.count == 1;
-  if (!m.any_viscous) return pick_single<false, false, Ledger>(single);
-  return m.any_zeta ? pick_single<true, true, Ledger>(single) : pick_single<true, false, Ledger>(single);
-}
-
 }  // namespace
 
 BlockPhase select_pair_phase(const MaterialTable& m, bool ledger) {
-  return ledger ? pick_damping<true>(m) : pick_damping<false>(m);
+  return pick_law_variant(m, ledger, []<bool Viscous, bool Zeta, bool Ledger, bool Single>() {
+    return BlockPhase{&pair_prepare, &pair_block<Viscous, Zeta, Ledger, Single>, Ledger ? &pair_finish_ledger : nullptr};
+  });
 }
 
 namespace {

@@ -1,10 +1,10 @@
 #include "dem_fem/walls/wall_forces.h"
 
-
 #include <algorithm>
 #include <cmath>
 
 #include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/contacts/law_variant.h"
 #include "dem_fem/contacts/packed_params.h"
 #include "dem_fem/contacts/simd_clones.h"
 #include "dem_fem/scene/simulation_state.h"
@@ -254,23 +254,12 @@ void wall_finish(SimulationState& s) {
   s.nonfinite = s.nonfinite || nonfinite;
 }
 
-template <bool Viscous, bool Zeta, bool Ledger>
-BlockPhase pick_single(bool single) {
-  return BlockPhase{&wall_prepare, single ? &wall_block<Viscous, Zeta, Ledger, true> : &wall_block<Viscous, Zeta, Ledger, false>,
-                    &wall_finish<Ledger>};
-}
-
-template <bool Ledger>
-BlockPhase pick_damping(const MaterialTable& m) {
-  const bool single = m.count == 1;
-  if (!m.any_viscous) return pick_single<false, false, Ledger>(single);
-  return m.any_zeta ? pick_single<true, true, Ledger>(single) : pick_single<true, false, Ledger>(single);
-}
-
 }  // namespace
 
 BlockPhase select_wall_phase(const MaterialTable& m, bool ledger) {
-  return ledger ? pick_damping<true>(m) : pick_damping<false>(m);
+  return pick_law_variant(m, ledger, []<bool Viscous, bool Zeta, bool Ledger, bool Single>() {
+    return BlockPhase{&wall_prepare, &wall_block<Viscous, Zeta, Ledger, Single>, &wall_finish<Ledger>};
+  });
 }
 
 void walls_move_stage(SimulationState& s) {
