@@ -17,6 +17,8 @@ namespace voidspan::dem {
 //    the two-part cut of the sphere order is kept.
 // 6: the energy accumulators carry the offset of the work of gravity (a state function)
 //    instead of its per-step sum.
-inline constexpr unsigned kCheckpointVersion = 6;
+// 7: the time-centring term includes the normal springs' share, less the lag of the
+//    contacts still touching (contacts/spring_lag.h); a format-6 value would be off by it.
+inline constexpr unsigned kCheckpointVersion = 7;
 
 }  // namespace voidspan::dem

@@ -13,40 +13,17 @@ namespace voidspan::dem {
 
 namespace {
 
-/// Per-cluster terms of one reduce block: the member normal-spring torque about the
-/// centroid (ledger), and the rotation's ledger terms, summed after the vector loop.
+/// The rotation's ledger terms of one reduce block, summed after the vector loop.
 struct alignas(64) ClusterTerms {
-  double tgx[kReduceBlock], tgy[kReduceBlock], tgz[kReduceBlock];
   double damping[kReduceBlock], centring[kReduceBlock];
 };
 
-/// Translation of cluster c, and (ledger) the sums G, TG of its members' normal-spring
-/// forces and their torques about the centroid at step n (read before the members move).
+/// Translation of cluster c.
 template <bool Damped, bool Ledger>
-void translate_one(SimulationState& s, std::size_t c, std::size_t q, ClusterTerms& t, BlockSums& sums) {
+void translate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
   ClusterStore& cs = s.clusters;
   const double dt = s.dt, alpha = s.local_alpha;
   const auto mob = static_cast<Mobility>(cs.mobility[c]);
-  // Second-order ledger (energy.h, leapfrog.cpp): the non-spring part of the contact
-  // force and torque about the centroid, F - G and T - sum r x g (g = normal-spring
-  // force of the members, r = member offset at step n), does its work through the
-  // time-centred v-bar and w-bar; the contact law booked it with v^{n-1/2}.
-  [[maybe_unused]] double G[3] = {0, 0, 0}, TG[3] = {0, 0, 0};
-  if constexpr (Ledger) {
-    for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) {
-      const double gx = s.ledger_gx[m], gy = s.ledger_gy[m], gz = s.ledger_gz[m];
-      const double rx = s.p.x[m] - cs.x[c], ry = s.p.y[m] - cs.y[c], rz = s.p.z[m] - cs.z[c];
-      G[0] += gx;
-      G[1] += gy;
-      G[2] += gz;
-      TG[0] += ry * gz - rz * gy;
-      TG[1] += rz * gx - rx * gz;
-      TG[2] += rx * gy - ry * gx;
-    }
-    t.tgx[q] = TG[0];
-    t.tgy[q] = TG[1];
-    t.tgz[q] = TG[2];
-  }
   if (mob == Mobility::fixed) return;
   const double m = cs.mass[c], im = cs.inv_mass[c];
   const double g[3] = {s.gx, s.gy, s.gz};
@@ -61,7 +38,9 @@ void translate_one(SimulationState& s, std::size_t c, std::size_t q, ClusterTerm
     *x[a] += dt * *v[a];
     if constexpr (Ledger) {
       if constexpr (Damped) sums.damping += (F[a] + m * g[a] - f) * 0.5 * (v_old + *v[a]) * dt;
-      sums.centring -= (F[a] - G[a]) * (*v[a] - v_old) * 0.5 * dt;
+      // Second-order ledger (energy.h, leapfrog.cpp): the contact force works through
+      // v-bar; the contact law booked it with v^{n-1/2}.
+      sums.centring -= F[a] * (*v[a] - v_old) * 0.5 * dt;
     }
   }
 }
@@ -94,9 +73,6 @@ VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::si
   const std::int32_t* __restrict mob = cs.mobility.data();
   double* __restrict td = t.damping;
   double* __restrict tc = t.centring;
-  const double* __restrict tgx = t.tgx;
-  const double* __restrict tgy = t.tgy;
-  const double* __restrict tgz = t.tgz;
 #pragma GCC ivdep
   for (std::size_t c = c0; c < c1; ++c) {
     const std::size_t q_ = c - c0;
@@ -140,8 +116,7 @@ VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::si
       double d = 0.0, ce = 0.0;
       if constexpr (Damped)
         for (int a = 0; a < 3; ++a) d += (T0[a] - T[a]) * 0.5 * (w_old[a] + w_new[a]) * dt;
-      const double TG[3] = {tgx[q_], tgy[q_], tgz[q_]};
-      for (int a = 0; a < 3; ++a) ce -= (T0[a] - TG[a]) * (w_new[a] - w_old[a]) * 0.5 * dt;
+      for (int a = 0; a < 3; ++a) ce -= T0[a] * (w_new[a] - w_old[a]) * 0.5 * dt;
       td[q_] = free ? d : 0.0;
       tc[q_] = free ? ce : 0.0;
     }
@@ -207,7 +182,7 @@ template <bool Damped, bool Ledger>
 void integrate_block(SimulationState& s, std::size_t c0, std::size_t c1, BlockSums& sums) {
   ClusterStore& cs = s.clusters;
   ClusterTerms t;
-  for (std::size_t c = c0; c < c1; ++c) translate_one<Damped, Ledger>(s, c, c - c0, t, sums);
+  for (std::size_t c = c0; c < c1; ++c) translate_one<Damped, Ledger>(s, c, sums);
   rotate_block<Damped, Ledger>(cs, c0, c1, s.dt, s.local_alpha, t);
   if constexpr (Ledger) {
     for (std::size_t q = 0; q < c1 - c0; ++q) {

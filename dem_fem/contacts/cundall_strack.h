@@ -105,6 +105,35 @@ inline ContactForce cundall_strack(const PairParams& pp, const ContactKinematics
   return {fn * k.nx + ftx, fn * k.ny + fty, fn * k.nz + ftz, ftx, fty, ftz, sliding};
 }
 
+// Second-order ledger, normal spring (derivation in diagnostics/energy.h): the
+// integrators centre the whole contact force, -F.(v^{n+1/2} - v^{n-1/2}) dt/2, although
+// the normal spring g = k_n delta n needs none. The kernels book the opposite of its
+// share, k_n dt/2 sum_n (delta n)^n.(u^{n+1/2} - u^{n-1/2}) (u: velocity of b's centre
+// relative to a's), summed by parts over the contact: each step books
+// k_n dt/2 ((delta n)^{n-1}.u^{n-1/2} - (delta n)^n.u^{n-1/2}), the first term left out at
+// onset; the last one, k_n dt/2 (delta n)^n.u^{n+1/2} ("lag"), is booked when the contact
+// opens, or added when the ledger is read while it still touches. (delta n)^{n-1} is
+// taken at x^{n-1} = x^n - dt u^{n-1/2}, so the sum is exact for spheres.
+
+/// This step's share: (k_n dt/2)(previous - delta u_n), previous = 0 at onset.
+inline double spring_centring_term(double kn, double dt, double previous, double delta, double un) {
+  return 0.5 * kn * dt * (previous - delta * un);
+}
+
+/// (delta n).u one step back for a sphere pair, from the present distance r, sum of radii
+/// rs, u_n = n.u and |u|^2: with d' = d - dt u, (rs/|d'| - 1) d'.u. (A series for
+/// 1/|d'| instead of the square root and division counted more instructions in the
+/// vectorised law and moved the settle example's residual by 0.6 %.)
+inline double spring_pair_previous(double rs, double r, double un, double u2, double dt) {
+  const double r_old = std::sqrt(r * r - 2.0 * r * un * dt + u2 * dt * dt);
+  return (rs / r_old - 1.0) * (r * un - u2 * dt);
+}
+
+/// The same for a sphere-wall contact: delta one step back is delta + (u_n - V_n) dt.
+inline double spring_wall_previous(double delta, double un, double vn_rel, double dt) {
+  return (delta + vn_rel * dt) * un;
+}
+
 /// Elastic energy stored in a contact: normal spring + tangential spring.
 inline double contact_elastic_energy(const PairParams& pp, double delta, double xix, double xiy, double xiz) {
   return 0.5 * pp.kn * delta * delta + 0.5 * pp.kt * (xix * xix + xiy * xiy + xiz * xiz);

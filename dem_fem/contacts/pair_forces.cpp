@@ -4,11 +4,11 @@
 #include <cmath>
 #include <utility>
 
-
 #include "dem_fem/contacts/cundall_strack.h"
 #include "dem_fem/contacts/law_variant.h"
 #include "dem_fem/contacts/packed_params.h"
 #include "dem_fem/contacts/simd_clones.h"
+#include "dem_fem/contacts/spring_lag.h"
 #include "dem_fem/scene/simulation_state.h"
 
 namespace voidspan::dem {
@@ -34,8 +34,8 @@ struct alignas(64) Chunk {
   double fx[kChunk], fy[kChunk], fz[kChunk];
   double tix[kChunk], tiy[kChunk], tiz[kChunk], tjx[kChunk], tjy[kChunk], tjz[kChunk];
   double slide[kChunk];                              // state: 2 sliding, 1 sticking
-  double heat[kChunk], visc[kChunk];                 // ledger terms of this step
-  double cent[kChunk], gsx[kChunk], gsy[kChunk], gsz[kChunk];  // centring, k_n delta n
+  double onset[kChunk];                              // 1 if apart at the last step (ledger)
+  double heat[kChunk], visc[kChunk], cent[kChunk];   // ledger terms of this step
 };
 
 /// The contact law on nt packed contacts: geometry, kinematics at the contact point,
@@ -78,11 +78,12 @@ VOIDSPAN_SIMD_CLONES void law_chunk(Chunk& c, std::uint32_t nt, const PairParams
     if constexpr (Ledger) {
       c.heat[q] = diss.friction;
       c.visc[q] = diss.viscous;
-      c.cent[q] = diss.centring;
-      const double gs = pp.kn * kin.delta;
-      c.gsx[q] = gs * kin.nx;
-      c.gsy[q] = gs * kin.ny;
-      c.gsz[q] = gs * kin.nz;
+      // The normal spring's share of the centring (cundall_strack.h), with the centre
+      // velocities u = v_j - v_i.
+      const double un = c.dvx[q] * kin.nx + c.dvy[q] * kin.ny + c.dvz[q] * kin.nz;
+      const double u2 = c.dvx[q] * c.dvx[q] + c.dvy[q] * c.dvy[q] + c.dvz[q] * c.dvz[q];
+      const double previous = c.onset[q] != 0.0 ? 0.0 : spring_pair_previous(c.ri[q] + c.rj[q], r, un, u2, dt);
+      c.cent[q] = diss.centring + spring_centring_term(pp.kn, dt, previous, kin.delta, un);
     }
   }
 }
@@ -125,9 +126,6 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
   double* __restrict ty = p.ty.data();
   double* __restrict tz = p.tz.data();
   double* blk = s.block_scratch.data();
-  double* __restrict lgx = s.ledger_gx.data();  // sized only with the ledger on
-  double* __restrict lgy = s.ledger_gy.data();
-  double* __restrict lgz = s.ledger_gz.data();
 
   // Spheres from j_remote on belong to the next thread: their lines sit in the other
   // core's cache (a 2-core VM here moves a line between cores in ~220 ns).
@@ -142,11 +140,6 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
   std::fill(tx + i0, tx + i1, 0.0);
   std::fill(ty + i0, ty + i1, 0.0);
   std::fill(tz + i0, tz + i1, 0.0);
-  if constexpr (Ledger) {  // normal-spring sums start here too (walls and gather add later)
-    std::fill(lgx + i0, lgx + i1, 0.0);
-    std::fill(lgy + i0, lgy + i1, 0.0);
-    std::fill(lgz + i0, lgz + i1, 0.0);
-  }
   const std::uint32_t kb = ib[i0], ke = ib[i1];
   for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
     const std::uint32_t k1 = std::min(ke, k0 + kChunk);
@@ -186,10 +179,12 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
     }
     for (std::uint32_t q = 0; q < no; ++q) {  // contact just opened: the spring is released
       const std::uint32_t k = opened[q];
-      if constexpr (Ledger) {  // released tangential spring: friction heat (energy.h)
-        const double kt = Single ? single.kt : mt.get(static_cast<std::size_t>(mat[pi[k]]),
-                                                      static_cast<std::size_t>(mat[pj[k]])).kt;
-        heat += 0.5 * kt * (xix[k] * xix[k] + xiy[k] * xiy[k] + xiz[k] * xiz[k]);
+      if constexpr (Ledger) {
+        const std::uint32_t i = pi[k], j = pj[k];
+        const PairParams& pp = Single ? single : mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
+        // Released tangential spring: friction heat (energy.h); the normal spring's lag.
+        heat += 0.5 * pp.kt * (xix[k] * xix[k] + xiy[k] * xiy[k] + xiz[k] * xiz[k]);
+        cent += pair_spring_lag(s, k, pp.kn);
       }
       st[k] = 0;
       xix[k] = xiy[k] = xiz[k] = 0.0;
@@ -215,6 +210,7 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
       c.xix[q] = xix[k];
       c.xiy[q] = xiy[k];
       c.xiz[q] = xiz[k];
+      if constexpr (Ledger) c.onset[q] = st[k] == 0 ? 1.0 : 0.0;
       if constexpr (!Single)
         c.params.put(q, mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j])));
     }
@@ -246,22 +242,12 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
         ty[j] += c.tjy[q];
         tz[j] += c.tjz[q];
       } else {
-        // The chunk's spring sums exist only with the ledger (not read without it).
-        cjs[sl] = Ledger ? JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q], c.gsx[q], c.gsy[q], c.gsz[q]}
-                         : JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
+        cjs[sl] = JSide{c.fx[q], c.fy[q], c.fz[q], c.tjx[q], c.tjy[q], c.tjz[q]};
       }
       if constexpr (Ledger) {
         heat += c.heat[q];
         visc += c.visc[q];
         cent += c.cent[q];
-        lgx[i] -= c.gsx[q];
-        lgy[i] -= c.gsy[q];
-        lgz[i] -= c.gsz[q];
-        if (sl == kInBlock) {
-          lgx[j] += c.gsx[q];
-          lgy[j] += c.gsy[q];
-          lgz[j] += c.gsz[q];
-        }
       }
     }
   }
@@ -308,9 +294,6 @@ void gather_block(SimulationState& s, std::size_t b, std::uint32_t) {
   double* __restrict tx = p.tx.data();
   double* __restrict ty = p.ty.data();
   double* __restrict tz = p.tz.data();
-  double* __restrict lgx = s.ledger_gx.empty() ? nullptr : s.ledger_gx.data();
-  double* __restrict lgy = s.ledger_gy.data();
-  double* __restrict lgz = s.ledger_gz.data();
   const std::size_t first = b * kScatterBlock, last = std::min(p.size(), first + kScatterBlock);
   bool bad = false;
   // The slots are indexed loads, and on 2 threads some were just written by the other
@@ -328,11 +311,6 @@ void gather_block(SimulationState& s, std::size_t b, std::uint32_t) {
       Tx += o.tx;
       Ty += o.ty;
       Tz += o.tz;
-      if (lgx) {  // normal-spring sums of the second-order ledger
-        lgx[i] += o.gx;
-        lgy[i] += o.gy;
-        lgz[i] += o.gz;
-      }
     }
     fx[i] = Fx;
     fy[i] = Fy;

@@ -19,7 +19,6 @@ struct PairForce {
 /// cross pairs have one, so the kernel's write traffic stays small.
 struct JSide {
   double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
-  double gx = 0, gy = 0, gz = 0;  // normal-spring part k_n delta n of f (second-order ledger)
 };
 
 /// Spheres are grouped in fixed scatter blocks of kScatterBlock indices (independent of

@@ -41,9 +41,6 @@ void remove_spheres(SimulationState& s, const std::vector<std::size_t>& gone) {
     for (std::size_t i = s.ranges.first(r); i < s.ranges.last(r); ++i)
       if (!drop[i]) keep[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(i));
   apply_body_order(s, keep, keep_c);
-  // Ledger scratch of the contact kernels (cleared every step): follows the new size.
-  if (!s.ledger_gx.empty())
-    for (auto* g : {&s.ledger_gx, &s.ledger_gy, &s.ledger_gz}) g->assign(s.p.size(), 0.0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/contacts/spring_lag.h"
 #include "dem_fem/scene/simulation_state.h"
 
 namespace voidspan::dem {
@@ -97,6 +98,23 @@ double gravity_potential_term(const SimulationState& s) {
   return e;
 }
 
+// The normal springs' lag (contacts/spring_lag.h) of the contacts that touched at the
+// last step: booked when they open, so part of the centring until then.
+static double pending_spring_lag(const SimulationState& s) {
+  const ParticleStore& p = s.p;
+  double e = 0.0;
+  for (std::size_t k = 0; k < s.pairs.size(); ++k)
+    if (s.pairs.state[k] != 0)
+      e += pair_spring_lag(s, k, s.materials.get(static_cast<std::size_t>(p.material[s.pairs.i[k]]),
+                                                 static_cast<std::size_t>(p.material[s.pairs.j[k]])).kn);
+  const WallContactStore& wc = s.wall_contacts;
+  for (std::size_t k = 0; k < wc.size(); ++k)
+    if (wc.state[k] != 0)
+      e += wall_spring_lag(s, k, s.materials.get(static_cast<std::size_t>(s.walls.material[wc.w[k]]),
+                                                 static_cast<std::size_t>(p.material[wc.p[k]])).kn);
+  return e;
+}
+
 EnergyLedger compute_ledger(const SimulationState& s) {
   EnergyLedger L;
   L.kinetic_translational = kinetic_translational(s);
@@ -107,7 +125,7 @@ EnergyLedger compute_ledger(const SimulationState& s) {
   L.local_damping_dissipation = s.energy.local_damping;
   L.work_gravity = gravity_potential_term(s) + s.energy.gravity_offset;
   L.work_walls = s.energy.walls;
-  L.contact_time_centring = s.energy.centring;
+  L.contact_time_centring = s.energy.centring + (s.ledger ? pending_spring_lag(s) : 0.0);
   L.initial_kinetic = s.energy.initial_kinetic;
   L.initial_elastic = s.energy.initial_elastic;
   return L;

@@ -17,15 +17,26 @@
 // settle scene: all of the O(dt) term is this; elastic storage (half-step K with
 // U(x^{n+1})) and gravity are second order by themselves.
 // Fix, booked in `centring` (EnergyLedger::contact_time_centring):
-//  1. integrators (fused in the kick, one fma per DOF): -(F - G).(v^+ - v^-) dt/2 -
-//     T.(w^+ - w^-) dt/2, with F, T the contact force and torque of the step and G the
-//     normal-spring part k_n delta n (kernels add it to ledger_g*). The normal spring is
-//     left out because its own v^- work error (sum of k_n/2 (v_n dt)^2, several times the
-//     gravity work at safety 0.2!) and its centring cancel over a contact (summation by
-//     parts: k_n delta^n (v_n^+ - v_n^-) dt/2 sums to minus the k_n/2 (v_n dt)^2 terms,
-//     up to terms of that size at onset and separation); both are large, so an
-//     approximate split would not do;
-//  2. kernels, sticking contacts: + k_t/2 |v_t dt|^2 (the law's incremental spring books
+//  1. integrators (fused in the kick, one fma per DOF): -F.(v^+ - v^-) dt/2 -
+//     T.(w^+ - w^-) dt/2, with F, T the whole contact force and torque of the step;
+//  2. kernels, normal spring: its part of 1., -g.(v^+ - v^-) dt/2 with g = k_n delta n, is
+//     not wanted. With the elastic energy taken at N+1/2 (energy.cpp) the leapfrog
+//     keeps K + U_n of a normal spring up to a telescoping term, k_n/4 (u_n dt)^2, with
+//     no centring at all; booking it would add an error of k_n/2 (u_n dt)^2 a step,
+//     several times the gravity work at safety 0.2. So the kernels book the opposite,
+//     k_n dt/2 sum_n (delta n)^n.(u^{n+1/2} - u^{n-1/2}) per contact, summed by parts
+//     so that it needs only what the kernel has (cundall_strack.h,
+//     spring_centring_term): k_n dt/2 ((delta n)^{n-1} - (delta n)^n).u^{n-1/2} each
+//     step, the first term left out at onset; the remainder, k_n dt/2 (delta n)^n.
+//     u^{n+1/2}, is booked when the contact opens and added when the ledger is read
+//     while it touches (contacts/spring_lag.h). For spheres the sum is exact to
+//     round-off: the bundled settle scene's residual is the same to 12 digits as with
+//     the earlier per-sphere sums of g that the integrators subtracted from F (those
+//     cost three stores per contact side, three loads per sphere and 24 bytes per cross
+//     pair). Cluster members move by the quaternion update, not by dt v, so there the
+//     sum by parts is exact only to O(dt^2) per step (clusters example: 2.6e-4 against
+//     3.0e-4 before);
+//  3. kernels, sticking contacts: + k_t/2 |v_t dt|^2 (the law's incremental spring books
 //     -F_t.v_t dt = dE_spring + c_t v_t^2 dt + k_t/2 |v_t dt|^2 and drops the last term;
 //     the centring of F_t in 1. contains its opposite).
 // Separately (O(1), not O(dt)): when a contact opens, the tangential spring energy

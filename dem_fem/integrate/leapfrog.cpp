@@ -28,23 +28,18 @@ struct StepConstants {
 // The leapfrog's kinetic energy changes exactly by
 //   m/2 |v^{n+1/2}|^2 - m/2 |v^{n-1/2}|^2 = F^n . vbar^n dt,  vbar^n = (v^{n-1/2} + v^{n+1/2})/2,
 // so every force does its work through vbar^n. The contact law books its dissipation
-// with v^{n-1/2} (the velocity it sees); the difference for the part of the contact
-// force that is not the normal spring, F_c = F - k_n delta n (dashpots, tangential
-// spring and Coulomb cap), is -F_c . (v^{n+1/2} - v^{n-1/2}) dt/2 per step: an O(dt^2)
-// term that does not cancel over a contact, i.e. an O(dt) ledger error. It is booked
-// here, where both half-step velocities are at hand (one fma per DOF). Torques come
-// only from tangential forces, so all of T is centred. The normal spring is left out:
-// its v^{n-1/2} work error (k_n/2 |v_n dt|^2 per step, large) cancels its own
-// centring over the contact up to onset and separation terms of the same size as one
-// step's (energy.h), and both are left out together.
+// with v^{n-1/2} (the velocity it sees); the difference, -F . (v^{n+1/2} - v^{n-1/2}) dt/2
+// per step, is an O(dt^2) term that does not cancel over a contact, i.e. an O(dt)
+// ledger error. It is booked here, where both half-step velocities are at hand (one
+// fma per DOF), for the whole contact force and torque. The normal spring needs no
+// centring (energy.h); the kernels book the opposite of its share per contact.
 
 /// One translational DOF: kick, drift, ledger terms. Written with the acceleration
 /// a = F/m + g, so Cundall damping of the total force, F - alpha |F| sign(v), becomes
 /// a - alpha |a| sign(v) and the step needs no mass (no division per sphere).
-/// g_spring: the normal-spring part of f_contact (read only with the ledger).
 template <bool Damped, bool Ledger>
-inline void advance(double f_contact, [[maybe_unused]] double g_spring, double im, double g, double dt, double alpha,
-                    double& v, double& x, BlockSums& bs) {
+inline void advance(double f_contact, double im, double g, double dt, double alpha, double& v, double& x,
+                    BlockSums& bs) {
   const double a_free = f_contact * im + g;
   double a = a_free;
   const double v_old = v;
@@ -54,7 +49,7 @@ inline void advance(double f_contact, [[maybe_unused]] double g_spring, double i
   if constexpr (Ledger) {
     // Gravity's work needs no term here: it is a state function (energy.cpp).
     if constexpr (Damped) bs.damping += (1.0 / im) * (a_free - a) * 0.5 * (v_old + v) * dt;
-    bs.centring -= (f_contact - g_spring) * (v - v_old) * 0.5 * dt;
+    bs.centring -= f_contact * (v - v_old) * 0.5 * dt;
   }
 }
 
@@ -72,7 +67,6 @@ inline void spin(double t_contact, double ii, double dt, double alpha, double& w
 struct SphereArrays {
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
   const double *fx, *fy, *fz, *tx, *ty, *tz, *im, *ii, *x0, *y0, *z0;
-  const double *gsx, *gsy, *gsz;  // normal-spring sums (ledger only; the pair kernel zeroes them)
 };
 
 /// Per-sphere terms of one reduce block, written by the update loop and summed after it:
@@ -108,9 +102,6 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
   const double* __restrict x0 = a.x0;
   const double* __restrict y0 = a.y0;
   const double* __restrict z0 = a.z0;
-  const double* __restrict gsx = a.gsx;
-  const double* __restrict gsy = a.gsy;
-  const double* __restrict gsz = a.gsz;
   double* __restrict td = t.damping;
   double* __restrict tc = t.centring;
   double* __restrict t2 = t.disp2;
@@ -120,18 +111,12 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
   for (std::size_t i = i0; i < i1; ++i) {
     const std::size_t q = i - i0;
     const double im = im_[i];
-    double gs[3] = {0.0, 0.0, 0.0};
-    if constexpr (Ledger) {
-      gs[0] = gsx[i];
-      gs[1] = gsy[i];
-      gs[2] = gsz[i];
-    }
     BlockSums one;
     if constexpr (D != Dofs::vertical) {
-      advance<Damped, Ledger>(fx[i], gs[0], im, c.gx, dt, alpha, vx[i], x[i], one);
-      advance<Damped, Ledger>(fy[i], gs[1], im, c.gy, dt, alpha, vy[i], y[i], one);
+      advance<Damped, Ledger>(fx[i], im, c.gx, dt, alpha, vx[i], x[i], one);
+      advance<Damped, Ledger>(fy[i], im, c.gy, dt, alpha, vy[i], y[i], one);
     }
-    advance<Damped, Ledger>(fz[i], gs[2], im, c.gz, dt, alpha, vz[i], z[i], one);
+    advance<Damped, Ledger>(fz[i], im, c.gz, dt, alpha, vz[i], z[i], one);
     if constexpr (D == Dofs::all) {
       const double ii = ii_[i];
       spin<Damped, Ledger>(tx[i], ii, dt, alpha, wx[i], one);
@@ -192,9 +177,7 @@ void integrate_part(SimulationState& s, std::size_t i0, std::size_t i1, BlockSum
   const SphereArrays a{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
                        p.wx.data(), p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(),
                        p.tx.data(), p.ty.data(), p.tz.data(), p.inv_mass.data(), p.inv_inertia.data(),
-                       nb.x0.data(), nb.y0.data(), nb.z0.data(),
-                       Ledger ? s.ledger_gx.data() : nullptr, Ledger ? s.ledger_gy.data() : nullptr,
-                       Ledger ? s.ledger_gz.data() : nullptr};
+                       nb.x0.data(), nb.y0.data(), nb.z0.data()};
   const StepConstants c{s.dt, s.local_alpha, s.gx, s.gy, s.gz,
                         {s.domain_min[0], s.domain_min[1], s.domain_min[2]},
                         {s.domain_max[0], s.domain_max[1], s.domain_max[2]}};

@@ -224,8 +224,6 @@ void set_domain(SimulationState& s) {
 
 void build_stages(SimulationState& s) {
   StageList& L = s.stages;
-  // Second-order ledger (diagnostics/energy.h): per-sphere normal-spring scratch.
-  for (auto* g : {&s.ledger_gx, &s.ledger_gy, &s.ledger_gz}) g->assign(s.ledger ? s.p.size() : 0, 0.0);
   const bool has_walls = s.walls.size() > 0;
   const bool damped = s.local_alpha > 0.0;
   L.add("neighbors", &refresh_neighbors_stage);

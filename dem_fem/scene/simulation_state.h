@@ -57,12 +57,6 @@ struct SimulationState {
   StageList stages;
   EnergyAccumulators energy;
   bool ledger = true;
-  /// Second-order ledger (energy.h): with the ledger on, the contact kernels add the
-  /// normal-spring part k_n delta n of every contact force to ledger_gx/gy/gz (per
-  /// sphere, this step: the pair kernel zeroes each block's entries first, walls and
-  /// the gather add after it); the integrators read it and book the time-centring of
-  /// the rest of the contact force.
-  std::vector<double> ledger_gx, ledger_gy, ledger_gz;
   std::vector<double> wall_block_sums;  // wall stage: per scatter block, per-wall force sums and ledger terms
 
   double dt = 0.0;

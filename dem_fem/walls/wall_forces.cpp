@@ -7,6 +7,7 @@
 #include "dem_fem/contacts/law_variant.h"
 #include "dem_fem/contacts/packed_params.h"
 #include "dem_fem/contacts/simd_clones.h"
+#include "dem_fem/contacts/spring_lag.h"
 #include "dem_fem/scene/simulation_state.h"
 
 namespace voidspan::dem {
@@ -43,7 +44,8 @@ struct alignas(64) WallChunk {
   PackedParams<kChunk> params;                        // several materials only
   // Results: force and torque on the sphere, slip flag, ledger terms.
   double fx[kChunk], fy[kChunk], fz[kChunk], tx[kChunk], ty[kChunk], tz[kChunk], slide[kChunk];
-  double heat[kChunk], visc[kChunk], cent[kChunk], gs[kChunk];
+  double heat[kChunk], visc[kChunk], cent[kChunk];
+  double onset[kChunk];  // 1 if apart at the last step (ledger)
 };
 
 /// The law on nt packed wall contacts, one vector lane per contact: kinematics at the
@@ -74,8 +76,11 @@ VOIDSPAN_SIMD_CLONES void wall_law_chunk(WallChunk& c, std::size_t nt, const Pai
     if constexpr (Ledger) {
       c.heat[q] = diss.friction;
       c.visc[q] = diss.viscous;
-      c.cent[q] = diss.centring;
-      c.gs[q] = pp.kn * kin.delta;
+      // The normal spring's share of the centring (cundall_strack.h).
+      const double un = c.vx[q] * kin.nx + c.vy[q] * kin.ny + c.vz[q] * kin.nz;
+      const double vn_rel = un - (c.Vx[q] * kin.nx + c.Vy[q] * kin.ny + c.Vz[q] * kin.nz);
+      const double previous = c.onset[q] != 0.0 ? 0.0 : spring_wall_previous(kin.delta, un, vn_rel, dt);
+      c.cent[q] = diss.centring + spring_centring_term(pp.kn, dt, previous, kin.delta, un);
     }
   }
 }
@@ -95,6 +100,7 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
   bool nonfinite = false;
   WallChunk c;
   double heat[kChunk];  // friction heat per candidate, summed in contact order
+  double lag[kChunk];   // normal-spring lag of the contacts just opened, same order
   for (std::size_t c0 = k0; c0 < k1; c0 += kChunk) {
     const std::size_t c1 = std::min(k1, c0 + kChunk);
     // 1. Overlap test, branch-free: the touching candidates and those just opened are
@@ -113,7 +119,7 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       nt += touch;
       opened[no] = static_cast<std::uint32_t>(k);
       no += (wc.state[k] != 0 ? 1u : 0u) & (touch ^ 1u);
-      if constexpr (Ledger) heat[k - c0] = 0.0;
+      if constexpr (Ledger) heat[k - c0] = lag[k - c0] = 0.0;
     }
     // Contacts just opened: the tangential spring is released, its energy leaves the
     // elastic term and is booked as friction heat. With dashpots F_n = k_n delta - c_n v_n
@@ -122,10 +128,11 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
     for (std::size_t o = 0; o < no; ++o) {
       const std::uint32_t k = opened[o];
       if constexpr (Ledger) {
-        const double kt = Single ? single.kt
-                                 : mt.get(static_cast<std::size_t>(ws.material[wc.w[k]]),
-                                          static_cast<std::size_t>(p.material[wc.p[k]])).kt;
-        heat[k - c0] = 0.5 * kt * (wc.xix[k] * wc.xix[k] + wc.xiy[k] * wc.xiy[k] + wc.xiz[k] * wc.xiz[k]);
+        const std::uint32_t i = wc.p[k], w = wc.w[k];
+        const PairParams& pp =
+            Single ? single : mt.get(static_cast<std::size_t>(ws.material[w]), static_cast<std::size_t>(p.material[i]));
+        heat[k - c0] = 0.5 * pp.kt * (wc.xix[k] * wc.xix[k] + wc.xiy[k] * wc.xiy[k] + wc.xiz[k] * wc.xiz[k]);
+        lag[k - c0] = wall_spring_lag(s, k, pp.kn);
       }
       wc.state[k] = 0;
       wc.xix[k] = wc.xiy[k] = wc.xiz[k] = 0.0;
@@ -152,6 +159,7 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       c.xix[t] = wc.xix[k];
       c.xiy[t] = wc.xiy[k];
       c.xiz[t] = wc.xiz[k];
+      if constexpr (Ledger) c.onset[t] = wc.state[k] == 0 ? 1.0 : 0.0;
       if constexpr (!Single)
         c.params.put(t, mt.get(static_cast<std::size_t>(ws.material[w]), static_cast<std::size_t>(p.material[i])));
     }
@@ -187,13 +195,7 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       // Wall terms arrive after the pair gather's finite check: check them here.
       nonfinite = nonfinite || !std::isfinite(c.fx[q] + c.fy[q] + c.fz[q] + c.tx[q] + c.ty[q] + c.tz[q]);
       if constexpr (Ledger) {
-        // Second-order ledger (energy.h): the normal-spring force k_n delta n for the
-        // time-centring, and the law's sticking-spring term.
-        const auto& nv = ws.normal[w];
         const auto& V = ws.velocity[w];
-        s.ledger_gx[i] += c.gs[q] * nv[0];
-        s.ledger_gy[i] += c.gs[q] * nv[1];
-        s.ledger_gz[i] += c.gs[q] * nv[2];
         row[L.work()] += (c.fx[q] * V[0] + c.fy[q] * V[1] + c.fz[q] * V[2]) * dt;
         heat[k - c0] = c.heat[q];
         row[L.viscous()] += c.visc[q];
@@ -201,7 +203,10 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       }
     }
     if constexpr (Ledger)
-      for (std::size_t k = c0; k < c1; ++k) row[L.friction()] += heat[k - c0];
+      for (std::size_t k = c0; k < c1; ++k) {
+        row[L.friction()] += heat[k - c0];
+        row[L.centring()] += lag[k - c0];
+      }
   }
   row[L.nonfinite()] = nonfinite ? 1.0 : 0.0;
 }
