@@ -34,12 +34,19 @@ struct StepConstants {
 // fma per DOF), for the whole contact force and torque. The normal spring needs no
 // centring (energy.h); the kernels book the opposite of its share per contact.
 
+/// A sphere's ledger terms, without their common factor dt/2 (applied once per sphere).
+struct DofSums {
+  double damping = 0.0;  // (F_damp) . (v^- + v^+), F_damp the force Cundall damping removed
+  double contact = 0.0;  // F_contact . (v^+ - v^-)
+};
+
 /// One translational DOF: kick, drift, ledger terms. Written with the acceleration
 /// a = F/m + g, so Cundall damping of the total force, F - alpha |F| sign(v), becomes
-/// a - alpha |a| sign(v) and the step needs no mass (no division per sphere).
+/// a - alpha |a| sign(v) and the step needs no mass (no division per sphere unless the
+/// ledger books damping: m is read only then).
 template <bool Damped, bool Ledger>
-inline void advance(double f_contact, double im, double g, double dt, double alpha, double& v, double& x,
-                    BlockSums& bs) {
+inline void advance(double f_contact, double im, [[maybe_unused]] double m, double g, double dt, double alpha,
+                    double& v, double& x, DofSums& ds) {
   const double a_free = f_contact * im + g;
   double a = a_free;
   const double v_old = v;
@@ -48,19 +55,19 @@ inline void advance(double f_contact, double im, double g, double dt, double alp
   x += dt * v;
   if constexpr (Ledger) {
     // Gravity's work needs no term here: it is a state function (energy.cpp).
-    if constexpr (Damped) bs.damping += (1.0 / im) * (a_free - a) * 0.5 * (v_old + v) * dt;
-    bs.centring -= f_contact * (v - v_old) * 0.5 * dt;
+    if constexpr (Damped) ds.damping += m * (a_free - a) * (v_old + v);
+    ds.contact += f_contact * (v - v_old);
   }
 }
 
 template <bool Damped, bool Ledger>
-inline void spin(double t_contact, double ii, double dt, double alpha, double& w, BlockSums& bs) {
+inline void spin(double t_contact, double ii, double dt, double alpha, double& w, DofSums& ds) {
   double t = t_contact;
   const double w_old = w;
   if constexpr (Damped) t = local_damp(t, w_old, alpha);
   w = w_old + dt * t * ii;
-  if constexpr (Ledger && Damped) bs.damping += (t_contact - t) * 0.5 * (w_old + w) * dt;
-  if constexpr (Ledger) bs.centring -= t_contact * (w - w_old) * 0.5 * dt;
+  if constexpr (Ledger && Damped) ds.damping += (t_contact - t) * (w_old + w);
+  if constexpr (Ledger) ds.contact += t_contact * (w - w_old);
 }
 
 /// Pointers into the stores for one integrated range.
@@ -111,12 +118,13 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
   for (std::size_t i = i0; i < i1; ++i) {
     const std::size_t q = i - i0;
     const double im = im_[i];
-    BlockSums one;
+    const double m = Ledger && Damped ? 1.0 / im : 0.0;
+    DofSums one;
     if constexpr (D != Dofs::vertical) {
-      advance<Damped, Ledger>(fx[i], im, c.gx, dt, alpha, vx[i], x[i], one);
-      advance<Damped, Ledger>(fy[i], im, c.gy, dt, alpha, vy[i], y[i], one);
+      advance<Damped, Ledger>(fx[i], im, m, c.gx, dt, alpha, vx[i], x[i], one);
+      advance<Damped, Ledger>(fy[i], im, m, c.gy, dt, alpha, vy[i], y[i], one);
     }
-    advance<Damped, Ledger>(fz[i], im, c.gz, dt, alpha, vz[i], z[i], one);
+    advance<Damped, Ledger>(fz[i], im, m, c.gz, dt, alpha, vz[i], z[i], one);
     if constexpr (D == Dofs::all) {
       const double ii = ii_[i];
       spin<Damped, Ledger>(tx[i], ii, dt, alpha, wx[i], one);
@@ -124,8 +132,9 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
       spin<Damped, Ledger>(tz[i], ii, dt, alpha, wz[i], one);
     }
     if constexpr (Ledger) {
-      if constexpr (Damped) td[q] = one.damping;
-      tc[q] = one.centring;
+      // Damping works through v-bar; the contact force's centring is -F.(v^+ - v^-) dt/2.
+      if constexpr (Damped) td[q] = 0.5 * dt * one.damping;
+      tc[q] = -0.5 * dt * one.contact;
     }
     const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
     t2[q] = dx * dx + dy * dy + dz * dz;
