@@ -8,6 +8,8 @@
 #
 #   [ROUNDS=3] bench/bench_dem_vs_lammps.sh [BUILD_DIR]     (default build/; needs a Release build)
 #
+# About 45 s a round on the 2-core development VM, plus the cluster runs.
+#
 # The cluster bed is prepared, untimed, by data/examples/bench_clusters_settle.json and
 # cached in $VOIDSPAN_BENCH_CACHE (default /tmp/voidspan_bench_cache), keyed by the
 # settling scene and the voidspan version; a cached checkpoint this build cannot read
@@ -84,9 +86,13 @@ run_lammps() {  # $1 = ranks; prints "loop_seconds ke contacts max_z"
   echo "$loop $(echo "$final" | awk '{print $3, $5 / 2, $4}')"
 }
 # --- timed runs: interleaved rounds ---------------------------------------------------
-# This VM's speed drifts by tens of percent within minutes, for both codes. So the runs
-# are made in ROUNDS (default 3) rounds of LAMMPS and voidspan back to back, each round
-# giving its own ratios; the summary is the median over rounds of the per-round ratio.
+# This VM's speed drifts by tens of percent within minutes, for both codes, and now and
+# then one run of either is slowed by a third (another tenant, a kernel thread). So the
+# runs are made in ROUNDS (default 3) rounds; in each round and for each thread count
+# every case runs twice, in the order LAMMPS, voidspan, voidspan without ledger, the
+# same two again reversed (ABBA: a drift within the round hits both codes alike), and
+# the round's ratio compares each code's faster run. The summary is the median over
+# rounds of the per-round ratio. Every run is printed.
 ROUNDS=${ROUNDS:-3}
 run_voidspan() {  # $1 = scene path, $2 = threads, $3 = tag; writes $WORK/$3.json and .err
   "$VOIDSPAN" simulate "$1" --json --threads "$2" --out "$WORK/$3" \
@@ -105,22 +111,31 @@ median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END{print (NR % 2) ?
 row() { printf "%-7s %-34s %7s %9s %18s %10s %12s\n" "$@"; }
 row "round" "case" "threads" "wall_s" "particle-steps/s" "contacts" "E_kin_J"
 declare -A ratios
+faster() { awk -v a="$1" -v b="$2" 'BEGIN{print (b + 0 > a + 0) ? b : a}'; }
 for ((r = 1; r <= ROUNDS; ++r)); do
   for t in 1 2; do
-    read -r loop l_ke l_contacts l_zmax <<<"$(run_lammps $t)"
-    [[ $t == 1 ]] && { l1_ke=$l_ke; l1_contacts=$l_contacts; l1_zmax=$l_zmax; }
-    row "$r" "LAMMPS spheres" "$t rank" "$loop" "$(pss "$loop")" "$l_contacts" "$l_ke"
-    for tag in spheres nol; do
-      scene=$spheres_scene
-      [[ $tag == nol ]] && scene=$noledger_scene
-      run_voidspan "$scene" $t ${tag}_$t
-      name="voidspan spheres"
-      [[ $tag == nol ]] && name="voidspan spheres, no ledger"
-      row "$r" "$name" "$t" "$(printf %.3f "$(field ${tag}_$t wall_time_s)")" \
-        "$(printf %.4g "$(field ${tag}_$t particle_steps_per_s)")" "$(field ${tag}_$t contacts)" \
-        "$(printf %.4g "$(field ${tag}_$t kinetic_translational_J)")"
-      ratios[${tag}_$t]+="$(ratio "$(field ${tag}_$t particle_steps_per_s)" "$(pss "$loop")") "
+    unset best
+    declare -A best=()
+    for tag in lammps spheres nol nol spheres lammps; do
+      if [[ $tag == lammps ]]; then
+        read -r loop l_ke l_contacts l_zmax <<<"$(run_lammps $t)"
+        [[ $t == 1 ]] && { l1_ke=$l_ke; l1_contacts=$l_contacts; l1_zmax=$l_zmax; }
+        speed=$(pss "$loop")
+        row "$r" "LAMMPS spheres" "$t rank" "$loop" "$speed" "$l_contacts" "$l_ke"
+      else
+        scene=$spheres_scene
+        [[ $tag == nol ]] && scene=$noledger_scene
+        run_voidspan "$scene" $t ${tag}_$t
+        name="voidspan spheres"
+        [[ $tag == nol ]] && name="voidspan spheres, no ledger"
+        speed=$(field ${tag}_$t particle_steps_per_s)
+        row "$r" "$name" "$t" "$(printf %.3f "$(field ${tag}_$t wall_time_s)")" \
+          "$(printf %.4g "$speed")" "$(field ${tag}_$t contacts)" \
+          "$(printf %.4g "$(field ${tag}_$t kinetic_translational_J)")"
+      fi
+      best[$tag]=$(faster "${best[$tag]:-0}" "$speed")
     done
+    for tag in spheres nol; do ratios[${tag}_$t]+="$(ratio "${best[$tag]}" "${best[lammps]}") "; done
   done
 done
 for t in 1 2; do
