@@ -312,6 +312,7 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
     def.neighbors.skin_m = r.number("skin_m", "m", NumberRule::non_negative(), 0.0);
     def.neighbors.sort_every_rebuilds =
         static_cast<int>(r.integer("sort_every_rebuilds", NumberRule::count(0), 50));
+    def.neighbors.inner_skin_fraction = r.number("inner_skin_fraction", "", NumberRule::closed(0, 1), 0.1);
     r.finish();
   }
   read_outputs(root.object("output", false), base_dir, def.output);

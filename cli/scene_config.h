@@ -23,7 +23,7 @@
 //   time_step {dt_s | safety_factor [0.2]}, damping {local_alpha [0]}
 //   run {exactly one of steps, time_s, unbalanced_force_ratio; max_steps [1e7]}
 //   domain {min_m, max_m [automatic], leave_policy [error] | warn | remove}
-//   neighbors {skin_m [0 = automatic], sort_every_rebuilds [50]}
+//   neighbors {skin_m [0 = automatic], sort_every_rebuilds [50], inner_skin_fraction [0.1]}
 //   output {directory, vtu_every_steps, csv_every_steps, checkpoint_every_steps [0 = none],
 //       contacts_in_vtu [true]}
 #pragma once

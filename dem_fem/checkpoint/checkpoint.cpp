@@ -106,6 +106,10 @@ void describe(Archive& a, SimulationState& s) {
   a.value(s.neighbors.builds);
   a.value(s.neighbors.part_cut);
   a.value(s.neighbors.rebuild_requested);
+  a.value(s.neighbors.travel);
+  a.value(s.neighbors.epoch_step);
+  a.value(s.neighbors.active_all);
+  a.value(s.neighbors.epochs);
   a.value(s.energy);
   a.value(s.left_domain);
   // Version 2: what build_simulation derives from the particles at build time, so a

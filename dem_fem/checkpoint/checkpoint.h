@@ -19,6 +19,8 @@ namespace voidspan::dem {
 //    instead of its per-step sum.
 // 7: the time-centring term includes the normal springs' share, less the lag of the
 //    contacts still touching (contacts/spring_lag.h); a format-6 value would be off by it.
-inline constexpr unsigned kCheckpointVersion = 7;
+// 8: the neighbour state carries the active pair sublist's epoch (travel since the
+//    Verlet build, the epoch's first step, the whole-list flag); x0 is the epoch's start.
+inline constexpr unsigned kCheckpointVersion = 8;
 
 }  // namespace voidspan::dem

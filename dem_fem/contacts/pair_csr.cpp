@@ -45,6 +45,7 @@ void build_j_side(PairStore& ps, std::size_t n, std::uint32_t part_cut) {
 void build_pair_derived(PairStore& ps, const ParticleStore& p, std::uint32_t part_cut) {
   build_i_offsets(ps, p.size());
   build_j_side(ps, p.size(), part_cut);
+  ps.active_valid = false;
 }
 
 }  // namespace voidspan::dem

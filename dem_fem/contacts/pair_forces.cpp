@@ -109,7 +109,7 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
   const std::int32_t* __restrict mat = p.material.data();
   const std::uint32_t* __restrict pi = ps.i.data();
   const std::uint32_t* __restrict pj = ps.j.data();
-  const std::uint32_t* __restrict ib = ps.i_begin.data();
+  const std::uint32_t* __restrict act = ps.active.data();
   const std::uint32_t* __restrict slot = ps.slot.data();
   double* __restrict xix = ps.xix.data();
   double* __restrict xiy = ps.xiy.data();
@@ -131,7 +131,10 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
   // core's cache (a 2-core VM here moves a line between cores in ~220 ns).
   const bool has_remote = j_remote < n;
   Chunk c;
-  double heat = 0.0, visc = 0.0, cent = 0.0;
+  // Ledger sums, each in pair order: of the touching pairs, and of the pairs that
+  // opened (kept apart, so no sum depends on where the chunks start: the active list
+  // changes the chunks, not the pairs that touch or open).
+  double heat = 0.0, visc = 0.0, cent = 0.0, heat_opened = 0.0, cent_opened = 0.0;
   const std::size_t i0 = b * kScatterBlock;
   const std::size_t i1 = std::min(n, i0 + kScatterBlock);
   std::fill(fx + i0, fx + i1, 0.0);
@@ -140,15 +143,16 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
   std::fill(tx + i0, tx + i1, 0.0);
   std::fill(ty + i0, ty + i1, 0.0);
   std::fill(tz + i0, tz + i1, 0.0);
-  const std::uint32_t kb = ib[i0], ke = ib[i1];
-  for (std::uint32_t k0 = kb; k0 < ke; k0 += kChunk) {
-    const std::uint32_t k1 = std::min(ke, k0 + kChunk);
+  // The block's pairs that can touch (neighbors/active_pairs.h), in list order.
+  const std::uint32_t mb = ps.active_begin[b], me = ps.active_begin[b + 1];
+  for (std::uint32_t m0 = mb; m0 < me; m0 += kChunk) {
+    const std::uint32_t m1 = std::min(me, m0 + kChunk);
     if (has_remote) {
       // Prefetch the next chunk's remote j spheres: an indexed load the hardware
       // cannot predict, and a cross-core miss the out-of-order window cannot hide.
-      const std::uint32_t k2 = std::min(ke, k1 + kChunk);
-      for (std::uint32_t k = k1; k < k2; ++k) {
-        const std::uint32_t j = pj[k];
+      const std::uint32_t m2 = std::min(me, m1 + kChunk);
+      for (std::uint32_t m = m1; m < m2; ++m) {
+        const std::uint32_t j = pj[act[m]];
         if (j < j_remote) continue;
         for (const double* a : {x, y, z, rad, vx, vy, vz, wx, wy, wz, im}) __builtin_prefetch(a + j, 0, 3);
       }
@@ -158,8 +162,8 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
     //    per pair would be mispredicted about half the time in a dense bed).
     std::uint32_t nt = 0, no = 0;
     std::uint32_t opened[kChunk];
-    for (std::uint32_t k = k0; k < k1; ++k) {
-      const std::uint32_t i = pi[k], j = pj[k];
+    for (std::uint32_t m = m0; m < m1; ++m) {
+      const std::uint32_t k = act[m], i = pi[k], j = pj[k];
       const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
       const double rs = rad[i] + rad[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
@@ -183,8 +187,8 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
         const std::uint32_t i = pi[k], j = pj[k];
         const PairParams& pp = Single ? single : mt.get(static_cast<std::size_t>(mat[i]), static_cast<std::size_t>(mat[j]));
         // Released tangential spring: friction heat (energy.h); the normal spring's lag.
-        heat += 0.5 * pp.kt * (xix[k] * xix[k] + xiy[k] * xiy[k] + xiz[k] * xiz[k]);
-        cent += pair_spring_lag(s, k, pp.kn);
+        heat_opened += 0.5 * pp.kt * (xix[k] * xix[k] + xiy[k] * xiy[k] + xiz[k] * xiz[k]);
+        cent_opened += pair_spring_lag(s, k, pp.kn);
       }
       st[k] = 0;
       xix[k] = xiy[k] = xiz[k] = 0.0;
@@ -252,9 +256,9 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
     }
   }
   if constexpr (Ledger) {
-    blk[3 * b] = heat;
+    blk[3 * b] = heat + heat_opened;
     blk[3 * b + 1] = visc;
-    blk[3 * b + 2] = cent;
+    blk[3 * b + 2] = cent + cent_opened;
   }
 }
 

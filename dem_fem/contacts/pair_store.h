@@ -45,6 +45,11 @@ struct PairStore {
   /// thread which of its blocks other threads' kernels reach and which of its blocks
   /// reach other threads (scene/sphere_pipeline.cpp).
   std::vector<std::uint32_t> block_min_i, block_max_j;
+  /// The pairs the kernel tests (neighbors/active_pairs.h): indices into the list,
+  /// ascending; block b's are active[active_begin[b] .. active_begin[b+1]]. Not valid
+  /// after the list changes until the neighbor stage rebuilds it.
+  std::vector<std::uint32_t> active, active_begin;
+  bool active_valid = false;
 
   std::size_t size() const { return i.size(); }
   const PairForce& on_j(std::size_t k) const { return force[k]; }
@@ -55,6 +60,7 @@ struct PairStore {
     for (auto* a : {&xix, &xiy, &xiz}) a->assign(n, 0.0);
     force.assign(n, PairForce{});
     state.assign(n, 0);
+    active_valid = false;
   }
 };
 

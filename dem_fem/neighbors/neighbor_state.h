@@ -11,14 +11,25 @@ namespace voidspan::dem {
 struct NeighborState {
   double skin = 0.0;
   double max_radius = 0.0;
-  std::vector<double> x0, y0, z0;  // sphere centres at the last build
-  double max_disp2 = 0.0;          // largest squared sphere displacement since the build
+  std::vector<double> x0, y0, z0;  // sphere centres at the start of the active epoch
+  double max_disp2 = 0.0;          // largest squared sphere displacement since then
   bool rebuild_requested = true;
   std::int64_t builds = 0;
   std::int64_t sort_every_builds = 50;  // 0 = never sort
   /// First sphere of the high part of the two-part order (spatial_sort.cpp), a scatter
   /// block boundary; 0 when the order has none. A 2-thread run splits there.
   std::uint32_t part_cut = 0;
+  /// Active pair sublist (active_pairs.h): its skin (0 = none); the epochs since the
+  /// Verlet build, each starting at x0: the sum of the closed epochs' largest
+  /// displacements (so a sphere has moved at most travel + sqrt(max_disp2) since the
+  /// build), the step the open epoch started, and whether the kernels test the whole
+  /// list until the next build (an epoch too short to pay for its sublist).
+  double inner_skin = 0.0;
+  double travel = 0.0;
+  std::int64_t epoch_step = 0;
+  bool active_all = false;
+  std::int64_t epochs = 0;          // epochs ended since the start (diagnostic)
+  bool active_keep_every_pair = false;  // tests: the same epochs, but no pair left out
   // Scratch kept between builds so a rebuild allocates nothing in the steady state.
   std::vector<std::uint32_t> cell_of, cell_start, cell_items, counts, order;
 };

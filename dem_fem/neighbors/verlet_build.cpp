@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dem_fem/contacts/pair_csr.h"
+#include "dem_fem/neighbors/active_pairs.h"
 #include "dem_fem/neighbors/cell_grid.h"
 #include "dem_fem/neighbors/spatial_sort.h"
 #include "dem_fem/scene/simulation_state.h"
@@ -103,6 +104,9 @@ void rebuild_neighbors(SimulationState& s, bool allow_sort) {
   nb.z0 = s.p.z;
   for (std::size_t w = 0; w < s.walls.size(); ++w) s.walls.point_at_rebuild[w] = s.walls.point[w];
   nb.max_disp2 = 0.0;
+  nb.travel = 0.0;
+  nb.epoch_step = s.step;
+  nb.active_all = false;
   nb.rebuild_requested = false;
   ++nb.builds;
 }
@@ -119,7 +123,9 @@ void refresh_neighbors_stage(SimulationState& s) {
     wall_disp = std::max(wall_disp, std::sqrt(d2));
   }
   const double half = 0.5 * nb.skin;
-  if (nb.rebuild_requested || nb.max_disp2 > half * half || wall_disp > half) rebuild_neighbors(s, true);
+  const double moved = nb.travel + std::sqrt(nb.max_disp2);  // bound since the build (active_pairs.h)
+  if (nb.rebuild_requested || moved > half || wall_disp > half) rebuild_neighbors(s, true);
+  refresh_active_pairs(s);
 }
 
 }  // namespace voidspan::dem

@@ -350,6 +350,7 @@ Simulation build_simulation(const SceneDef& def) {
     rmin = std::min(rmin, r);
   }
   s.neighbors.skin = def.neighbors.skin_m > 0 ? def.neighbors.skin_m : 0.2 * rmin;
+  s.neighbors.inner_skin = def.neighbors.inner_skin_fraction * s.neighbors.skin;
   set_domain(s);
   check_neighbor_grid(s, def.neighbors.skin_m > 0 ? "/neighbors/skin_m" : "/sources");
   rebuild_neighbors(s, true);

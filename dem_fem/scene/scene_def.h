@@ -127,6 +127,9 @@ struct DomainDef {
 struct NeighborDef {
   double skin_m = 0.0;          ///< 0 = automatic (0.2 * min radius)
   int sort_every_rebuilds = 50; ///< spatial sort period
+  /// Inner skin of the active pair sublist, as a fraction of skin_m (0 = the kernels test
+  /// every listed pair; neighbors/active_pairs.h).
+  double inner_skin_fraction = 0.1;
 };
 
 struct OutputDef {

@@ -120,6 +120,8 @@ void check_rest(const SceneDef& def, Problems& p) {
   p.check(def.damping.local_alpha >= 0 && def.damping.local_alpha < 1, "/damping/local_alpha", def.damping.local_alpha,
           "must be in [0, 1)");
   p.check(def.neighbors.skin_m >= 0, "/neighbors/skin_m", def.neighbors.skin_m, "must be >= 0 [m] (0 = automatic)");
+  p.check(def.neighbors.inner_skin_fraction >= 0 && def.neighbors.inner_skin_fraction <= 1,
+          "/neighbors/inner_skin_fraction", def.neighbors.inner_skin_fraction, "must be in [0, 1] (0 = no active sublist)");
   p.check(def.neighbors.sort_every_rebuilds >= 0, "/neighbors/sort_every_rebuilds", def.neighbors.sort_every_rebuilds,
           "must be >= 0");
   p.check(def.threads >= 1, "/threads", def.threads, "must be >= 1");

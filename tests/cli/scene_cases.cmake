@@ -64,6 +64,7 @@ voidspan_scene_test(outputs_written EXIT 0 ARGS simulate ${PROJECT_SOURCE_DIR}/d
 voidspan_scene_test(bad_unknown_key EXIT 2 ARGS simulate ${s}/bad_unknown_key.json ERR "/time_step/dt: unknown key \\(did you mean \"dt_s\"\\?\\)")
 voidspan_scene_test(bad_negative_stiffness EXIT 2 ARGS simulate ${s}/bad_negative_stiffness.json ERR "/materials/0/normal_stiffness_N_per_m: .*> 0 N/m, got -1")
 voidspan_scene_test(bad_negative_friction EXIT 2 ARGS simulate ${s}/bad_negative_friction.json ERR "/materials/0/friction_coefficient: .*>= 0, got -0.1")
+voidspan_scene_test(bad_inner_skin_fraction EXIT 2 ARGS simulate ${s}/bad_inner_skin_fraction.json ERR "/neighbors/inner_skin_fraction: must be in \\[0, 1\\], got 1.5")
 voidspan_scene_test(bad_zero_radius EXIT 2 ARGS simulate ${s}/bad_zero_radius.json ERR "/sources/0/items/0/diameter_m: .*> 0 m, got 0")
 voidspan_scene_test(bad_dt_too_large EXIT 2 ARGS simulate ${s}/bad_dt_too_large.json ERR "/time_step/dt_s")
 voidspan_scene_test(check_runs_engine_checks EXIT 2 ARGS check ${s}/bad_dt_too_large.json ERR "/time_step/dt_s = 0.01 s is above the stable limit")

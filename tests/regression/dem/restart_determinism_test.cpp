@@ -49,6 +49,7 @@ TEST(Restart, CheckpointRestartIsBitwiseIdentical) {
   steps(resumed, kSteps);
   expect_identical(full.state(), resumed.state());
   EXPECT_GT(full.state().neighbors.builds, 2) << "the run must cross neighbour rebuilds";
+  EXPECT_GT(full.state().neighbors.epochs, 0) << "and epochs of the active pair sublist (checkpointed)";
   std::remove(path.c_str());
 }
 
