@@ -126,7 +126,7 @@ VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::si
 /// Members [m0, m1) from their clusters' centroid, orientation and velocities:
 /// x_m = x_G + R(q) s_m, v_m = v_G + w x (x_m - x_G), w_m = w. Members of fixed clusters
 /// are left as they are unless `all` (build, restart). Returns the largest squared
-/// displacement since the Verlet build (0 before the first build); flags leaving. One
+/// displacement since x0 (0 before the first build); flags leaving. One
 /// pass over the members, the cluster's state an indexed load (GCC 12 does not
 /// vectorise it).
 double place_member_range(SimulationState& s, std::size_t m0, std::size_t m1, bool all, bool& outside) {

@@ -85,7 +85,8 @@ struct alignas(64) BlockTerms {
 };
 
 /// Integrates spheres [i0, i1) of one reduce block, leaving the per-sphere ledger terms,
-/// squared displacements since the Verlet build and outside flags in t[0 .. i1 - i0).
+/// squared displacements since x0 (the sublist epoch's start, neighbors/active_pairs.h) and
+/// outside flags in t[0 .. i1 - i0).
 template <Dofs D, bool Damped, bool Ledger>
 VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstants& c, std::size_t i0, std::size_t i1,
                                        BlockTerms& t) {
