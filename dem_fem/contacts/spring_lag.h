@@ -25,10 +25,9 @@ inline double pair_spring_lag(const SimulationState& s, std::size_t k, double kn
 inline double wall_spring_lag(const SimulationState& s, std::size_t k, double kn) {
   const ParticleStore& p = s.p;
   const std::uint32_t i = s.wall_contacts.p[k], w = s.wall_contacts.w[k];
-  const auto& pt = s.walls.point[w];
   const auto& n = s.walls.normal[w];
   const auto& V = s.walls.velocity[w];
-  const double delta = p.radius[i] - ((p.x[i] - pt[0]) * n[0] + (p.y[i] - pt[1]) * n[1] + (p.z[i] - pt[2]) * n[2]);
+  const double delta = s.walls.overlap(w, p.x[i], p.y[i], p.z[i], p.radius[i]);
   const double un = p.vx[i] * n[0] + p.vy[i] * n[1] + p.vz[i] * n[2];
   return 0.5 * kn * s.dt * spring_wall_previous(delta, un, un - (V[0] * n[0] + V[1] * n[1] + V[2] * n[2]), s.dt);
 }

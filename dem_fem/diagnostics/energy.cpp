@@ -57,10 +57,9 @@ double elastic_energy(const SimulationState& s) {
   const WallContactStore& wc = s.wall_contacts;
   for (std::size_t k = 0; k < wc.size(); ++k) {  // by geometry too
     const std::uint32_t i = wc.p[k], w = wc.w[k];
-    const auto& pt = s.walls.point[w];
     const auto& n = s.walls.normal[w];
     const auto& V = s.walls.velocity[w];
-    const double delta = p.radius[i] - ((p.x[i] - pt[0]) * n[0] + (p.y[i] - pt[1]) * n[1] + (p.z[i] - pt[2]) * n[2]);
+    const double delta = s.walls.overlap(w, p.x[i], p.y[i], p.z[i], p.radius[i]);
     const double delta_old = delta + h * ((p.vx[i] - V[0]) * n[0] + (p.vy[i] - V[1]) * n[1] + (p.vz[i] - V[2]) * n[2]);
     const PairParams& pp = s.materials.get(static_cast<std::size_t>(s.walls.material[w]), static_cast<std::size_t>(p.material[i]));
     const double d1 = delta > 0 ? delta : 0.0, d0 = delta_old > 0 ? delta_old : 0.0;

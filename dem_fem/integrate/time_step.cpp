@@ -67,10 +67,8 @@ TimeStepEstimate estimate_critical_time_step(const SimulationState& s) {
   }
   for (std::size_t k = 0; k < s.wall_contacts.size(); ++k) {
     const std::uint32_t i = s.wall_contacts.p[k], w = s.wall_contacts.w[k];
-    const auto& pt = s.walls.point[w];
     const auto& nv = s.walls.normal[w];
-    const double dist = (p.x[i] - pt[0]) * nv[0] + (p.y[i] - pt[1]) * nv[1] + (p.z[i] - pt[2]) * nv[2];
-    const double delta = p.radius[i] - dist;
+    const double delta = s.walls.overlap(w, p.x[i], p.y[i], p.z[i], p.radius[i]);
     if (delta <= 0) continue;
     const double n[3] = {nv[0], nv[1], nv[2]};
     const double a = p.radius[i] - 0.5 * delta;

@@ -181,8 +181,8 @@ void set_time_step(Simulation& sim, double dt, bool allow_unstable) {
 namespace {
 
 /// The rows of one stage: the fused sphere stage shows its phases (mean busy seconds
-/// per thread that ran any) and what is left of its wall time, the wait at the barrier
-/// and at the region's end.
+/// per thread that ran any) and what is left of its wall time: the wait on the flag,
+/// the imbalance and the region's fork and join.
 void stage_rows(const SimulationState& s, std::size_t index, std::vector<StageTiming>& out) {
   const Stage& st = s.stages.stages[index];
   if (index != s.pipeline.stage || st.fn != &sphere_pipeline_stage) {

@@ -2,8 +2,8 @@
 // gather, the wall contacts and the sphere integration (block_phase.h), in one parallel
 // region. A block is integrated as soon as its forces are complete, while its data is
 // still in this core's caches. The blocks that a pair from an earlier thread's spheres
-// reaches (on 2 threads: the first layer of the high part) are completed by the
-// previous thread once those pair kernels are done: no barrier, one wait on a flag.
+// reaches (on 2 threads: the first layer of the high part) are completed last, by their
+// own thread, once that thread's flag says those pair kernels are done: no barrier.
 // The forces, the ledger and the trajectories are bitwise those of the four phases run
 // one after another over all blocks (each sphere sums the same terms in the same order;
 // every partial sum is per block, added in block order after the region).

@@ -109,10 +109,7 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
     std::uint32_t opened[kChunk];
     for (std::size_t k = c0; k < c1; ++k) {
       const std::uint32_t i = wc.p[k], w = wc.w[k];
-      const auto& pt = ws.point[w];
-      const auto& nv = ws.normal[w];
-      const double dist = (p.x[i] - pt[0]) * nv[0] + (p.y[i] - pt[1]) * nv[1] + (p.z[i] - pt[2]) * nv[2];
-      const double delta = p.radius[i] - dist;
+      const double delta = ws.overlap(w, p.x[i], p.y[i], p.z[i], p.radius[i]);
       const std::size_t touch = delta > 0.0 ? 1u : 0u;
       c.k[nt] = static_cast<std::uint32_t>(k);
       c.delta[nt] = delta;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,13 @@ struct WallStore {
   std::vector<std::array<double, 3>> point_at_rebuild;  // for the Verlet skin criterion
 
   std::size_t size() const { return name.size(); }
+  /// Overlap R - (x - point).normal of a sphere (centre x, radius r) with plane w; > 0 in
+  /// contact. The one formula of the kernel, the time-step estimate and the ledger.
+  double overlap(std::size_t w, double x, double y, double z, double r) const {
+    const auto& pt = point[w];
+    const auto& nv = normal[w];
+    return r - ((x - pt[0]) * nv[0] + (y - pt[1]) * nv[1] + (z - pt[2]) * nv[2]);
+  }
   bool any_moving() const {
     for (const auto& v : velocity)
       if (v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0) return true;
