@@ -7,7 +7,7 @@
 #include <filesystem>
 
 #include "commands.h"
-#include "dem_fem/scene/errors.h"
+#include "dem_fem/def/errors.h"
 #include "scene_config_util.h"
 #include "version.h"
 

@@ -31,7 +31,7 @@
 #include <string>
 
 #include "config_reader.h"
-#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/def/scene_def.h"
 #include "dem_fem/scene/simulation.h"
 
 namespace voidspan::cli {

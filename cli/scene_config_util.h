@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "config_reader.h"
-#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/def/scene_def.h"
 
 namespace voidspan::cli::scene_detail {
 

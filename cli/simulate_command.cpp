@@ -9,7 +9,7 @@
 
 #include "commands.h"
 #include "dem_fem/io/atomic_file.h"
-#include "dem_fem/scene/errors.h"
+#include "dem_fem/def/errors.h"
 #include "dem_fem/scene/simulation.h"
 #include "scene_config.h"
 #include "simulate_observer.h"

@@ -8,7 +8,7 @@ if(VOIDSPAN_DEM_SOURCES)
   # Value-safe flags that let the contact loops vectorise: sqrt need not set errno and
   # selects may evaluate both sides (no FP traps are enabled anyway). Unlike -ffast-math
   # they change no result bit. No FMA contraction: the SIMD clones of the contact kernels
-  # (contacts/simd_clones.h) must round exactly as the baseline build does.
+  # (model/simd_clones.h) must round exactly as the baseline build does.
   target_compile_options(voidspan_dem_fem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 else()
   add_library(voidspan_dem_fem INTERFACE)

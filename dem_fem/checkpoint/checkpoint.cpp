@@ -5,9 +5,9 @@
 #include <iterator>
 #include <type_traits>
 
-#include "dem_fem/contacts/pair_csr.h"
-#include "dem_fem/scene/errors.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/store/pair_csr.h"
+#include "dem_fem/def/errors.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 
@@ -122,8 +122,7 @@ void describe(Archive& a, SimulationState& s) {
   }
 }
 
-void restore_payload(Simulation& sim, const char* payload, std::size_t len, const std::string& what) {
-  SimulationState& s = sim.state();
+void restore_payload(SimulationState& s, const char* payload, std::size_t len, const std::string& what) {
   Archive a(payload, len, what);
   std::uint64_t nmat = 0, nwall = 0;
   a.value(nmat);
@@ -143,18 +142,18 @@ void restore_payload(Simulation& sim, const char* payload, std::size_t len, cons
 
 }  // namespace
 
-void state_snapshot(const Simulation& sim, std::string& payload) {
+void snapshot_state(const SimulationState& s, std::string& payload) {
   payload.clear();  // keeps the capacity: a repeated snapshot allocates nothing
   Archive a(&payload);
-  std::uint64_t nmat = sim.state().materials.count, nwall = sim.state().walls.size();
+  std::uint64_t nmat = s.materials.count, nwall = s.walls.size();
   a.value(nmat);
   a.value(nwall);
-  describe(a, const_cast<SimulationState&>(sim.state()));  // writing does not modify
+  describe(a, const_cast<SimulationState&>(s));  // writing does not modify
 }
 
-void write_checkpoint(const Simulation& sim, const std::string& path) {
+void write_checkpoint_file(const SimulationState& s, const std::string& path) {
   std::string payload;
-  state_snapshot(sim, payload);
+  snapshot_state(s, payload);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw SimulationFailure(path + ": cannot open checkpoint for writing");
   const std::uint32_t version = kCheckpointVersion;
@@ -167,7 +166,7 @@ void write_checkpoint(const Simulation& sim, const std::string& path) {
   if (!out) throw SimulationFailure(path + ": writing the checkpoint failed");
 }
 
-void read_checkpoint(Simulation& sim, const std::string& path) {
+void read_checkpoint_file(SimulationState& s, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError("/restart_from: cannot open checkpoint \"" + path + "\"");
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -187,11 +186,11 @@ void read_checkpoint(Simulation& sim, const std::string& path) {
   std::memcpy(&sum, data.data() + head + len, sizeof sum);
   if (sum != fnv1a(data.data() + head, len))
     throw SceneError("/restart_from: \"" + path + "\" fails its checksum (corrupt file)");
-  restore_payload(sim, data.data() + head, len, "/restart_from: \"" + path + "\"");
+  restore_payload(s, data.data() + head, len, "/restart_from: \"" + path + "\"");
 }
 
-void restore_snapshot(Simulation& sim, const std::string& snapshot) {
-  restore_payload(sim, snapshot.data(), snapshot.size(), "in-memory snapshot");
+void restore_state(SimulationState& s, const std::string& snapshot) {
+  restore_payload(s, snapshot.data(), snapshot.size(), "in-memory snapshot");
 }
 
 }  // namespace voidspan::dem

@@ -6,7 +6,7 @@
 // bitwise identically (the derived CSR offsets are rebuilt deterministically).
 #pragma once
 
-#include "dem_fem/scene/simulation.h"  // declares write_checkpoint / read_checkpoint
+#include <string>
 
 namespace voidspan::dem {
 
@@ -22,5 +22,17 @@ namespace voidspan::dem {
 // 8: the neighbour state carries the active pair sublist's epoch (travel since the
 //    Verlet build, the epoch's first step, the whole-list flag); x0 is the epoch's start.
 inline constexpr unsigned kCheckpointVersion = 8;
+
+struct SimulationState;
+
+/// The payload alone (no header, no checksum; `payload` is overwritten, its capacity
+/// reused) and its restore into a state built from the same scene. SceneError on a
+/// payload that does not fit the scene.
+void snapshot_state(const SimulationState& s, std::string& payload);
+void restore_state(SimulationState& s, const std::string& snapshot);
+/// The file: header, payload, checksum. SimulationFailure when it cannot be written,
+/// SceneError (naming /restart_from) when it cannot be read or does not fit.
+void write_checkpoint_file(const SimulationState& s, const std::string& path);
+void read_checkpoint_file(SimulationState& s, const std::string& path);
 
 }  // namespace voidspan::dem

@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <cmath>
 
-#include "dem_fem/clusters/quaternion.h"
-#include "dem_fem/contacts/simd_clones.h"
-#include "dem_fem/integrate/local_damping.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/model/quaternion.h"
+#include "dem_fem/model/simd_clones.h"
+#include "dem_fem/model/local_damping.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

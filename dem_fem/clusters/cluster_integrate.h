@@ -7,7 +7,7 @@
 //                       x_m = x_G + R(q) s_m and velocities v_m = v_G + w x (x_m - x_G).
 #pragma once
 
-#include "dem_fem/scene/stage_list.h"
+#include "dem_fem/core/stage_list.h"
 
 namespace voidspan::dem {
 

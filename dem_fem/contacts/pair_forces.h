@@ -1,4 +1,4 @@
-// Sphere-sphere contact phases of the fused sphere stage (scene/sphere_pipeline.h):
+// Sphere-sphere contact phases of the fused sphere stage (core/sphere_pipeline.h):
 // "pair_forces" evaluates the pairs of the Verlet half list of one scatter block
 // (pair_store.h): j-side results are added directly when j is in the same block and
 // left in the pair's cross slot otherwise; "pair_gather" adds the cross-block results
@@ -6,7 +6,7 @@
 // same forces for any thread count.
 #pragma once
 
-#include "dem_fem/scene/block_phase.h"
+#include "dem_fem/core/block_phase.h"
 
 namespace voidspan::dem {
 

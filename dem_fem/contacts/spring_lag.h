@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstddef>
 
-#include "dem_fem/contacts/cundall_strack.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/model/cundall_strack.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

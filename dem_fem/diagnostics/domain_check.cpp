@@ -5,9 +5,9 @@
 
 #include "dem_fem/diagnostics/energy.h"
 #include "dem_fem/neighbors/spatial_sort.h"
-#include "dem_fem/particles/permute.h"
-#include "dem_fem/scene/errors.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/model/permute.h"
+#include "dem_fem/def/errors.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

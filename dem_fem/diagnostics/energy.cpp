@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/model/cundall_strack.h"
 #include "dem_fem/contacts/spring_lag.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

@@ -45,9 +45,14 @@
 // Result: residual / 4 when dt halves (energy_balance_test, ConvergenceOrder).
 #pragma once
 
-#include "dem_fem/scene/simulation.h"
+#include <cstddef>
+#include <cstdint>
+
+#include "dem_fem/def/values.h"
 
 namespace voidspan::dem {
+
+struct SimulationState;
 
 double kinetic_translational(const SimulationState& s);
 double kinetic_rotational(const SimulationState& s);

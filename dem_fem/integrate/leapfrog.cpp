@@ -6,11 +6,11 @@
 #include <iterator>
 #include <sstream>
 
-#include "dem_fem/contacts/pair_store.h"
-#include "dem_fem/contacts/simd_clones.h"
-#include "dem_fem/integrate/local_damping.h"
-#include "dem_fem/scene/errors.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/store/pair_store.h"
+#include "dem_fem/model/simd_clones.h"
+#include "dem_fem/model/local_damping.h"
+#include "dem_fem/def/errors.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

@@ -7,12 +7,12 @@
 // sphere left the domain, so neither needs a pass of its own.
 #pragma once
 
-#include "dem_fem/scene/block_phase.h"
-#include "dem_fem/scene/stage_list.h"
+#include "dem_fem/core/block_phase.h"
+#include "dem_fem/core/stage_list.h"
 
 namespace voidspan::dem {
 
-/// The sphere-integration phase of the fused sphere stage (scene/sphere_pipeline.h).
+/// The sphere-integration phase of the fused sphere stage (core/sphere_pipeline.h).
 BlockPhase select_sphere_integrate_phase(bool local_damping, bool ledger);
 
 /// Stage "check_finite": fails the step (NonFiniteFailure naming step and sphere ids)

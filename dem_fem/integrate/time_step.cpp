@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

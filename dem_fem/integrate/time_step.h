@@ -13,9 +13,14 @@
 //    ~16 steps per contact duration pi sqrt(m*/k) and ~7x below dt_crit of a single contact.
 #pragma once
 
-#include "dem_fem/scene/simulation.h"
+#include <cstddef>
+#include <cstdint>
+
+#include "dem_fem/def/values.h"
 
 namespace voidspan::dem {
+
+struct SimulationState;
 
 TimeStepEstimate estimate_critical_time_step(const SimulationState& s);
 double default_time_step(const SimulationState& s, double safety);

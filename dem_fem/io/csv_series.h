@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/def/scene_def.h"
 
 namespace voidspan::dem::io {
 

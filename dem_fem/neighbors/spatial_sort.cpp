@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numeric>
 
-#include "dem_fem/neighbors/cell_grid.h"
-#include "dem_fem/particles/permute.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/model/cell_grid.h"
+#include "dem_fem/model/permute.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "dem_fem/particles/particle_store.h"
+#include "dem_fem/store/particle_store.h"
 
 namespace voidspan::dem {
 

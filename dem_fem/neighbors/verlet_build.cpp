@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem_fem/contacts/pair_csr.h"
+#include "dem_fem/store/pair_csr.h"
 #include "dem_fem/neighbors/active_pairs.h"
-#include "dem_fem/neighbors/cell_grid.h"
+#include "dem_fem/model/cell_grid.h"
 #include "dem_fem/neighbors/spatial_sort.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 #include "dem_fem/walls/wall_candidates.h"
 
 namespace voidspan::dem {

@@ -15,11 +15,12 @@
 #include "dem_fem/integrate/leapfrog.h"
 #include "dem_fem/integrate/time_step.h"
 #include "dem_fem/neighbors/verlet_build.h"
-#include "dem_fem/scene/errors.h"
+#include "dem_fem/def/errors.h"
 #include "dem_fem/scene/particle_sources.h"
-#include "dem_fem/scene/simulation_state.h"
-#include "dem_fem/scene/sphere_pipeline.h"
-#include "dem_fem/scene/validate_scene.h"
+#include "dem_fem/scene/simulation.h"
+#include "dem_fem/core/simulation_state.h"
+#include "dem_fem/core/sphere_pipeline.h"
+#include "dem_fem/def/validate_scene.h"
 #include "dem_fem/walls/wall_forces.h"
 
 namespace voidspan::dem {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "dem_fem/scene/errors.h"
+#include "dem_fem/def/errors.h"
 #include "dem_fem/scene/random_stream.h"
 
 namespace voidspan::dem {

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "dem_fem/clusters/cluster_shape.h"
-#include "dem_fem/scene/body_spec.h"
+#include "dem_fem/model/cluster_shape.h"
+#include "dem_fem/def/body_spec.h"
 
 namespace voidspan::dem {
 

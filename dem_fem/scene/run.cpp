@@ -3,9 +3,9 @@
 #include <cmath>
 
 #include "dem_fem/diagnostics/energy.h"
-#include "dem_fem/scene/errors.h"
+#include "dem_fem/def/errors.h"
 #include "dem_fem/scene/simulation.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

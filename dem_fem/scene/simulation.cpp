@@ -6,12 +6,13 @@
 #include <iomanip>
 #include <sstream>
 
-#include "dem_fem/contacts/cundall_strack.h"
+#include "dem_fem/checkpoint/checkpoint.h"
+#include "dem_fem/model/cundall_strack.h"
 #include "dem_fem/diagnostics/energy.h"
 #include "dem_fem/integrate/time_step.h"
-#include "dem_fem/scene/errors.h"
-#include "dem_fem/scene/simulation_state.h"
-#include "dem_fem/scene/sphere_pipeline.h"
+#include "dem_fem/def/errors.h"
+#include "dem_fem/core/simulation_state.h"
+#include "dem_fem/core/sphere_pipeline.h"
 #include "dem_fem/walls/wall_forces.h"
 
 namespace voidspan::dem {
@@ -128,21 +129,6 @@ void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& v) {
   }
 }
 
-double EnergyLedger::residual() const {
-  return (work_gravity + work_walls) -
-         ((kinetic() - initial_kinetic) + (elastic_contact - initial_elastic) + friction_dissipation +
-          viscous_dissipation + local_damping_dissipation + contact_time_centring);
-}
-
-double EnergyLedger::relative_residual() const {
-  const double in = std::fabs(work_gravity) + std::fabs(work_walls);
-  const double out = std::fabs(kinetic() - initial_kinetic) + std::fabs(elastic_contact - initial_elastic) +
-                     friction_dissipation + viscous_dissipation + local_damping_dissipation +
-                     std::fabs(contact_time_centring);
-  const double scale = std::max(in, out);
-  return scale > 0 ? std::fabs(residual()) / scale : 0.0;
-}
-
 EnergyLedger energies(const Simulation& sim) { return compute_ledger(sim.state()); }
 double unbalanced_force_ratio(const Simulation& sim) { return compute_unbalanced_force_ratio(sim.state()); }
 double coordination_number(const Simulation& sim) { return compute_coordination_number(sim.state()); }
@@ -236,5 +222,14 @@ std::string format_stage_table(const std::vector<StageTiming>& t) {
   os << std::left << std::setw(20) << "total" << std::right << std::setprecision(4) << std::setw(12) << total << '\n';
   return os.str();
 }
+
+}  // namespace voidspan::dem
+
+namespace voidspan::dem {
+
+void write_checkpoint(const Simulation& sim, const std::string& path) { write_checkpoint_file(sim.state(), path); }
+void read_checkpoint(Simulation& sim, const std::string& path) { read_checkpoint_file(sim.state(), path); }
+void state_snapshot(const Simulation& sim, std::string& payload) { snapshot_state(sim.state(), payload); }
+void restore_snapshot(Simulation& sim, const std::string& snapshot) { restore_state(sim.state(), snapshot); }
 
 }  // namespace voidspan::dem

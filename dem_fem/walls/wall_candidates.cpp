@@ -1,6 +1,6 @@
 #include "dem_fem/walls/wall_candidates.h"
 
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

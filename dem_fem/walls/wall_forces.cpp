@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem_fem/contacts/cundall_strack.h"
-#include "dem_fem/contacts/law_variant.h"
-#include "dem_fem/contacts/packed_params.h"
-#include "dem_fem/contacts/simd_clones.h"
+#include "dem_fem/model/cundall_strack.h"
+#include "dem_fem/model/law_variant.h"
+#include "dem_fem/model/packed_params.h"
+#include "dem_fem/model/simd_clones.h"
 #include "dem_fem/contacts/spring_lag.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

@@ -4,14 +4,14 @@
 // in contact order (deterministic).
 #pragma once
 
-#include "dem_fem/scene/block_phase.h"
-#include "dem_fem/scene/stage_list.h"
+#include "dem_fem/core/block_phase.h"
+#include "dem_fem/core/stage_list.h"
 
 namespace voidspan::dem {
 
 struct MaterialTable;
 
-/// The wall-contact phase of the fused sphere stage (scene/sphere_pipeline.h).
+/// The wall-contact phase of the fused sphere stage (core/sphere_pipeline.h).
 BlockPhase select_wall_phase(const MaterialTable& m, bool ledger);
 void walls_move_stage(SimulationState& s);
 

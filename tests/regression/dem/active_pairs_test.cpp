@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dem_fem/neighbors/active_pairs.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 #include "regression/dem/bitwise_compare.h"
 #include "validation/dem/dem_scene_helpers.h"
 

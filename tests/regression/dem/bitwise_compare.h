@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem::test {
 

@@ -1,6 +1,6 @@
 // The contact kernels have two compiled paths: one material (parameters in registers)
 // and several (parameters packed per contact from the material table,
-// contacts/packed_params.h). Two identical materials under different names take the
+// model/packed_params.h). Two identical materials under different names take the
 // second path with the same numbers (mixing identical materials is exact), so the
 // trajectory must be bitwise that of the one-material scene: this pins the packed path
 // of both the pair and the wall kernel to the one every other test runs.

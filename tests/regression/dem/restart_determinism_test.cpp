@@ -10,9 +10,9 @@
 #include <fstream>
 #include <string>
 
-#include "dem_fem/contacts/block_partition.h"
-#include "dem_fem/scene/errors.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/block_partition.h"
+#include "dem_fem/def/errors.h"
+#include "dem_fem/core/simulation_state.h"
 #include "regression/dem/bitwise_compare.h"
 #include "validation/dem/dem_scene_helpers.h"
 

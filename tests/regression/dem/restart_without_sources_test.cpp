@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "dem_fem/neighbors/cell_grid.h"
-#include "dem_fem/scene/errors.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/model/cell_grid.h"
+#include "dem_fem/def/errors.h"
+#include "dem_fem/core/simulation_state.h"
 #include "regression/dem/bitwise_compare.h"
 #include "validation/dem/dem_scene_helpers.h"
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "dem_fem/clusters/cluster_properties.h"
+#include "dem_fem/model/cluster_properties.h"
 
 namespace voidspan::dem {
 namespace {

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <map>
 
-#include "dem_fem/clusters/quaternion.h"
-#include "dem_fem/contacts/pair_store.h"
+#include "dem_fem/model/quaternion.h"
+#include "dem_fem/store/pair_store.h"
 #include "dem_fem/neighbors/spatial_sort.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 #include "validation/dem/dem_scene_helpers.h"
 
 namespace voidspan::dem {

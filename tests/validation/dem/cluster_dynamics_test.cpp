@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "dem_fem/clusters/quaternion.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/model/quaternion.h"
+#include "dem_fem/core/simulation_state.h"
 #include "validation/dem/dem_scene_helpers.h"
 
 namespace voidspan::dem {

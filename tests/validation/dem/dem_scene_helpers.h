@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/def/scene_def.h"
 #include "dem_fem/scene/simulation.h"
 
 namespace voidspan::dem::test {

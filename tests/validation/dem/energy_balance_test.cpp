@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/simulation_state.h"
 #include "validation/dem/dem_scene_helpers.h"
 
 namespace voidspan::dem {

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "dem_fem/scene/errors.h"
+#include "dem_fem/def/errors.h"
 #include "validation/dem/dem_scene_helpers.h"
 
 namespace voidspan::dem {

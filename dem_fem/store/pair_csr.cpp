@@ -1,4 +1,4 @@
-#include "dem_fem/contacts/pair_csr.h"
+#include "dem_fem/store/pair_csr.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "dem_fem/clusters/cluster_properties.h"
+#include "dem_fem/model/cluster_properties.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

@@ -43,7 +43,7 @@ struct PairStore {
   /// Per scatter block: the lowest i of the pairs whose j is in the block, and the
   /// highest j of the pairs whose i is in it (kInBlock / 0 without pairs). They tell a
   /// thread which of its blocks other threads' kernels reach and which of its blocks
-  /// reach other threads (scene/sphere_pipeline.cpp).
+  /// reach other threads (core/sphere_pipeline.cpp).
   std::vector<std::uint32_t> block_min_i, block_max_j;
   /// The pairs the kernel tests (neighbors/active_pairs.h): indices into the list,
   /// ascending; block b's are active[active_begin[b] .. active_begin[b+1]]. Not valid

@@ -3,7 +3,7 @@
 // line naming the field, the value and the rule.
 #pragma once
 
-#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/def/scene_def.h"
 
 namespace voidspan::dem {
 

@@ -1,11 +1,11 @@
-#include "dem_fem/scene/validate_scene.h"
+#include "dem_fem/def/validate_scene.h"
 
 #include <cmath>
 #include <set>
 #include <sstream>
 #include <vector>
 
-#include "dem_fem/scene/errors.h"
+#include "dem_fem/def/errors.h"
 
 namespace voidspan::dem {
 

@@ -1,4 +1,4 @@
-#include "dem_fem/contacts/material_table.h"
+#include "dem_fem/model/material_table.h"
 
 #include <algorithm>
 #include <cmath>

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "dem_fem/scene/block_phase.h"
+#include "dem_fem/core/block_phase.h"
 
 namespace voidspan::dem {
 

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/def/scene_def.h"
 
 namespace voidspan::dem {
 

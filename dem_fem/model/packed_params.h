@@ -6,8 +6,8 @@
 
 #include <cstddef>
 
-#include "dem_fem/contacts/cundall_strack.h"
-#include "dem_fem/contacts/material_table.h"
+#include "dem_fem/model/cundall_strack.h"
+#include "dem_fem/model/material_table.h"
 
 namespace voidspan::dem {
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <utility>
 
-#include "dem_fem/contacts/pair_store.h"
+#include "dem_fem/store/pair_store.h"
 
 namespace voidspan::dem {
 

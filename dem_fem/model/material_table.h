@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/def/scene_def.h"
 
 namespace voidspan::dem {
 

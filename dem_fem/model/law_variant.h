@@ -3,7 +3,7 @@
 // the pair and wall kernels alike.
 #pragma once
 
-#include "dem_fem/contacts/material_table.h"
+#include "dem_fem/model/material_table.h"
 
 namespace voidspan::dem {
 

@@ -1,4 +1,4 @@
-#include "dem_fem/scene/sphere_pipeline.h"
+#include "dem_fem/core/sphere_pipeline.h"
 
 #include <omp.h>
 
@@ -7,8 +7,8 @@
 #include <chrono>
 #include <thread>
 
-#include "dem_fem/contacts/block_partition.h"
-#include "dem_fem/scene/simulation_state.h"
+#include "dem_fem/core/block_partition.h"
+#include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
 

@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "dem_fem/clusters/cluster_properties.h"
-#include "dem_fem/clusters/quaternion.h"
+#include "dem_fem/model/cluster_properties.h"
+#include "dem_fem/model/quaternion.h"
 
 namespace voidspan::dem {
 

@@ -10,7 +10,7 @@
 #include <array>
 #include <vector>
 
-#include "dem_fem/scene/scene_def.h"
+#include "dem_fem/def/scene_def.h"
 
 namespace voidspan::dem {
 

@@ -1,4 +1,4 @@
-#include "dem_fem/clusters/cluster_shape.h"
+#include "dem_fem/model/cluster_shape.h"
 
 #include <cmath>
 

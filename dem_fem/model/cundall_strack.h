@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem_fem/contacts/material_table.h"
+#include "dem_fem/model/material_table.h"
 
 namespace voidspan::dem {
 

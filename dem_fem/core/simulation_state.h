@@ -7,16 +7,16 @@
 #include <string>
 #include <vector>
 
-#include "dem_fem/clusters/cluster_store.h"
-#include "dem_fem/contacts/material_table.h"
-#include "dem_fem/contacts/pair_store.h"
-#include "dem_fem/neighbors/neighbor_state.h"
-#include "dem_fem/particles/particle_store.h"
-#include "dem_fem/scene/scene_def.h"
-#include "dem_fem/scene/sphere_pipeline.h"
-#include "dem_fem/scene/simulation.h"
-#include "dem_fem/scene/stage_list.h"
-#include "dem_fem/walls/wall_store.h"
+#include "dem_fem/store/cluster_store.h"
+#include "dem_fem/model/material_table.h"
+#include "dem_fem/store/pair_store.h"
+#include "dem_fem/store/neighbor_state.h"
+#include "dem_fem/store/particle_store.h"
+#include "dem_fem/def/scene_def.h"
+#include "dem_fem/core/sphere_pipeline.h"
+#include "dem_fem/def/values.h"
+#include "dem_fem/core/stage_list.h"
+#include "dem_fem/store/wall_store.h"
 
 namespace voidspan::dem {
 

@@ -4,8 +4,8 @@
 
 #include <cstddef>
 
-#include "dem_fem/contacts/pair_store.h"
-#include "dem_fem/particles/particle_store.h"
+#include "dem_fem/store/pair_store.h"
+#include "dem_fem/store/particle_store.h"
 
 namespace voidspan::dem {
 

@@ -1,10 +1,10 @@
-#include "dem_fem/neighbors/cell_grid.h"
+#include "dem_fem/model/cell_grid.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "dem_fem/scene/errors.h"
+#include "dem_fem/def/errors.h"
 
 namespace voidspan::dem {
 

@@ -1,5 +1,5 @@
-// One phase of the fused sphere stage (scene/sphere_pipeline.cpp): the part of a step's
-// work that one scatter block (contacts/pair_store.h) needs, with a serial set-up before
+// One phase of the fused sphere stage (core/sphere_pipeline.cpp): the part of a step's
+// work that one scatter block (store/pair_store.h) needs, with a serial set-up before
 // the blocks and a serial fixed-order reduction after them. The pair kernel, the pair
 // gather, the wall contacts and the sphere integration are phases; which ones a scene
 // has is chosen once, at build time, like the stage list.

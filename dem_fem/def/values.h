@@ -1,0 +1,49 @@
+// Value types the engine's layers share with the public API (scene/simulation.h): the
+// energy ledger and the time-step estimate. Plain data, no behaviour beyond sums.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace voidspan::dem {
+
+/// Energy bookkeeping since the start of the run (or the checkpointed run) [J].
+/// Balance (fem-dem §4.12): work_gravity + work_walls =
+///   (kinetic - kinetic_initial) + (elastic - elastic_initial) + friction + viscous + local_damping.
+struct EnergyLedger {
+  double kinetic_translational = 0.0;
+  double kinetic_rotational = 0.0;
+  double elastic_contact = 0.0;        ///< normal + tangential spring energy now
+  double friction_dissipation = 0.0;   ///< Coulomb slip, cumulative
+  double viscous_dissipation = 0.0;    ///< contact dashpots, cumulative
+  double local_damping_dissipation = 0.0;  ///< Cundall local damping, cumulative
+  double work_gravity = 0.0;           ///< cumulative
+  double work_walls = 0.0;             ///< work of moving walls on the particles, cumulative
+  /// Time-centring of the contact work, cumulative (second-order ledger, see
+  /// dem_fem/diagnostics/energy.h): the contact law books its heat with v^{n-1/2}, the
+  /// leapfrog does the work with (v^{n-1/2} + v^{n+1/2})/2; counted with the dissipation.
+  double contact_time_centring = 0.0;
+  double initial_kinetic = 0.0;        ///< kinetic + ... at step 0 of the run
+  double initial_elastic = 0.0;
+  double kinetic() const { return kinetic_translational + kinetic_rotational; }
+  /// Input - (stored change + dissipation); 0 for a perfect ledger.
+  double residual() const;
+  /// |residual| / max(|work_gravity| + |work_walls|, stored + dissipated), 0 if nothing happened.
+  /// Second order in dt (residual / 4 when dt halves): 0.05 % on the bundled settling
+  /// scene at the default dt (it was first order, 1.1 %, before the time-centring).
+  double relative_residual() const;
+};
+
+/// Stability estimate for the current contact network (fem-dem §3.3, yade
+/// GlobalStiffnessTimeStepper): dt_crit = sqrt(2) min_body sqrt(m/K) over translational
+/// and rotational axes, with at least one contact of the body's own k_n assumed.
+struct TimeStepEstimate {
+  double critical_s = 0.0;          ///< stable limit
+  double chosen_s = 0.0;            ///< time step in use
+  std::int64_t limiting_id = -1;    ///< sphere or cluster id that sets critical_s
+  bool limiting_is_cluster = false;
+  std::string limiting_material;
+  std::string limiting_dof;         ///< "translation" or "rotation"
+};
+
+}  // namespace voidspan::dem
