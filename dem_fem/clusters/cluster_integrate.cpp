@@ -224,7 +224,9 @@ void cluster_reduce_stage(SimulationState& s) {
   ClusterStore& cs = s.clusters;
   const ParticleStore& p = s.p;
   const long n = static_cast<long>(cs.size());
-#pragma omp parallel for schedule(static) num_threads(s.threads) if (cs.size() >= s.parallel_min)
+  // The finite check of the member forces, where they are read (core/sphere_pipeline.h).
+  bool bad = false;
+#pragma omp parallel for schedule(static) num_threads(s.threads) if (cs.size() >= s.parallel_min) reduction(|| : bad)
   for (long cl = 0; cl < n; ++cl) {
     const auto c = static_cast<std::size_t>(cl);
     double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
@@ -243,7 +245,9 @@ void cluster_reduce_stage(SimulationState& s) {
     cs.tx[c] = T[0];
     cs.ty[c] = T[1];
     cs.tz[c] = T[2];
+    bad = bad || !std::isfinite(F[0] + F[1] + F[2] + T[0] + T[1] + T[2]);
   }
+  s.nonfinite = s.nonfinite || bad;
 }
 
 StageFn select_cluster_integrate_stage(bool local_damping, bool ledger) {

@@ -135,14 +135,6 @@ void pair_block(SimulationState& s, std::size_t b, std::uint32_t j_remote) {
   // opened (kept apart, so no sum depends on where the chunks start: the active list
   // changes the chunks, not the pairs that touch or open).
   double heat = 0.0, visc = 0.0, cent = 0.0, heat_opened = 0.0, cent_opened = 0.0;
-  const std::size_t i0 = b * kScatterBlock;
-  const std::size_t i1 = std::min(n, i0 + kScatterBlock);
-  std::fill(fx + i0, fx + i1, 0.0);
-  std::fill(fy + i0, fy + i1, 0.0);
-  std::fill(fz + i0, fz + i1, 0.0);
-  std::fill(tx + i0, tx + i1, 0.0);
-  std::fill(ty + i0, ty + i1, 0.0);
-  std::fill(tz + i0, tz + i1, 0.0);
   // The block's pairs that can touch (neighbors/active_pairs.h), in list order.
   const std::uint32_t mb = ps.active_begin[b], me = ps.active_begin[b + 1];
   for (std::uint32_t m0 = mb; m0 < me; m0 += kChunk) {
@@ -299,7 +291,6 @@ void gather_block(SimulationState& s, std::size_t b, std::uint32_t) {
   double* __restrict ty = p.ty.data();
   double* __restrict tz = p.tz.data();
   const std::size_t first = b * kScatterBlock, last = std::min(p.size(), first + kScatterBlock);
-  bool bad = false;
   // The slots are indexed loads, and on 2 threads some were just written by the other
   // core: fetch those of a sphere kAhead spheres on while this one is summed.
   constexpr std::size_t kAhead = 16;
@@ -322,19 +313,11 @@ void gather_block(SimulationState& s, std::size_t b, std::uint32_t) {
     tx[i] = Tx;
     ty[i] = Ty;
     tz[i] = Tz;
-    bad = bad || !std::isfinite(Fx + Fy + Fz + Tx + Ty + Tz);
   }
-  s.block_nonfinite[b] = bad ? 1 : 0;
-}
-
-void gather_prepare(SimulationState& s) { s.block_nonfinite.assign((s.p.size() + kScatterBlock - 1) / kScatterBlock, 0); }
-
-void gather_finish(SimulationState& s) {
-  for (const std::uint8_t f : s.block_nonfinite) s.nonfinite = s.nonfinite || f != 0;
 }
 
 }  // namespace
 
-BlockPhase pair_gather_phase() { return BlockPhase{&gather_prepare, &gather_block, &gather_finish}; }
+BlockPhase pair_gather_phase() { return BlockPhase{nullptr, &gather_block, nullptr}; }
 
 }  // namespace voidspan::dem

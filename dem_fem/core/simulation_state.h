@@ -12,6 +12,7 @@
 #include "dem_fem/store/pair_store.h"
 #include "dem_fem/store/neighbor_state.h"
 #include "dem_fem/store/particle_store.h"
+#include "dem_fem/store/sphere_force_inbox.h"
 #include "dem_fem/def/scene_def.h"
 #include "dem_fem/core/sphere_pipeline.h"
 #include "dem_fem/def/values.h"
@@ -37,6 +38,7 @@ struct BlockSums {
   double damping = 0.0, centring = 0.0;
   double max_disp2 = 0.0;
   bool outside = false;
+  bool nonfinite = false;  // a force or torque read by the integration was NaN/Inf
 };
 
 /// Fixed-size blocks of particles for reductions: partial sums per block, then summed
@@ -72,7 +74,7 @@ struct SimulationState {
   DomainDef::LeavePolicy leave_policy = DomainDef::LeavePolicy::error;
   TimeStepEstimate dt_estimate;
   bool left_domain = false;  // set by the integrators, handled by the domain stage
-  bool nonfinite = false;    // a force/torque was NaN/Inf this step (gather, wall stage)
+  bool nonfinite = false;    // a force/torque read this step was NaN/Inf (sphere integration, cluster reduction)
   /// Whether the contact kernels store each touching contact's force this step
   /// (PairStore::force; WallContactStore fx..tz). Only outputs, checkpoints and the
   /// unbalanced-force ratio read them; run() turns it off for the steps after which none
@@ -86,8 +88,9 @@ struct SimulationState {
   // Per-block partial sums (scratch for deterministic reductions).
   std::vector<double> block_scratch;
   std::vector<BlockSums> integrate_blocks;
-  std::vector<std::uint8_t> block_nonfinite;  // pair gather: a non-finite force in the block
   SpherePipeline pipeline;
+  /// Forces on spheres from stages before the fused sphere stage (core/added_forces.h).
+  std::vector<SphereForceInbox> inboxes;
 };
 
 }  // namespace voidspan::dem

@@ -46,4 +46,11 @@ struct TimeStepEstimate {
   std::string limiting_dof;         ///< "translation" or "rotation"
 };
 
+/// Wall-clock seconds of one stage (or one phase of the fused sphere stage) and its calls.
+struct StageTiming {
+  std::string name;
+  double seconds = 0.0;
+  std::int64_t calls = 0;
+};
+
 }  // namespace voidspan::dem

@@ -76,6 +76,9 @@ struct SphereArrays {
   const double *fx, *fy, *fz, *tx, *ty, *tz, *im, *ii, *x0, *y0, *z0;
 };
 
+/// Bits of BlockTerms::outside.
+constexpr std::uint8_t kOutside = 1, kNonFinite = 2;
+
 /// Per-sphere terms of one reduce block, written by the update loop and summed after it:
 /// with no reduction inside, the update loop vectorises (the leapfrog is a few flops per
 /// load, so scalar code was latency-bound on its chains of ledger adds).
@@ -142,7 +145,10 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
     // & not &&: no branch in the loop (NaN compares false, so it counts as outside).
     const bool inside = (x[i] >= c.lo[0]) & (x[i] <= c.hi[0]) & (y[i] >= c.lo[1]) & (y[i] <= c.hi[1]) &
                         (z[i] >= c.lo[2]) & (z[i] <= c.hi[2]);
-    to[q] = inside ? 0 : 1;
+    // The one finite check of the forces (every producer has added to them by now):
+    // f * 0 is 0 for a finite f and NaN otherwise.
+    const double probe = fx[i] * 0.0 + fy[i] * 0.0 + fz[i] * 0.0 + tx[i] * 0.0 + ty[i] * 0.0 + tz[i] * 0.0;
+    to[q] = static_cast<std::uint8_t>((inside ? 0 : kOutside) | (probe == 0.0 ? 0 : kNonFinite));
   }
 }
 
@@ -172,7 +178,8 @@ BlockSums reduce_block(BlockTerms& t, std::size_t nq) {
     bs.centring += c[l];
     bs.max_disp2 = std::max(bs.max_disp2, m[l]);
   }
-  bs.outside = o != 0;
+  bs.outside = (o & kOutside) != 0;
+  bs.nonfinite = (o & kNonFinite) != 0;
   return bs;
 }
 
@@ -231,6 +238,7 @@ void integrate_finish(SimulationState& s) {
       sums.centring += bs.centring;
       sums.max_disp2 = std::max(sums.max_disp2, bs.max_disp2);
       sums.outside = sums.outside || bs.outside;
+      sums.nonfinite = sums.nonfinite || bs.nonfinite;
     }
   }
   if constexpr (Ledger) {
@@ -239,6 +247,7 @@ void integrate_finish(SimulationState& s) {
   }
   s.neighbors.max_disp2 = std::max(s.neighbors.max_disp2, sums.max_disp2);
   s.left_domain = s.left_domain || sums.outside;
+  s.nonfinite = s.nonfinite || sums.nonfinite;
 }
 
 template <bool Damped, bool Ledger>

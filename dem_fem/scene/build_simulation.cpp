@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dem_fem/checkpoint/checkpoint.h"
+#include "dem_fem/core/added_forces.h"
 #include "dem_fem/clusters/cluster_integrate.h"
 #include "dem_fem/contacts/pair_forces.h"
 #include "dem_fem/diagnostics/domain_check.h"
@@ -229,9 +230,13 @@ void build_stages(SimulationState& s) {
   const bool damped = s.local_alpha > 0.0;
   L.add("neighbors", &refresh_neighbors_stage);
   const bool integrated = s.ranges.first(SphereRanges::kFree) < s.ranges.last(SphereRanges::kVertical);
-  add_sphere_pipeline_stage(s, {select_pair_phase(s.materials, s.ledger), pair_gather_phase(),
-                                has_walls ? select_wall_phase(s.materials, s.ledger) : BlockPhase{},
-                                integrated ? select_sphere_integrate_phase(damped, s.ledger) : BlockPhase{}});
+  SpherePipeline phases;
+  phases[SpherePhase::pair_forces] = select_pair_phase(s.materials, s.ledger);
+  phases[SpherePhase::pair_gather] = pair_gather_phase();
+  if (has_walls) phases[SpherePhase::wall_forces] = select_wall_phase(s.materials, s.ledger);
+  if (!s.inboxes.empty()) phases[SpherePhase::added_forces] = added_forces_phase();
+  if (integrated) phases[SpherePhase::integrate_spheres] = select_sphere_integrate_phase(damped, s.ledger);
+  add_sphere_pipeline_stage(s, phases);
   if (s.clusters.size() > 0) L.add("cluster_reduce", &cluster_reduce_stage);
   L.add("check_finite", &check_finite_stage);
   if (s.clusters.size() > 0) L.add("integrate_clusters", select_cluster_integrate_stage(damped, s.ledger));

@@ -125,7 +125,7 @@ void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& v) {
     auto pos = L.end();
     for (auto it = L.begin(); it != L.end(); ++it)
       if (it->name == "domain") pos = it;
-    L.insert(pos, Stage{"walls_move", &walls_move_stage, 0.0, 0});
+    L.insert(pos, Stage{"walls_move", &walls_move_stage, 0.0, 0, nullptr});
   }
 }
 
@@ -164,41 +164,13 @@ void set_time_step(Simulation& sim, double dt, bool allow_unstable) {
   s.energy.gravity_offset += before - gravity_potential_term(s);
 }
 
-namespace {
-
-/// The rows of one stage: the fused sphere stage shows its phases (mean busy seconds
-/// per thread that ran any) and what is left of its wall time: the wait on the flag,
-/// the imbalance and the region's fork and join.
-void stage_rows(const SimulationState& s, std::size_t index, std::vector<StageTiming>& out) {
-  const Stage& st = s.stages.stages[index];
-  if (index != s.pipeline.stage || st.fn != &sphere_pipeline_stage) {
-    out.push_back({st.name, st.seconds, st.calls});
-    return;
-  }
-  const SpherePipeline& pl = s.pipeline;
-  double used = 0.0;
-  for (const auto& tb : pl.busy) {
-    double any = 0.0;
-    for (double v : tb.seconds) any += v;
-    used += any > 0.0 ? 1.0 : 0.0;
-  }
-  double parts = 0.0;
-  for (std::size_t ph = 0; ph < SpherePipeline::kPhases; ++ph) {
-    if (!pl.phases[ph].present()) continue;
-    double sec = 0.0;
-    for (const auto& tb : pl.busy) sec += tb.seconds[ph];
-    sec = used > 0.0 ? sec / used : 0.0;
-    parts += sec;
-    out.push_back({pl.names[ph], sec, st.calls});
-  }
-  out.push_back({"spheres_wait", std::max(0.0, st.seconds - parts), st.calls});
-}
-
-}  // namespace
 
 std::vector<StageTiming> stage_timings(const Simulation& sim) {
   std::vector<StageTiming> out;
-  for (std::size_t k = 0; k < sim.state().stages.stages.size(); ++k) stage_rows(sim.state(), k, out);
+  for (const Stage& st : sim.state().stages.stages) {
+    if (st.rows) st.rows(sim.state(), st, out);
+    else out.push_back({st.name, st.seconds, st.calls});
+  }
   return out;
 }
 

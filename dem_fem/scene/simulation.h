@@ -148,11 +148,6 @@ TimeStepEstimate time_step_estimate(const Simulation& sim);
 /// Changes dt. Above the stable limit: SceneError unless allow_unstable (stability tests).
 void set_time_step(Simulation& sim, double dt_s, bool allow_unstable = false);
 
-struct StageTiming {
-  std::string name;
-  double seconds = 0.0;
-  std::int64_t calls = 0;
-};
 /// Wall-clock seconds per stage since build, in stage-list order.
 std::vector<StageTiming> stage_timings(const Simulation& sim);
 /// Names of the stages built for this scene, in execution order.

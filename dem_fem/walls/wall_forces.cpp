@@ -19,14 +19,13 @@ namespace {
 struct WallRow {
   std::size_t walls;
   std::size_t size() const { return 4 * walls + kScalars; }
-  static constexpr std::size_t kScalars = 5;
+  static constexpr std::size_t kScalars = 4;
   std::size_t force(std::size_t w) const { return 4 * w; }
   std::size_t count(std::size_t w) const { return 4 * w + 3; }
   std::size_t friction() const { return 4 * walls; }
   std::size_t viscous() const { return 4 * walls + 1; }
   std::size_t centring() const { return 4 * walls + 2; }
   std::size_t work() const { return 4 * walls + 3; }
-  std::size_t nonfinite() const { return 4 * walls + 4; }
 };
 
 /// Candidates are tested kChunk at a time; the touching ones go through the law together
@@ -97,7 +96,6 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
   const double dt = s.dt;
   const bool record = s.record_contact_forces;
   std::fill(row, row + L.size(), 0.0);
-  bool nonfinite = false;
   WallChunk c;
   double heat[kChunk];  // friction heat per candidate, summed in contact order
   double lag[kChunk];   // normal-spring lag of the contacts just opened, same order
@@ -189,8 +187,6 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       F[1] -= c.fy[q];
       F[2] -= c.fz[q];
       row[L.count(w)] += 1.0;
-      // Wall terms arrive after the pair gather's finite check: check them here.
-      nonfinite = nonfinite || !std::isfinite(c.fx[q] + c.fy[q] + c.fz[q] + c.tx[q] + c.ty[q] + c.tz[q]);
       if constexpr (Ledger) {
         const auto& V = ws.velocity[w];
         row[L.work()] += (c.fx[q] * V[0] + c.fy[q] * V[1] + c.fz[q] * V[2]) * dt;
@@ -205,7 +201,6 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
         row[L.centring()] += lag[k - c0];
       }
   }
-  row[L.nonfinite()] = nonfinite ? 1.0 : 0.0;
 }
 
 /// Block b's wall contacts. Each block takes the contacts of its own spheres (the
@@ -238,14 +233,12 @@ void wall_finish(SimulationState& s) {
     ws.force[w] = {0.0, 0.0, 0.0};
     ws.contact_count[w] = 0;
   }
-  bool nonfinite = false;
   for (std::size_t b = 0; b < nblocks; ++b) {
     const double* row = rows + b * L.size();
     for (std::size_t w = 0; w < ws.size(); ++w) {
       for (int a = 0; a < 3; ++a) ws.force[w][static_cast<std::size_t>(a)] += row[L.force(w) + static_cast<std::size_t>(a)];
       ws.contact_count[w] += static_cast<std::int64_t>(row[L.count(w)]);
     }
-    nonfinite = nonfinite || row[L.nonfinite()] != 0.0;
     if constexpr (Ledger) {
       s.energy.walls += row[L.work()];
       s.energy.friction += row[L.friction()];
@@ -253,7 +246,6 @@ void wall_finish(SimulationState& s) {
       s.energy.centring += row[L.centring()];
     }
   }
-  s.nonfinite = s.nonfinite || nonfinite;
 }
 
 }  // namespace

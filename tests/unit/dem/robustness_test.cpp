@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dem_fem/def/errors.h"
+#include "dem_fem/core/added_forces.h"
 #include "dem_fem/core/simulation_state.h"
 #include "regression/dem/bitwise_compare.h"
 #include "validation/dem/dem_scene_helpers.h"
@@ -86,8 +87,8 @@ TEST(Robustness, ANonFiniteFailureInRunGivesBackTheExactStateBeforeTheFailingSte
 }
 
 TEST(Robustness, ANonFiniteWallForceIsCaughtInItsStep) {
-  // A sphere touching only the floor: the wall stage runs after the pair gather's
-  // finite check, so it must check its own terms.
+  // A sphere touching only the floor: the wall terms are checked with every other force,
+  // where the integration reads them.
   SceneDef d = scene(material(1e4, 5e3, 0.5), {list_source({item({0, 0, 0.01 - 1.1e-5}, 0.02)})},  // ~ resting overlap
                      {plane({0, 0, 0}, {0, 0, 1}, "floor")});
   d.gravity_m_per_s2 = {0, 0, -9.81};
@@ -100,6 +101,61 @@ TEST(Robustness, ANonFiniteWallForceIsCaughtInItsStep) {
   } catch (const NonFiniteFailure& e) {
     EXPECT_NE(std::string(e.what()).find("step 10"), std::string::npos) << e.what();
   }
+}
+
+TEST(Robustness, ANonFiniteClusterMemberForceIsCaughtInItsStep) {
+  // A two-sphere cluster resting on the floor: its members are not integrated as spheres,
+  // so the cluster reduction, which reads their forces, must catch it.
+  ParticleSourceDef c = list_source({item({0, 0, 0.0099}, 0.02, {0, 0, 0}, {0, 0, 0}, {1, 0, 0})}, true);
+  SceneDef d = scene(material(1e4, 5e3, 0.5), {c}, {plane({0, 0, 0}, {0, 0, 1}, "floor")});
+  Simulation sim = build_simulation(d);
+  ASSERT_EQ(sim.state().clusters.size(), 1u);
+  for (int k = 0; k < 5; ++k) step(sim);
+  sim.state().p.vx[sim.state().p.size() - 1] = std::nan("");
+  try {
+    step(sim);
+    FAIL() << "expected NonFiniteFailure";
+  } catch (const NonFiniteFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("step 5"), std::string::npos) << e.what();
+  }
+}
+
+/// A scene with a force inbox (core/added_forces.h) filled by a stage that runs before
+/// the fused sphere stage, as the sheet contacts do.
+struct InboxScene {
+  Simulation sim;
+  static Vec3d& force() {
+    static Vec3d f{0, 0, 0};
+    return f;
+  }
+  static void produce(SimulationState& s) {
+    SphereForceInbox& in = s.inboxes[0];
+    in.clear();
+    in.push(0, force()[0], force()[1], force()[2], 0.0, 0.0, 0.0);
+    in.index_blocks((s.p.size() + kScatterBlock - 1) / kScatterBlock, kScatterBlock);
+  }
+  explicit InboxScene(SceneDef d) : sim(build_simulation(d)) {
+    SimulationState& s = sim.state();
+    register_force_inbox(s, "test");
+    s.pipeline[SpherePhase::added_forces] = added_forces_phase();
+    s.stages.stages.insert(s.stages.stages.begin(), Stage{"test_forces", &produce, 0.0, 0, nullptr});
+  }
+};
+
+TEST(Robustness, AnInboxForceMovesTheSphereAndANonFiniteOneIsCaught) {
+  SceneDef d = scene(material(1e4, 5e3, 0.5), {list_source({item({0, 0, 0}, 0.02), item({1, 0, 0}, 0.02)})});
+  d.gravity_m_per_s2 = {0, 0, 0};
+  d.time_step.dt_s = 1e-3;
+  InboxScene t(d);
+  InboxScene::force() = {0, 0, 2.0};
+  const double m = 1.0 / t.sim.state().p.inv_mass[0];
+  for (int k = 0; k < 10; ++k) step(t.sim);
+  // v = F/m t exactly as the leapfrog kicks: 10 kicks of dt F/m (no gravity, no contact).
+  EXPECT_NEAR(particles(t.sim).vz[0], 10 * 1e-3 * 2.0 / m, 1e-12 * 2.0 / m);
+  EXPECT_EQ(particles(t.sim).vz[1], 0.0) << "the force goes to its sphere only";
+  InboxScene::force() = {std::nan(""), 0, 0};
+  EXPECT_THROW(step(t.sim), NonFiniteFailure);
+  InboxScene::force() = {0, 0, 0};
 }
 
 SceneDef leaving(DomainDef::LeavePolicy policy) {
