@@ -3,8 +3,10 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <type_traits>
 
+#include "dem_fem/core/archive.h"
 #include "dem_fem/store/pair_csr.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/core/simulation_state.h"
@@ -24,52 +26,14 @@ std::uint64_t fnv1a(const char* data, std::size_t n) {
   return h;
 }
 
-/// One routine describes the payload for both directions, so writer and reader can
-/// never disagree on the order of fields.
-class Archive {
- public:
-  explicit Archive(std::string* out) : out_(out) {}
-  Archive(const char* in, std::size_t n, std::string path) : in_(in), n_(n), path_(std::move(path)) {}
-
-  template <class T>
-  void value(T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    bytes(&v, sizeof(T));
-  }
-  template <class T>
-  void vec(std::vector<T>& v) {
-    std::uint64_t n = v.size();
-    value(n);
-    if (in_) {
-      if (n > (n_ - pos_) / std::max<std::size_t>(sizeof(T), 1)) fail();
-      v.resize(n);
-    }
-    if (n) bytes(v.data(), n * sizeof(T));
-  }
-  bool done() const { return pos_ == n_; }
-
- private:
-  void bytes(void* p, std::size_t n) {
-    if (out_) {
-      out_->append(static_cast<const char*>(p), n);
-      return;
-    }
-    if (n > n_ - pos_) fail();
-    std::memcpy(p, in_ + pos_, n);
-    pos_ += n;
-  }
-  [[noreturn]] void fail() const { throw SceneError(path_ + ": checkpoint payload is truncated or corrupt"); }
-
-  std::string* out_ = nullptr;
-  const char* in_ = nullptr;
-  std::size_t n_ = 0, pos_ = 0;
-  std::string path_;
-};
-
-void describe(Archive& a, SimulationState& s) {
+void describe_clock(Archive& a, SimulationState& s) {
   a.value(s.step);
   a.value(s.time);
   a.value(s.dt);
+  a.value(s.left_domain);
+}
+
+void describe_particles(Archive& a, SimulationState& s) {
   for (auto& b : s.ranges.begin) {
     std::uint64_t v = b;
     a.value(v);
@@ -77,78 +41,114 @@ void describe(Archive& a, SimulationState& s) {
   }
   s.p.for_each_array([&](auto& v) { a.vec(v); });
   s.cold.for_each_array([&](auto& v) { a.vec(v); });
+}
+
+void describe_clusters(Archive& a, SimulationState& s) {
   s.clusters.for_each_array([&](auto& v) { a.vec(v); });
   a.vec(s.clusters.member_begin);
   a.vec(s.clusters.ox);
   a.vec(s.clusters.oy);
   a.vec(s.clusters.oz);
-  a.vec(s.walls.point);
-  a.vec(s.walls.velocity);
-  a.vec(s.walls.point_at_rebuild);
-  a.vec(s.pairs.i);
-  a.vec(s.pairs.j);
-  a.vec(s.pairs.xix);
-  a.vec(s.pairs.xiy);
-  a.vec(s.pairs.xiz);
-  a.vec(s.pairs.state);
-  a.vec(s.pairs.force);  // last evaluation's pair forces (outputs read them)
-  a.vec(s.wall_contacts.p);
-  a.vec(s.wall_contacts.w);
-  for (auto* v : {&s.wall_contacts.xix, &s.wall_contacts.xiy, &s.wall_contacts.xiz, &s.wall_contacts.fx,
-                  &s.wall_contacts.fy, &s.wall_contacts.fz, &s.wall_contacts.tx, &s.wall_contacts.ty,
-                  &s.wall_contacts.tz})
-    a.vec(*v);
-  a.vec(s.wall_contacts.state);
-  a.vec(s.neighbors.x0);
-  a.vec(s.neighbors.y0);
-  a.vec(s.neighbors.z0);
-  a.value(s.neighbors.max_disp2);
-  a.value(s.neighbors.builds);
-  a.value(s.neighbors.part_cut);
-  a.value(s.neighbors.rebuild_requested);
-  a.value(s.neighbors.travel);
-  a.value(s.neighbors.epoch_step);
-  a.value(s.neighbors.active_all);
-  a.value(s.neighbors.epochs);
-  a.value(s.energy);
-  a.value(s.left_domain);
-  // Version 2: what build_simulation derives from the particles at build time, so a
-  // restart scene without sources continues on the same skin, cell size and domain.
-  a.value(s.neighbors.skin);
-  a.value(s.neighbors.max_radius);
+}
+
+void describe_walls(Archive& a, SimulationState& s) { s.walls.for_each_array([&](auto& v) { a.vec(v); }); }
+void describe_pairs(Archive& a, SimulationState& s) { s.pairs.for_each_array([&](auto& v) { a.vec(v); }); }
+void describe_wall_contacts(Archive& a, SimulationState& s) { s.wall_contacts.for_each_array([&](auto& v) { a.vec(v); }); }
+
+void describe_neighbors(Archive& a, SimulationState& s) {
+  s.neighbors.for_each_array([&](auto& v) { a.vec(v); });
+  s.neighbors.for_each_value([&](auto& v) { a.value(v); });
+}
+
+void describe_energy(Archive& a, SimulationState& s) { a.value(s.energy); }
+
+void describe_domain(Archive& a, SimulationState& s) {
   for (int k = 0; k < 3; ++k) {
     a.value(s.domain_min[k]);
     a.value(s.domain_max[k]);
   }
 }
 
+/// What the payload must match before any section is read: the scene's material and
+/// wall counts (the stores are sized by the checkpoint, these by the scene).
+struct SceneShape {
+  std::uint64_t materials = 0, walls = 0;
+};
+
+SceneShape shape_of(const SimulationState& s) { return {s.materials.count, s.walls.size()}; }
+
 void restore_payload(SimulationState& s, const char* payload, std::size_t len, const std::string& what) {
   Archive a(payload, len, what);
-  std::uint64_t nmat = 0, nwall = 0;
-  a.value(nmat);
-  a.value(nwall);
-  if (nmat != s.materials.count || nwall != s.walls.size())
-    throw SceneError(what + " was written for a scene with " + std::to_string(nmat) +
-                     " materials and " + std::to_string(nwall) + " wall planes; this scene has " +
-                     std::to_string(s.materials.count) + " and " + std::to_string(s.walls.size()));
-  describe(a, s);
+  SceneShape got;
+  a.value(got);
+  const SceneShape want = shape_of(s);
+  if (got.materials != want.materials || got.walls != want.walls)
+    throw SceneError(what + " was written for a scene with " + std::to_string(got.materials) + " materials and " +
+                     std::to_string(got.walls) + " wall planes; this scene has " + std::to_string(want.materials) +
+                     " and " + std::to_string(want.walls));
+  std::uint64_t count = 0;
+  a.value(count);
+  struct Found {
+    std::size_t offset = 0, length = 0;
+  };
+  std::map<std::string, Found> found;
+  for (std::uint64_t k = 0; k < count; ++k) {
+    std::string name;
+    a.str(name);
+    std::uint64_t n = 0;
+    a.value(n);
+    const std::size_t at = a.position();
+    a.skip(n);
+    found[name] = Found{at, static_cast<std::size_t>(n)};
+  }
   if (!a.done()) throw SceneError(what + " has trailing payload bytes (corrupt file)");
+  for (const StateSection& sec : s.sections) {
+    const auto it = found.find(sec.name);
+    if (it == found.end())
+      throw SceneError(what + " has no \"" + sec.name + "\" section: it was written by a scene without that part");
+    Archive part(payload + it->second.offset, it->second.length, what + " (section \"" + sec.name + "\")");
+    sec.describe(part, s);
+    if (!part.done()) throw SceneError(what + " section \"" + sec.name + "\" has trailing bytes (corrupt file)");
+    found.erase(it);
+  }
+  if (!found.empty())
+    throw SceneError(what + " has a \"" + found.begin()->first + "\" section that this scene has no part for");
   // Slots and offsets are derived. The cross-block j-sides need no saving: each
   // force evaluation rewrites those of touching pairs, and the others are zero.
   build_pair_derived(s.pairs, s.p, s.neighbors.part_cut);
   s.dt_estimate.chosen_s = s.dt;
 }
 
-
 }  // namespace
 
-void snapshot_state(const SimulationState& s, std::string& payload) {
+void register_core_sections(SimulationState& s) {
+  for (const StateSection& sec :
+       {StateSection{"clock", &describe_clock}, StateSection{"particles", &describe_particles},
+        StateSection{"clusters", &describe_clusters}, StateSection{"walls", &describe_walls},
+        StateSection{"pairs", &describe_pairs}, StateSection{"wall_contacts", &describe_wall_contacts},
+        StateSection{"neighbors", &describe_neighbors}, StateSection{"energy", &describe_energy},
+        StateSection{"domain", &describe_domain}})
+    s.sections.push_back(sec);
+}
+
+void snapshot_state(const SimulationState& cs, std::string& payload) {
+  SimulationState& s = const_cast<SimulationState&>(cs);  // writing does not modify
   payload.clear();  // keeps the capacity: a repeated snapshot allocates nothing
   Archive a(&payload);
-  std::uint64_t nmat = s.materials.count, nwall = s.walls.size();
-  a.value(nmat);
-  a.value(nwall);
-  describe(a, const_cast<SimulationState&>(s));  // writing does not modify
+  SceneShape shape = shape_of(s);
+  a.value(shape);
+  std::uint64_t count = s.sections.size();
+  a.value(count);
+  for (const StateSection& sec : s.sections) {
+    std::string name = sec.name;
+    a.str(name);
+    const std::size_t at = payload.size();
+    std::uint64_t n = 0;
+    a.value(n);  // patched below
+    sec.describe(a, s);
+    n = payload.size() - at - sizeof n;
+    std::memcpy(payload.data() + at, &n, sizeof n);
+  }
 }
 
 void write_checkpoint_file(const SimulationState& s, const std::string& path) {

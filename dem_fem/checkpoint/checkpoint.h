@@ -2,7 +2,8 @@
 // walls, contact histories, Verlet reference state and skin, domain box, step counter,
 // energy ledger).
 // Layout: magic "VSDEMCKP", u32 format version, u64 payload length, payload, u64 FNV-1a
-// of the payload. Restoring it into a simulation built from the same scene continues
+// of the payload. Payload: the scene's material and wall counts, then the sections
+// (name, u64 length, bytes) in registration order. Restoring it into a simulation built from the same scene continues
 // bitwise identically (the derived CSR offsets are rebuilt deterministically).
 #pragma once
 
@@ -21,10 +22,15 @@ namespace voidspan::dem {
 //    contacts still touching (contacts/spring_lag.h); a format-6 value would be off by it.
 // 8: the neighbour state carries the active pair sublist's epoch (travel since the
 //    Verlet build, the epoch's first step, the whole-list flag); x0 is the epoch's start.
-inline constexpr unsigned kCheckpointVersion = 8;
+// 9: the payload is a list of named sections, one per store (core/state_registry.h),
+//    read by name; a body type adds its own.
+inline constexpr unsigned kCheckpointVersion = 9;
 
 struct SimulationState;
 
+/// Registers the sections of the core stores (clock, particles, clusters, walls, pairs,
+/// wall contacts, neighbours, energy, domain), at build.
+void register_core_sections(SimulationState& s);
 /// The payload alone (no header, no checksum; `payload` is overwritten, its capacity
 /// reused) and its restore into a state built from the same scene. SceneError on a
 /// payload that does not fit the scene.

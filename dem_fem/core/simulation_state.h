@@ -15,6 +15,7 @@
 #include "dem_fem/store/sphere_force_inbox.h"
 #include "dem_fem/def/scene_def.h"
 #include "dem_fem/core/sphere_pipeline.h"
+#include "dem_fem/core/state_registry.h"
 #include "dem_fem/def/values.h"
 #include "dem_fem/core/stage_list.h"
 #include "dem_fem/store/wall_store.h"
@@ -91,6 +92,9 @@ struct SimulationState {
   SpherePipeline pipeline;
   /// Forces on spheres from stages before the fused sphere stage (core/added_forces.h).
   std::vector<SphereForceInbox> inboxes;
+  /// The stores' checkpoint sections and sphere-keyed remaps (core/state_registry.h).
+  std::vector<StateSection> sections;
+  std::vector<SphereKeyedStore> sphere_keyed;
 };
 
 }  // namespace voidspan::dem

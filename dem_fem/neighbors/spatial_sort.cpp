@@ -13,7 +13,6 @@ namespace voidspan::dem {
 
 namespace {
 
-constexpr std::uint32_t kDropped = 0xffffffffu;
 
 /// Spreads the low 21 bits of v to every third bit (Morton interleave).
 std::uint64_t spread3(std::uint64_t v) {
@@ -35,7 +34,7 @@ void remap_pairs(PairStore& ps, const std::vector<std::uint32_t>& inv) {
   idx.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     std::uint32_t a = inv[ps.i[k]], b = inv[ps.j[k]];
-    if (a == kDropped || b == kDropped) continue;
+    if (a == kDroppedSphere || b == kDroppedSphere) continue;
     if (a > b) {
       std::swap(a, b);
       ps.xix[k] = -ps.xix[k];
@@ -67,7 +66,7 @@ void remap_pairs(PairStore& ps, const std::vector<std::uint32_t>& inv) {
 void remap_wall_contacts(WallContactStore& wc, const std::vector<std::uint32_t>& inv) {
   std::vector<std::uint32_t> idx;
   for (std::size_t k = 0; k < wc.size(); ++k) {
-    if (inv[wc.p[k]] == kDropped) continue;
+    if (inv[wc.p[k]] == kDroppedSphere) continue;
     wc.p[k] = inv[wc.p[k]];
     idx.push_back(static_cast<std::uint32_t>(k));
   }
@@ -151,13 +150,25 @@ std::uint32_t split_in_two(std::vector<std::uint32_t>& idx, std::size_t first, s
 
 }  // namespace
 
+void register_core_sphere_keyed(SimulationState& s) {
+  s.sphere_keyed.push_back({"particles", [](SimulationState& st, const std::vector<std::uint32_t>& order,
+                                            const std::vector<std::uint32_t>&) {
+                              gather_store(st.p, order);
+                              gather_store(st.cold, order);
+                            }});
+  s.sphere_keyed.push_back({"pairs", [](SimulationState& st, const std::vector<std::uint32_t>&,
+                                        const std::vector<std::uint32_t>& inv) { remap_pairs(st.pairs, inv); }});
+  s.sphere_keyed.push_back({"wall_contacts", [](SimulationState& st, const std::vector<std::uint32_t>&,
+                                                const std::vector<std::uint32_t>& inv) {
+                              remap_wall_contacts(st.wall_contacts, inv);
+                            }});
+}
+
 void apply_sphere_order(SimulationState& s, const std::vector<std::uint32_t>& order) {
-  std::vector<std::uint32_t> inv(s.p.size(), kDropped);
+  std::vector<std::uint32_t> inv(s.p.size(), kDroppedSphere);
   for (std::size_t k = 0; k < order.size(); ++k) inv[order[k]] = static_cast<std::uint32_t>(k);
-  gather_store(s.p, order);
-  gather_store(s.cold, order);
-  remap_pairs(s.pairs, inv);
-  remap_wall_contacts(s.wall_contacts, inv);
+  for (const SphereKeyedStore& k : s.sphere_keyed) k.remap(s, order, inv);
+  // The Verlet reference positions x0 are per sphere too: the rebuild resets them.
   s.neighbors.rebuild_requested = true;
   s.neighbors.part_cut = 0;  // a new order has no cut unless the sort sets one
 }

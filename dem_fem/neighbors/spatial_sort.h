@@ -16,8 +16,12 @@ struct SimulationState;
 
 void spatial_sort(SimulationState& s);
 
-/// Applies `order` (new index -> old index; may drop spheres) to the sphere stores
-/// and remaps the pair and wall-contact histories; pairs of dropped spheres vanish.
+/// Registers the remaps of the core sphere-keyed stores (particles, pairs, wall
+/// contacts), at build; a body type whose store refers to spheres adds its own.
+void register_core_sphere_keyed(SimulationState& s);
+
+/// Applies `order` (new index -> old index; may drop spheres) to every sphere-keyed
+/// store (SimulationState::sphere_keyed); pairs and contacts of dropped spheres vanish.
 /// `order` must leave cluster members in place. Ranges are not touched.
 void apply_sphere_order(SimulationState& s, const std::vector<std::uint32_t>& order);
 

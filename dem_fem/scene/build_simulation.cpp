@@ -15,6 +15,7 @@
 #include "dem_fem/diagnostics/energy.h"
 #include "dem_fem/integrate/leapfrog.h"
 #include "dem_fem/integrate/time_step.h"
+#include "dem_fem/neighbors/spatial_sort.h"
 #include "dem_fem/neighbors/verlet_build.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/scene/particle_sources.h"
@@ -322,6 +323,8 @@ Simulation build_simulation(const SceneDef& def) {
   s.leave_policy = def.domain.leave_policy;
   s.ledger = def.output.energy_ledger;
   s.materials = make_material_table(def.materials);
+  register_core_sections(s);
+  register_core_sphere_keyed(s);
 
   std::vector<ResolvedShape> shapes(def.sources.size());
   for (std::size_t k = 0; k < def.sources.size(); ++k)

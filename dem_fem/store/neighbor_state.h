@@ -30,6 +30,27 @@ struct NeighborState {
   bool active_all = false;
   std::int64_t epochs = 0;          // epochs ended since the start (diagnostic)
   bool active_keep_every_pair = false;  // tests: the same epochs, but no pair left out
+  /// The per-sphere arrays and the scalars that a checkpoint must carry so that a
+  /// restart rebuilds the lists at the same steps (the scratch below is not state).
+  template <class F>
+  void for_each_array(F&& f) {
+    f(x0);
+    f(y0);
+    f(z0);
+  }
+  template <class F>
+  void for_each_value(F&& f) {
+    f(max_disp2);
+    f(builds);
+    f(part_cut);
+    f(rebuild_requested);
+    f(travel);
+    f(epoch_step);
+    f(active_all);
+    f(epochs);
+    f(skin);
+    f(max_radius);
+  }
   // Scratch kept between builds so a rebuild allocates nothing in the steady state.
   std::vector<std::uint32_t> cell_of, cell_start, cell_items, counts, order;
 };

@@ -52,6 +52,18 @@ struct PairStore {
   bool active_valid = false;
 
   std::size_t size() const { return i.size(); }
+  /// The per-pair arrays that persist from step to step (what a checkpoint carries); the
+  /// slots, CSR offsets, cross slots and the active sublist are derived from them.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(i);
+    f(j);
+    f(xix);
+    f(xiy);
+    f(xiz);
+    f(state);
+    f(force);  // the last evaluation's pair forces (outputs read them)
+  }
   const PairForce& on_j(std::size_t k) const { return force[k]; }
 
   /// Resizes the per-pair arrays (not the CSR offsets and slots).
@@ -73,6 +85,13 @@ struct WallContactStore {
   std::vector<std::uint8_t> state;
 
   std::size_t size() const { return p.size(); }
+  template <class F>
+  void for_each_array(F&& f) {
+    f(p);
+    f(w);
+    for (auto* a : {&xix, &xiy, &xiz, &fx, &fy, &fz, &tx, &ty, &tz}) f(*a);
+    f(state);
+  }
   void resize(std::size_t n) {
     p.assign(n, 0u);
     w.assign(n, 0u);

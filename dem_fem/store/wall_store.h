@@ -19,6 +19,16 @@ struct WallStore {
   std::vector<std::array<double, 3>> point_at_rebuild;  // for the Verlet skin criterion
 
   std::size_t size() const { return name.size(); }
+
+  /// The per-wall arrays a run changes (position, velocity, reference of the Verlet
+  /// criterion): what a checkpoint carries. Name, normal and material come from the scene;
+  /// force and contact_count are rewritten every step.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(point);
+    f(velocity);
+    f(point_at_rebuild);
+  }
   /// Overlap R - (x - point).normal of a sphere (centre x, radius r) with plane w; > 0 in
   /// contact. The one formula of the kernel, the time-step estimate and the ledger.
   double overlap(std::size_t w, double x, double y, double z, double r) const {

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "dem_fem/core/archive.h"
 #include "dem_fem/core/block_partition.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/core/simulation_state.h"
@@ -103,6 +104,33 @@ TEST(Restart, TruncatedOrForeignFilesAreInputErrors) {
   std::string flipped = bytes;
   flipped[flipped.size() / 2] ^= 0x40;
   expect_error(flipped, "checksum");
+  std::remove(path.c_str());
+}
+
+TEST(Restart, SectionsAreMatchedByNameAndAMissingOrForeignOneIsNamed) {
+  // A body type adds its own checkpoint section (core/state_registry.h): a checkpoint
+  // of a scene without it, or with one this scene lacks, must say which.
+  const std::string path = temp_path("voidspan_dem_sections.ckpt");
+  Simulation sim = build_simulation(mixed_scene(1));
+  steps(sim, 10);
+  write_checkpoint(sim, path);
+  Simulation more = build_simulation(mixed_scene(1));
+  more.state().sections.push_back({"sheet", [](Archive&, SimulationState&) {}});
+  try {
+    read_checkpoint(more, path);
+    ADD_FAILURE() << "expected SceneError for the missing section";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("no \"sheet\" section"), std::string::npos) << e.what();
+  }
+  Simulation fewer = build_simulation(mixed_scene(1));
+  fewer.state().sections.pop_back();  // "domain"
+  try {
+    read_checkpoint(fewer, path);
+    ADD_FAILURE() << "expected SceneError for the foreign section";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("\"domain\" section that this scene has no part for"), std::string::npos)
+        << e.what();
+  }
   std::remove(path.c_str());
 }
 
