@@ -21,9 +21,10 @@ ContactLines contact_lines(const ParticleView& p, std::span<const ContactRecord>
   ContactLines out;
   for (const auto& c : contacts) {
     out.end_a_m.push_back(centre(c.id_a));
-    out.end_b_m.push_back(c.id_b >= 0 ? centre(c.id_b) : c.point);
+    out.end_b_m.push_back(c.kind == ContactKind::particle_particle ? centre(c.id_b) : c.point);
     out.normal_force_N.push_back(c.force[0] * c.normal[0] + c.force[1] * c.normal[1] + c.force[2] * c.normal[2]);
-    out.wall.push_back(c.wall);
+    out.kind.push_back(static_cast<std::int32_t>(c.kind));
+    out.wall.push_back(c.kind == ContactKind::particle_wall ? c.body_b : -1);
   }
   return out;
 }

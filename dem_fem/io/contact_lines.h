@@ -1,5 +1,5 @@
 // Contacts as drawable line segments: particle-particle contacts join the two sphere
-// centres, wall contacts join the sphere centre to the contact point. Built from the
+// centres, the others (walls, sheet) join the sphere centre to the contact point. Built from the
 // facade's copied-out records at output frequency (ids are mapped to current indices).
 #pragma once
 
@@ -14,7 +14,8 @@ namespace voidspan::dem::io {
 struct ContactLines {
   std::vector<Vec3d> end_a_m, end_b_m;
   std::vector<double> normal_force_N;  ///< force . normal (compression positive)
-  std::vector<std::int32_t> wall;      ///< wall index, -1 for a particle-particle contact
+  std::vector<std::int32_t> kind;      ///< ContactKind value
+  std::vector<std::int32_t> wall;      ///< wall index for a wall contact, else -1
   std::size_t size() const { return end_a_m.size(); }
 };
 

@@ -133,6 +133,7 @@ void write_contacts_vtu(const std::string& path, const ContactLines& c) {
   require_sizes(n, c.end_b_m.size(), "end_b_m");
   require_sizes(n, c.normal_force_N.size(), "normal_force_N");
   require_sizes(n, c.wall.size(), "wall");
+  require_sizes(n, c.kind.size(), "kind");
   Grid g;
   g.points = 2 * n;
   g.point = [&](std::size_t i) { return i % 2 ? c.end_b_m[i / 2] : c.end_a_m[i / 2]; };
@@ -140,6 +141,8 @@ void write_contacts_vtu(const std::string& path, const ContactLines& c) {
   g.cell_type = kVtkLine;
   g.cell_data.push_back({"normal_force_N", "Float64", 1,
                          [&](std::ostream& o, std::size_t i, int) { put(o, c.normal_force_N[i]); }});
+  g.cell_data.push_back({"kind", "Int64", 1,
+                         [&](std::ostream& o, std::size_t i, int) { put(o, static_cast<std::int64_t>(c.kind[i])); }});
   g.cell_data.push_back({"wall", "Int64", 1,
                          [&](std::ostream& o, std::size_t i, int) { put(o, static_cast<std::int64_t>(c.wall[i])); }});
   write_grid(path, g);

@@ -49,6 +49,15 @@ ClusterView clusters(const Simulation& sim) {
   return ClusterView{c.x, c.y, c.z, c.vx, c.vy, c.vz, c.wx, c.wy, c.wz, c.qw, c.qx, c.qy, c.qz, c.mass, c.id};
 }
 
+const char* contact_kind_name(ContactKind k) {
+  switch (k) {
+    case ContactKind::particle_particle: return "particle_particle";
+    case ContactKind::particle_wall: return "particle_wall";
+    case ContactKind::particle_sheet: return "particle_sheet";
+  }
+  return "?";
+}
+
 std::vector<ContactRecord> contacts(const Simulation& sim) {
   const SimulationState& s = sim.state();
   const ParticleStore& p = s.p;
@@ -77,7 +86,8 @@ std::vector<ContactRecord> contacts(const Simulation& sim) {
     const auto& pt = s.walls.point[w];
     ContactRecord c;
     c.id_a = s.cold.id[i];
-    c.wall = static_cast<std::int32_t>(w);
+    c.kind = ContactKind::particle_wall;
+    c.body_b = static_cast<std::int32_t>(w);
     c.overlap_m = p.radius[i] - ((p.x[i] - pt[0]) * n[0] + (p.y[i] - pt[1]) * n[1] + (p.z[i] - pt[2]) * n[2]);
     c.normal = {-n[0], -n[1], -n[2]};  // from the sphere (a) towards the wall
     const double a = p.radius[i] - 0.5 * c.overlap_m;

@@ -104,14 +104,24 @@ struct ClusterView {
 };
 ClusterView clusters(const Simulation& sim);
 
+/// What side b of a contact is. A new body type adds its kind here and its records to
+/// contacts(); writers dispatch on it.
+enum class ContactKind : std::uint8_t {
+  particle_particle = 0,
+  particle_wall = 1,
+  particle_sheet = 2,
+};
+const char* contact_kind_name(ContactKind k);
+
 /// One touching contact (copied out; call at output frequency, not every step).
 struct ContactRecord {
-  std::int64_t id_a = -1;    ///< sphere id of side a
-  std::int64_t id_b = -1;    ///< sphere id of side b, or -1 for a wall contact
-  std::int32_t wall = -1;    ///< wall index (see walls()) for a wall contact, else -1
+  ContactKind kind = ContactKind::particle_particle;
+  std::int64_t id_a = -1;    ///< sphere id of side a (always a sphere)
+  std::int64_t id_b = -1;    ///< sphere id of side b for particle_particle, else -1
+  std::int32_t body_b = -1;  ///< side b's index otherwise: the wall (see walls()), the sheet element
   Vec3d point{0, 0, 0};      ///< contact point [m]
-  Vec3d normal{0, 0, 1};     ///< unit normal from a towards b (wall contacts: from the sphere towards the wall)
-  Vec3d force{0, 0, 0};      ///< force on b (on the wall for wall contacts) [N]; a gets -force
+  Vec3d normal{0, 0, 1};     ///< unit normal from a towards b (the sphere towards the wall or sheet)
+  Vec3d force{0, 0, 0};      ///< force on b [N]; a gets -force
   double overlap_m = 0.0;
   bool sliding = false;      ///< Coulomb limit reached this step
 };

@@ -69,8 +69,8 @@ TEST(IoVtu, ContactLinesJoinCentresAndWallPoints) {
   const ThreeSpheres s;
   std::vector<ContactRecord> records(2);
   records[0].id_a = 8, records[0].id_b = 9, records[0].normal = {0, 0, 1}, records[0].force = {0, 0, 2.5};
-  records[1].id_a = 7, records[1].wall = 0, records[1].point = {0.1, 0, 0}, records[1].normal = {0, 0, -1},
-  records[1].force = {0, 0, -4};
+  records[1].id_a = 7, records[1].kind = ContactKind::particle_wall, records[1].body_b = 0;
+  records[1].point = {0.1, 0, 0}, records[1].normal = {0, 0, -1}, records[1].force = {0, 0, -4};
   const ContactLines lines = contact_lines(s.view(), records);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines.end_a_m[0], (Vec3d{0.2, 0, 0.05}));
@@ -86,6 +86,8 @@ TEST(IoVtu, ContactLinesJoinCentresAndWallPoints) {
   EXPECT_EQ(attributes(xml, "Piece", "NumberOfPoints"), std::vector<std::string>{"4"});
   EXPECT_EQ(attributes(xml, "Piece", "NumberOfCells"), std::vector<std::string>{"2"});
   EXPECT_EQ(data_array(xml, "normal_force_N"), (std::vector<double>{2.5, 4.0}));
+  EXPECT_EQ(data_array(xml, "kind"), (std::vector<double>{0, 1}));
+  EXPECT_EQ(data_array(xml, "wall"), (std::vector<double>{-1, 0}));
   EXPECT_EQ(data_array(xml, "types"), (std::vector<double>{3, 3}));
 }
 
