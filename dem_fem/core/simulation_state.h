@@ -25,6 +25,9 @@ namespace voidspan::dem {
 /// Cumulative energy terms updated by the stages (only when the ledger is on).
 struct EnergyAccumulators {
   double friction = 0.0, viscous = 0.0, local_damping = 0.0, walls = 0.0;
+  /// The jumps of kinetic + elastic energy when the particle sizes are scaled
+  /// (scale_particle_sizes): energy put in from outside the equations of motion.
+  double size_change = 0.0;
   /// The work of gravity is a state function of the leapfrog (energy.cpp,
   /// gravity_potential_term): W_g = Phi(state) + gravity_offset, no per-step term.
   double gravity_offset = 0.0;

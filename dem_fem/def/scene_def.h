@@ -89,6 +89,27 @@ struct ParticleSourceDef {
   std::vector<Item> items;
 };
 
+/// How a wall moves (fem-dem §3.6). The wall stage that moves walls exists when any
+/// wall is not fixed; a fixed wall cannot be set in motion later.
+struct WallControlDef {
+  enum class Mode { fixed, velocity, stress };
+  Mode mode = Mode::fixed;
+  /// velocity: the prescribed translation velocity (may be changed during the run).
+  Vec3d velocity_m_per_s{0, 0, 0};
+  /// stress: the wall moves along its normal so that the normal stress the particles
+  /// exert on it, -F.n / A (compression positive), reaches this target.
+  double stress_Pa = 0.0;
+  /// stress: share of the force error closed per step, assuming the wall's contacts'
+  /// summed k_n as the stiffness it moves against, in (0, 1]. The packing behind the
+  /// contacts is softer than them, so the stress approaches the target from one side.
+  double gain = 0.5;
+  /// stress: the speed cap; absent = 1 % of the smallest sphere radius per step.
+  std::optional<double> max_speed_m_per_s;
+  /// stress: the wall's area [m^2]; absent for a face of a box = from the current
+  /// positions of the box's four neighbouring faces (required for a plane).
+  std::optional<double> area_m2;
+};
+
 struct WallDef {
   enum class Kind { plane, box };
   Kind kind = Kind::plane;
@@ -99,7 +120,12 @@ struct WallDef {
   Vec3d normal{0, 0, 1};
   // box: six inward planes of [box_min, box_max], named name.xmin ... name.zmax.
   Vec3d box_min{0, 0, 0}, box_max{1, 1, 1};
-  Vec3d velocity_m_per_s{0, 0, 0};  ///< prescribed translation velocity (0 = fixed)
+  Vec3d velocity_m_per_s{0, 0, 0};  ///< prescribed translation velocity; nonzero = velocity control
+  /// plane: its control. A nonzero velocity_m_per_s with mode fixed means mode velocity.
+  WallControlDef control;
+  /// box: per face (xmin, xmax, ymin, ymax, zmin, zmax); a face left fixed moves with
+  /// velocity_m_per_s when that is nonzero.
+  std::array<WallControlDef, 6> face_control{};
 };
 
 struct RunDef {

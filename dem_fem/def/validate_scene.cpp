@@ -98,6 +98,21 @@ void check_sources(const SceneDef& def, Problems& p) {
   }
 }
 
+void check_control(const WallControlDef& c, bool plane, const std::string& f, Problems& p) {
+  if (!finite3(c.velocity_m_per_s)) p.add(f + "/velocity_m_per_s: must be finite [m/s]");
+  if (c.mode != WallControlDef::Mode::stress) return;
+  p.check(std::isfinite(c.stress_Pa) && c.stress_Pa >= 0, f + "/stress_Pa", c.stress_Pa,
+          "must be finite and >= 0 [Pa] (compression positive)");
+  p.check(c.gain > 0 && c.gain <= 1, f + "/gain", c.gain, "must be in (0, 1] (share of the force error closed per step)");
+  if (c.max_speed_m_per_s)
+    p.check(*c.max_speed_m_per_s > 0 && std::isfinite(*c.max_speed_m_per_s), f + "/max_speed_m_per_s",
+            *c.max_speed_m_per_s, "must be finite and > 0 [m/s]");
+  if (c.area_m2)
+    p.check(*c.area_m2 > 0 && std::isfinite(*c.area_m2), f + "/area_m2", *c.area_m2, "must be finite and > 0 [m^2]");
+  else if (plane)
+    p.add(f + "/area_m2: a stress-controlled plane needs its area (a box face takes it from the box)");
+}
+
 void check_rest(const SceneDef& def, Problems& p) {
   for (std::size_t k = 0; k < def.walls.size(); ++k) {
     const WallDef& w = def.walls[k];
@@ -110,6 +125,11 @@ void check_rest(const SceneDef& def, Problems& p) {
         p.check(w.box_max[static_cast<std::size_t>(a)] > w.box_min[static_cast<std::size_t>(a)],
                 f + "/box_max/" + std::to_string(a), w.box_max[static_cast<std::size_t>(a)], "must be > box_min");
     }
+    static const char* kFace[6] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
+    if (w.kind == WallDef::Kind::plane) check_control(w.control, true, f + "/control", p);
+    else
+      for (std::size_t face = 0; face < 6; ++face)
+        check_control(w.face_control[face], false, f + "/faces/" + kFace[face], p);
     bool known = false;
     for (const auto& m : def.materials) known = known || m.name == w.material;
     if (!known) p.add(f + "/material: unknown material \"" + w.material + "\"");

@@ -6,13 +6,13 @@
 namespace voidspan::dem {
 
 double EnergyLedger::residual() const {
-  return (work_gravity + work_walls) -
+  return (work_gravity + work_walls + work_size_change) -
          ((kinetic() - initial_kinetic) + (elastic_contact - initial_elastic) + friction_dissipation +
           viscous_dissipation + local_damping_dissipation + contact_time_centring);
 }
 
 double EnergyLedger::relative_residual() const {
-  const double in = std::fabs(work_gravity) + std::fabs(work_walls);
+  const double in = std::fabs(work_gravity) + std::fabs(work_walls) + std::fabs(work_size_change);
   const double out = std::fabs(kinetic() - initial_kinetic) + std::fabs(elastic_contact - initial_elastic) +
                      friction_dissipation + viscous_dissipation + local_damping_dissipation +
                      std::fabs(contact_time_centring);

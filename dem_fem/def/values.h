@@ -8,7 +8,7 @@
 namespace voidspan::dem {
 
 /// Energy bookkeeping since the start of the run (or the checkpointed run) [J].
-/// Balance (fem-dem §4.12): work_gravity + work_walls =
+/// Balance (fem-dem §4.12): work_gravity + work_walls + work_size_change =
 ///   (kinetic - kinetic_initial) + (elastic - elastic_initial) + friction + viscous + local_damping.
 struct EnergyLedger {
   double kinetic_translational = 0.0;
@@ -19,6 +19,7 @@ struct EnergyLedger {
   double local_damping_dissipation = 0.0;  ///< Cundall local damping, cumulative
   double work_gravity = 0.0;           ///< cumulative
   double work_walls = 0.0;             ///< work of moving walls on the particles, cumulative
+  double work_size_change = 0.0;       ///< energy put in by changing the particle sizes, cumulative
   /// Time-centring of the contact work, cumulative (second-order ledger, see
   /// dem_fem/diagnostics/energy.h): the contact law books its heat with v^{n-1/2}, the
   /// leapfrog does the work with (v^{n-1/2} + v^{n+1/2})/2; counted with the dissipation.

@@ -124,6 +124,7 @@ EnergyLedger compute_ledger(const SimulationState& s) {
   L.local_damping_dissipation = s.energy.local_damping;
   L.work_gravity = gravity_potential_term(s) + s.energy.gravity_offset;
   L.work_walls = s.energy.walls;
+  L.work_size_change = s.energy.size_change;
   L.contact_time_centring = s.energy.centring + (s.ledger ? pending_spring_lag(s) : 0.0);
   L.initial_kinetic = s.energy.initial_kinetic;
   L.initial_elastic = s.energy.initial_elastic;

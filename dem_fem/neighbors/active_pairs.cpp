@@ -39,7 +39,7 @@ void build_active(SimulationState& s, bool all) {
 
 void refresh_active_pairs(SimulationState& s) {
   NeighborState& nb = s.neighbors;
-  const double moved = std::sqrt(nb.max_disp2);
+  const double moved = std::sqrt(nb.max_disp2) + nb.growth;
   if (nb.inner_skin > 0.0 && !nb.active_all && moved >= 0.5 * nb.inner_skin) {
     // A pair left out was at least the inner skin apart at x0, and each of its spheres
     // may now have moved half of it: the epoch ends. A new one starts here, unless this
@@ -52,6 +52,7 @@ void refresh_active_pairs(SimulationState& s) {
       nb.y0 = s.p.y;
       nb.z0 = s.p.z;
       nb.max_disp2 = 0.0;
+      nb.growth = 0.0;
       nb.epoch_step = s.step;
     }
     ++nb.epochs;

@@ -105,6 +105,7 @@ void rebuild_neighbors(SimulationState& s, bool allow_sort) {
   for (std::size_t w = 0; w < s.walls.size(); ++w) s.walls.point_at_rebuild[w] = s.walls.point[w];
   nb.max_disp2 = 0.0;
   nb.travel = 0.0;
+  nb.growth = 0.0;
   nb.epoch_step = s.step;
   nb.active_all = false;
   nb.rebuild_requested = false;
@@ -123,7 +124,7 @@ void refresh_neighbors_stage(SimulationState& s) {
     wall_disp = std::max(wall_disp, std::sqrt(d2));
   }
   const double half = 0.5 * nb.skin;
-  const double moved = nb.travel + std::sqrt(nb.max_disp2);  // bound since the build (active_pairs.h)
+  const double moved = nb.travel + (std::sqrt(nb.max_disp2) + nb.growth);  // bound since the build (active_pairs.h)
   if (nb.rebuild_requested || moved > half || wall_disp > half) rebuild_neighbors(s, true);
   refresh_active_pairs(s);
 }

@@ -162,16 +162,32 @@ std::int32_t material_of(const SceneDef& def, const std::string& name) {
   return 0;
 }
 
-void add_plane(WallStore& w, const std::string& name, std::int32_t mat, const Vec3d& pt, const Vec3d& n, const Vec3d& v) {
+bool moves(const Vec3d& v) { return v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0; }
+
+void add_plane(WallStore& w, const std::string& name, std::int32_t mat, const Vec3d& pt, const Vec3d& n,
+               const Vec3d& velocity, const WallControlDef& control, std::int32_t box_first) {
   const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  using Mode = WallControlDef::Mode;
+  // A nonzero legacy velocity_m_per_s on a fixed control means velocity control.
+  const Mode mode = control.mode == Mode::fixed && moves(velocity) ? Mode::velocity : control.mode;
+  const Vec3d v = mode == Mode::velocity && control.mode == Mode::fixed ? velocity : control.velocity_m_per_s;
   w.name.push_back(name);
   w.point.push_back({pt[0], pt[1], pt[2]});
   w.normal.push_back({n[0] / len, n[1] / len, n[2] / len});
-  w.velocity.push_back({v[0], v[1], v[2]});
+  w.velocity.push_back({mode == Mode::velocity ? v[0] : 0.0, mode == Mode::velocity ? v[1] : 0.0,
+                        mode == Mode::velocity ? v[2] : 0.0});
   w.force.push_back({0, 0, 0});
   w.material.push_back(mat);
   w.contact_count.push_back(0);
   w.point_at_rebuild.push_back({pt[0], pt[1], pt[2]});
+  w.mode.push_back(mode == Mode::fixed ? WallStore::kFixed : mode == Mode::velocity ? WallStore::kVelocity
+                                                                                       : WallStore::kStress);
+  w.target_stress.push_back(control.stress_Pa);
+  w.gain.push_back(control.gain);
+  w.max_speed.push_back(control.max_speed_m_per_s.value_or(-1.0));  // < 0: set from dt at build
+  w.area.push_back(control.area_m2.value_or(-1.0));
+  w.box_first.push_back(box_first);
+  w.stress.push_back(0.0);
 }
 
 void build_walls(SimulationState& s) {
@@ -181,17 +197,28 @@ void build_walls(SimulationState& s) {
     const std::int32_t mat = material_of(s.def, w.material);
     const std::string name = w.name.empty() ? "wall" + std::to_string(k) : w.name;
     if (w.kind == WallDef::Kind::plane) {
-      add_plane(s.walls, name, mat, w.point, w.normal, w.velocity_m_per_s);
+      add_plane(s.walls, name, mat, w.point, w.normal, w.velocity_m_per_s, w.control, -1);
       continue;
     }
+    const auto first = static_cast<std::int32_t>(s.walls.size());
     for (int f = 0; f < 6; ++f) {
       const auto a = static_cast<std::size_t>(f / 2);
       Vec3d pt = w.box_min, n{0, 0, 0};
       if (f % 2 == 1) pt = w.box_max;
       n[a] = f % 2 == 0 ? 1.0 : -1.0;
-      add_plane(s.walls, name + "." + kFace[f], mat, pt, n, w.velocity_m_per_s);
+      add_plane(s.walls, name + "." + kFace[f], mat, pt, n, w.velocity_m_per_s, w.face_control[static_cast<std::size_t>(f)],
+                first);
     }
   }
+}
+
+/// The stress-controlled walls' default speed cap: 1 % of the smallest sphere radius per
+/// step, so that no contact's overlap changes by more than that in one step.
+void set_servo_speed_caps(SimulationState& s) {
+  double rmin = 1e300;
+  for (double r : s.p.radius) rmin = std::min(rmin, r);
+  for (std::size_t w = 0; w < s.walls.size(); ++w)
+    if (s.walls.max_speed[w] < 0.0) s.walls.max_speed[w] = s.p.size() > 0 && s.dt > 0 ? 0.01 * rmin / s.dt : 0.0;
 }
 
 /// Domain for the leave policy: given, or the bounding box of spheres and wall points
@@ -241,7 +268,7 @@ void build_stages(SimulationState& s) {
   if (s.clusters.size() > 0) L.add("cluster_reduce", &cluster_reduce_stage);
   L.add("check_finite", &check_finite_stage);
   if (s.clusters.size() > 0) L.add("integrate_clusters", select_cluster_integrate_stage(damped, s.ledger));
-  if (has_walls && s.walls.any_moving()) L.add("walls_move", &walls_move_stage);
+  if (has_walls && s.walls.any_movable()) L.add("walls_move", &walls_move_stage);
   L.add("domain", &domain_check_stage);
 }
 
@@ -346,6 +373,7 @@ Simulation build_simulation(const SceneDef& def) {
     s.dt_estimate = estimate_critical_time_step(s);
     apply_given_time_step(s);
     s.dt_estimate.chosen_s = s.dt;
+    set_servo_speed_caps(s);
     build_stages(s);
     return sim;
   }
@@ -364,6 +392,7 @@ Simulation build_simulation(const SceneDef& def) {
   check_neighbor_grid(s, def.neighbors.skin_m > 0 ? "/neighbors/skin_m" : "/sources");
   rebuild_neighbors(s, true);
   choose_time_step(s);
+  set_servo_speed_caps(s);
   build_stages(s);
   start_energy_ledger(s);
   return sim;

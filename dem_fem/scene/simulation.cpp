@@ -110,6 +110,14 @@ std::vector<WallState> walls(const Simulation& sim) {
     ws.velocity = {w.velocity[k][0], w.velocity[k][1], w.velocity[k][2]};
     ws.force = {w.force[k][0], w.force[k][1], w.force[k][2]};
     ws.contact_count = w.contact_count[k];
+    ws.control = w.mode[k] == WallStore::kFixed ? WallControlDef::Mode::fixed
+                 : w.mode[k] == WallStore::kVelocity ? WallControlDef::Mode::velocity
+                                                     : WallControlDef::Mode::stress;
+    ws.area_m2 = w.current_area(k);
+    ws.stress_Pa = ws.area_m2 > 0.0 ? -(ws.force[0] * ws.normal[0] + ws.force[1] * ws.normal[1] + ws.force[2] * ws.normal[2]) /
+                                          ws.area_m2
+                                    : 0.0;
+    ws.target_stress_Pa = w.target_stress[k];
     out.push_back(ws);
   }
   // Servo gain sum k_n over touching contacts, on demand (not needed by the step).
@@ -120,23 +128,6 @@ std::vector<WallState> walls(const Simulation& sim) {
       out[wc.w[k]].stiffness_sum_N_per_m +=
           s.materials.get(static_cast<std::size_t>(w.material[wc.w[k]]), static_cast<std::size_t>(s.p.material[wc.p[k]])).kn;
   return out;
-}
-
-void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& v) {
-  SimulationState& s = sim.state();
-  if (index >= s.walls.size()) throw SceneError("set_wall_velocity: wall index " + std::to_string(index) + " out of range");
-  s.walls.velocity[index] = {v[0], v[1], v[2]};
-  // The wall stage list is fixed at build; a scene whose walls start at rest gets the
-  // move stage lazily the first time a wall is set in motion.
-  bool has_move = false;
-  for (const Stage& st : s.stages.stages) has_move = has_move || st.name == "walls_move";
-  if (!has_move) {
-    auto& L = s.stages.stages;
-    auto pos = L.end();
-    for (auto it = L.begin(); it != L.end(); ++it)
-      if (it->name == "domain") pos = it;
-    L.insert(pos, Stage{"walls_move", &walls_move_stage, 0.0, 0, nullptr});
-  }
 }
 
 EnergyLedger energies(const Simulation& sim) { return compute_ledger(sim.state()); }

@@ -136,10 +136,29 @@ struct WallState {
   Vec3d force{0, 0, 0};     ///< force exerted by the particles on the wall, last step [N]
   std::int64_t contact_count = 0;
   double stiffness_sum_N_per_m = 0.0;  ///< sum of k_n over its contacts (servo gain)
+  WallControlDef::Mode control = WallControlDef::Mode::fixed;
+  double area_m2 = -1.0;         ///< fixed area, or a box face's current one; < 0 = none
+  double stress_Pa = 0.0;        ///< -force.normal / area (compression positive); 0 without area
+  double target_stress_Pa = 0.0; ///< stress control's target
 };
 std::vector<WallState> walls(const Simulation& sim);
-/// Prescribed velocity of wall `index` from the next step on (triaxial servo).
+/// Velocity control of wall `index` from the next step on. SceneError for a wall the
+/// scene declared fixed (no wall stage moves it).
 void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& velocity_m_per_s);
+/// Stress control of wall `index` from the next step on (triaxial consolidation and
+/// shear: the servo walls, WallControlDef). SceneError for a fixed wall or one without area.
+void set_wall_stress_control(Simulation& sim, std::size_t index, double stress_Pa, double gain = 0.5);
+
+/// Friction coefficient of `material` (and so of its pairs: min(mu_a, mu_b)) from the
+/// next step on; sliding contacts are capped to it then. REDF lowers it during growth.
+void set_friction(Simulation& sim, const std::string& material, double mu);
+double friction(const Simulation& sim, const std::string& material);
+/// Multiplies every sphere radius (cluster members and their offsets included) by
+/// `factor`, keeping centres, velocities, angular velocities and the density: masses
+/// scale by factor^3, inertias by factor^5. The neighbour lists count the growth, the
+/// ledger books the energy jump as work_size_change. SceneError when shrinking would
+/// make dt unstable. (REDF, fem-dem §3.5.)
+void scale_particle_sizes(Simulation& sim, double factor);
 
 EnergyLedger energies(const Simulation& sim);
 

@@ -26,6 +26,9 @@ struct NeighborState {
   /// list until the next build (an epoch too short to pay for its sublist).
   double inner_skin = 0.0;
   double travel = 0.0;
+  /// Largest radius growth since the open epoch's start (scale_particle_sizes): it
+  /// shrinks gaps like a displacement, so both criteria count it with max_disp2.
+  double growth = 0.0;
   std::int64_t epoch_step = 0;
   bool active_all = false;
   std::int64_t epochs = 0;          // epochs ended since the start (diagnostic)
@@ -45,6 +48,7 @@ struct NeighborState {
     f(part_cut);
     f(rebuild_requested);
     f(travel);
+    f(growth);
     f(epoch_step);
     f(active_all);
     f(epochs);

@@ -257,8 +257,49 @@ BlockPhase select_wall_phase(const MaterialTable& m, bool ledger) {
 }
 
 void walls_move_stage(SimulationState& s) {
-  for (std::size_t w = 0; w < s.walls.size(); ++w)
-    for (int a = 0; a < 3; ++a) s.walls.point[w][a] += s.walls.velocity[w][a] * s.dt;
+  WallStore& ws = s.walls;
+  bool any_servo = false;
+  for (std::size_t w = 0; w < ws.size(); ++w) any_servo = any_servo || ws.mode[w] == WallStore::kStress;
+  if (any_servo) servo_walls(s);
+  for (std::size_t w = 0; w < ws.size(); ++w)
+    for (int a = 0; a < 3; ++a) ws.point[w][a] += ws.velocity[w][a] * s.dt;
+}
+
+void servo_walls(SimulationState& s) {
+  WallStore& ws = s.walls;
+  // The summed k_n of each wall's touching contacts: the stiffness the wall moves against.
+  thread_local std::vector<double> k_sum;
+  k_sum.assign(ws.size(), 0.0);
+  const WallContactStore& wc = s.wall_contacts;
+  for (std::size_t k = 0; k < wc.size(); ++k)
+    if (wc.state[k] != 0 && ws.mode[wc.w[k]] == WallStore::kStress)
+      k_sum[wc.w[k]] += s.materials.get(static_cast<std::size_t>(ws.material[wc.w[k]]),
+                                        static_cast<std::size_t>(s.p.material[wc.p[k]])).kn;
+  for (std::size_t w = 0; w < ws.size(); ++w) {
+    const auto& n = ws.normal[w];
+    const auto& F = ws.force[w];
+    const double A = ws.current_area(w);
+    ws.stress[w] = A > 0.0 ? -(F[0] * n[0] + F[1] * n[1] + F[2] * n[2]) / A : 0.0;
+    if (ws.mode[w] != WallStore::kStress) continue;
+    // The one finite check of the wall force, where the servo reads it.
+    if (!std::isfinite(ws.stress[w])) {
+      s.nonfinite = true;
+      continue;
+    }
+    // Move along n (into the sample) by the share `gain` of the force error over the
+    // contacts' stiffness; with no contact, close in at the speed cap.
+    const double cap = ws.max_speed[w];
+    double speed = cap;
+    if (k_sum[w] > 0.0) speed = ws.gain[w] * (ws.target_stress[w] - ws.stress[w]) * A / (k_sum[w] * s.dt);
+    speed = std::clamp(speed, -cap, cap);
+    const std::array<double, 3> v{speed * n[0], speed * n[1], speed * n[2]};
+    // The wall phase booked this step's wall work with the old velocity; the wall moves
+    // with the new one (as a constant-velocity wall does with its only one).
+    if (s.ledger)
+      s.energy.walls -= (F[0] * (v[0] - ws.velocity[w][0]) + F[1] * (v[1] - ws.velocity[w][1]) +
+                         F[2] * (v[2] - ws.velocity[w][2])) * s.dt;
+    ws.velocity[w] = v;
+  }
 }
 
 }  // namespace voidspan::dem
