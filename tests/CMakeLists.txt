@@ -23,6 +23,9 @@ voidspan_add_test_exe(voidspan_tests_analytical
   DIRS unit/analytical validation/analytical LIBS voidspan_analytical GSL::gsl)
 voidspan_add_test_exe(voidspan_tests_dem
   DIRS unit/dem validation/dem regression/dem LIBS voidspan_dem_fem)
+# The sheet's fibre-membrane element (dem_fem/sheet/): unit and validation tests.
+voidspan_add_test_exe(voidspan_tests_sheet
+  DIRS unit/sheet validation/sheet LIBS voidspan_dem_fem)
 voidspan_add_test_exe(voidspan_tests_cli
   DIRS unit/cli LIBS voidspan_cli)
 
