@@ -23,6 +23,24 @@ Box reference_box(const SheetStore& s, const SheetInfo& info) {
   return b;
 }
 
+/// 1 for the nodes of the sheet's boundary edges (edges that belong to one triangle).
+std::vector<char> boundary_nodes(const SheetStore& s, const SheetInfo& info) {
+  std::vector<std::pair<std::int32_t, std::int32_t>> edges;
+  for (std::int32_t e = info.element_first; e < info.element_first + info.element_count; ++e) {
+    const std::int32_t n[3] = {s.n0[e], s.n1[e], s.n2[e]};
+    for (int k = 0; k < 3; ++k) edges.push_back(std::minmax(n[k], n[(k + 1) % 3]));
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<char> on(s.node_count(), 0);
+  for (std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j] == edges[i]) ++j;
+    if (j - i == 1) on[edges[i].first] = on[edges[i].second] = 1;
+    i = j;
+  }
+  return on;
+}
+
 bool selected(const NodeSelectorDef& d, const Box& sheet_box, double tol, const SheetVec3& p) {
   using K = NodeSelectorDef::Kind;
   using E = NodeSelectorDef::Edge;
@@ -40,6 +58,7 @@ bool selected(const NodeSelectorDef& d, const Box& sheet_box, double tol, const 
       for (int k = 0; k < 3; ++k)
         if (p[k] < d.box_min[k] - tol || p[k] > d.box_max[k] + tol) return false;
       return true;
+    case K::boundary: return false;  // by topology, not position (apply_sheet_support)
   }
   return false;
 }
@@ -66,9 +85,11 @@ std::size_t apply_sheet_support(SheetStore& s, int sheet, const SupportDef& d, c
   std::vector<std::uint8_t>* motion[3] = {&s.motion_x, &s.motion_y, &s.motion_z};
   std::vector<double>* vp[3] = {&s.v_prescribed_x, &s.v_prescribed_y, &s.v_prescribed_z};
   std::vector<double>* v[3] = {&s.vx, &s.vy, &s.vz};
+  const bool by_topology = d.nodes.kind == NodeSelectorDef::Kind::boundary;
+  const std::vector<char> on_boundary = by_topology ? boundary_nodes(s, info) : std::vector<char>();
   std::size_t count = 0;
   for (std::int32_t i = info.node_first; i < info.node_first + info.node_count; ++i) {
-    if (!selected(d.nodes, b, tol, {s.x_ref[i], s.y_ref[i], s.z_ref[i]})) continue;
+    if (by_topology ? !on_boundary[i] : !selected(d.nodes, b, tol, {s.x_ref[i], s.y_ref[i], s.z_ref[i]})) continue;
     ++count;
     for (int k = 0; k < 3; ++k) {
       if (!d.dofs[k]) continue;

@@ -18,6 +18,7 @@ struct NodeSelectorDef {
     all,   ///< every node of the sheet
     edge,  ///< the nodes at the sheet's extreme reference x or y (a rectangle's side)
     box,   ///< the nodes whose reference position lies in [box_min, box_max]
+    boundary,  ///< the nodes on the mesh boundary (edges of one triangle only): clamps a perimeter
   };
   enum class Edge { xmin, xmax, ymin, ymax };
   Kind kind = Kind::all;
