@@ -1,5 +1,6 @@
 #include "dem_fem/sheet/sheet_forces.h"
 
+#include <atomic>
 #include <cmath>
 
 namespace voidspan::dem {
@@ -38,9 +39,10 @@ std::size_t element_pass(SheetStore& s, SheetGather& g, const SheetInfo& info) {
   double* __restrict pz = g.pz.data();
   // Exact split of p A n over the 3 nodes of a linear triangle: (p/6)(x1-x0)x(x2-x0).
   const double p6 = info.loads.follower_pressure_Pa / 6.0;
-  std::size_t new_breaks = 0;
-#pragma omp parallel for schedule(static) num_threads(g.threads) if (ne >= g.parallel_min) reduction(+ : new_breaks)
-  for (std::size_t q = 0; q < ne; ++q) {
+  std::atomic<std::size_t> new_breaks{0};  // one add per range: an integer sum, order-free
+  sheet_parallel_ranges(g, ne, ne, [&](std::size_t q_first, std::size_t q_last) {
+  std::size_t range_breaks = 0;
+  for (std::size_t q = q_first; q < q_last; ++q) {
     const std::size_t e = e_first + q;
     const std::int32_t i0 = n0[e], i1 = n1[e], i2 = n2[e];
     const double x0 = x[i0], y0 = y[i0], z0 = z[i0];
@@ -62,7 +64,7 @@ std::size_t element_pass(SheetStore& s, SheetGather& g, const SheetInfo& info) {
       double t = (eps > 0.0 ? f.stiffness_N_per_m : f.compression_stiffness_N_per_m) * eps;
       if (broken[ef] == kIntact && (eps > f.strain_at_break || t > f.strength_N_per_m)) {
         broken[ef] = kBrokenNow;
-        ++new_breaks;
+        ++range_breaks;
       }
       if (broken[ef] != kIntact) t = 0.0;
       stretch[ef] = lam;
@@ -87,7 +89,9 @@ std::size_t element_pass(SheetStore& s, SheetGather& g, const SheetInfo& info) {
       pz[e] = p6 * (ux * vy - uy * vx);
     }
   }
-  return new_breaks;
+  if (range_breaks > 0) new_breaks += range_breaks;
+  });
+  return new_breaks.load();
 }
 
 /// Node pass of one sheet: f_int = sum of the node's slots; f += distributed loads.
@@ -115,8 +119,8 @@ void node_pass(SheetStore& s, SheetGather& g, const SheetInfo& info, const Sheet
   double* __restrict gx = s.fint_x.data();
   double* __restrict gy = s.fint_y.data();
   double* __restrict gz = s.fint_z.data();
-#pragma omp parallel for schedule(static) num_threads(g.threads) if (nn >= g.parallel_min)
-  for (std::size_t q = 0; q < nn; ++q) {
+  sheet_parallel_ranges(g, nn, nn, [&](std::size_t q_first, std::size_t q_last) {
+  for (std::size_t q = q_first; q < q_last; ++q) {
     const std::size_t i = first + q;
     double ix = 0, iy = 0, iz = 0, ex = 0, ey = 0, ez = 0;
     for (std::int32_t j = nf[i]; j < nf[i + 1]; ++j) {
@@ -129,6 +133,7 @@ void node_pass(SheetStore& s, SheetGather& g, const SheetInfo& info, const Sheet
     fy[i] += qy * area[i] + ey;
     fz[i] += qz * area[i] + ez;
   }
+  });
 }
 
 /// Records the breaks of this evaluation in element, family order and books their energy.

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <omp.h>
+
 #include "dem_fem/sheet/sheet_store.h"
 
 namespace voidspan::dem {
@@ -33,16 +35,32 @@ struct SheetGather {
 /// Builds the CSR and sizes the scratch for the store's current elements and nodes.
 SheetGather build_sheet_gather(const SheetStore& store, int threads = 1);
 
-/// Calls body(b, first, last) for the fixed blocks of [0, n), in parallel when n is
-/// large enough; block b must write only its own results.
+/// Calls body(first, last) on ranges covering [0, n): one range per thread, or all of
+/// it on the calling thread when `items` (the loop's work in nodes or elements) is below
+/// parallel_min. The serial case opens no OpenMP region at all: even an if(false) region
+/// sets up a team, which costs more than a small sheet's whole loop. Item i must not
+/// depend on which range holds it.
+template <class Body>
+void sheet_parallel_ranges(const SheetGather& g, std::size_t n, std::size_t items, Body&& body) {
+  if (g.threads <= 1 || items < g.parallel_min) {
+    body(std::size_t{0}, n);
+    return;
+  }
+#pragma omp parallel num_threads(g.threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    body(n * t / nt, n * (t + 1) / nt);
+  }
+}
+
+/// Calls body(b, first, last) for the fixed blocks of [0, n); block b must write only
+/// its own results.
 template <class Body>
 void for_each_sheet_block(const SheetGather& g, std::size_t n, Body&& body) {
-  const auto nb = static_cast<std::ptrdiff_t>((n + kSheetBlock - 1) / kSheetBlock);
-#pragma omp parallel for schedule(static) num_threads(g.threads) if (n >= g.parallel_min)
-  for (std::ptrdiff_t b = 0; b < nb; ++b) {
-    const std::size_t first = static_cast<std::size_t>(b) * kSheetBlock;
-    body(static_cast<std::size_t>(b), first, std::min(n, first + kSheetBlock));
-  }
+  sheet_parallel_ranges(g, (n + kSheetBlock - 1) / kSheetBlock, n, [&](std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b) body(b, b * kSheetBlock, std::min(n, (b + 1) * kSheetBlock));
+  });
 }
 
 /// Sum of term `t` over the first `blocks` blocks of g.block_sums, in block order.

@@ -19,8 +19,20 @@
 // fibre chain (K_i = 4k: the sqrt(2) sqrt(m / k_diag) rule) and is below it elsewhere;
 // tests/validation/sheet/time_step_guard_test.cpp measures the margin.
 // Contact springs on the sheet add their own limit (fem-dem §1.8); not included here.
+// Cundall local damping shrinks the limit: in the highest mode the force always opposes
+// v^{n-1/2}, so damping scales it by (1 + alpha) and the mode sees (1 + alpha) K; a damped
+// run needs dt <= dt_crit / sqrt(1 + alpha) (damped_time_step_factor). Measured limits of
+// a 40-element fibre chain: alpha 0.3, 0.5, 0.7, 0.9 -> > 1.0, 0.94, 0.89, 0.83 dt_crit,
+// against the factor's 0.88, 0.82, 0.77, 0.73 (conservative).
+// Slack fibres: the bound is the linear one. A tension-only sheet whose fibres go slack
+// and taut again (T has a kink at lambda = 1) has no smooth shadow energy under the
+// leapfrog, and undamped runs gain energy spuriously well below dt_crit (1-D chain with
+// random velocities: K + E doubles within ~1e4 steps at 0.5 dt_crit, drifts +70 % over
+// 2e5 steps at 0.2, stays within 5 % at 0.1). Damping (alpha >= 0.3) removed it in the
+// strip tests; see docs/sheet.md.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +47,9 @@ struct SheetTimeStep {
   double stiffness_N_per_m = 0.0;  ///< its K_i
   double mass_kg = 0.0;            ///< its m_i
 };
+
+/// dt_crit multiplier of a run with Cundall local damping alpha: 1 / sqrt(1 + alpha).
+inline double damped_time_step_factor(double alpha) { return 1.0 / std::sqrt(1.0 + alpha); }
 
 /// K_i of every node [N/m] (resized to the node count).
 void sheet_nodal_stiffness_bound(const SheetStore& store, std::vector<double>& k);
