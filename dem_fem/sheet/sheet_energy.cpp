@@ -19,7 +19,7 @@ double sheet_kinetic_energy(const SheetStore& s, SheetGather& g) {
 SheetEnergy sheet_energy(const SheetStore& s, SheetGather& g) {
   SheetEnergy e;
   e.kinetic_J = sheet_kinetic_energy(s, g);
-  e.elastic_J = sheet_elastic_energy(s, g);
+  e.elastic_J = sheet_elastic_energy(s, g) + s.ledger.elastic_lag_J;
   e.ledger = s.ledger;
   return e;
 }

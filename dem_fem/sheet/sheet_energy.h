@@ -1,8 +1,10 @@
 // Energies and equilibrium measures of the sheets, evaluated on demand (deterministic sums).
 // Balance (fem-dem §3.11 item 13, §4.12), over a run from a state "start":
 //   W_ext + W_supports = (K - K_start) + (E_el - E_el,start) + D_damping + E_broken
-// to O(dt^2) per step (the leapfrog keeps K exactly; E_el is taken at x^n while the
-// time-centred internal work reaches x^{n+1/2}).
+// to O(dt^2) (the leapfrog changes K by exactly the time-centred work; E_el is taken at
+// x^{n+1/2}, where that work reaches, as E(x^n) + SheetLedger::elastic_lag_J). A start
+// state taken right after a force evaluation has no lag: exact when it is at rest,
+// otherwise offset by (dt/2) f_int . v^{n-1/2}, once.
 #pragma once
 
 #include "dem_fem/sheet/sheet_gather.h"
@@ -12,7 +14,7 @@ namespace voidspan::dem {
 
 struct SheetEnergy {
   double kinetic_J = 0.0;  ///< sum 1/2 m |v^{n-1/2}|^2 with the (scaled) nodal masses
-  double elastic_J = 0.0;  ///< at the last force evaluation
+  double elastic_J = 0.0;  ///< at x^{n+1/2}: E(x^n) of the last force evaluation + the lag
   SheetLedger ledger;
 
   /// W_ext + W_sup - dK - dE_el - D - E_broken since `start` [J].

@@ -163,6 +163,7 @@ void record_breaks(SheetStore& s, const SheetInfo& info, int sheet, const SheetF
 }  // namespace
 
 std::size_t compute_sheet_forces(SheetStore& s, SheetGather& g, const SheetForceStep& st) {
+  s.ledger.elastic_lag_J = 0.0;  // the elastic energy is now that of these positions
   std::size_t total = 0;
   for (std::size_t k = 0; k < s.sheets.size(); ++k) {
     const SheetInfo& info = s.sheets[k];

@@ -19,8 +19,8 @@ namespace voidspan::dem {
 
 /// Items per block of a deterministic sum; fixed, so sums do not depend on threads.
 inline constexpr std::size_t kSheetBlock = 512;
-/// Scalar terms a block may carry (the integrator's ledger has 4).
-inline constexpr std::size_t kSheetBlockTerms = 4;
+/// Scalar terms a block may carry (the integrator's ledger has 5).
+inline constexpr std::size_t kSheetBlockTerms = 5;
 
 struct SheetGather {
   std::vector<std::int32_t> node_first;  ///< node i's slots: node_slot[node_first[i] .. node_first[i+1])

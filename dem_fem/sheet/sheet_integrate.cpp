@@ -20,7 +20,7 @@ inline double damp(double f, double v, double alpha) {
 
 /// A node's ledger terms, without their common factor dt/2.
 struct Terms {
-  double external = 0, internal = 0, supports = 0, damping = 0;
+  double external = 0, internal = 0, supports = 0, damping = 0, lag = 0;
 };
 
 /// One DOF. free = 1 integrates it; free = 0 sets the prescribed velocity vp (0 if
@@ -39,6 +39,7 @@ inline void advance(double f, double fi, double im, double m, double free, doubl
     const double vs = v_old + v_new;  // 2 vbar
     t.external += f * vs;
     t.internal += fi * vs;
+    t.lag += fi * v_new;
     t.damping += free * (F - Fd) * vs;
     // dK = m (v_new^2 - v_old^2) / 2 = (m (v_new - v_old) / dt) vs (dt / 2).
     t.supports += (1.0 - free) * (m * (v_new - v_old) / dt + fi - f) * vs;
@@ -62,7 +63,7 @@ void integrate(SheetStore& s, SheetGather& g, double dt, double alpha) {
     }
     if constexpr (Ledger) {
       double* out = &g.block_sums[b * kSheetBlockTerms];
-      out[0] = t.external, out[1] = t.internal, out[2] = t.supports, out[3] = t.damping;
+      out[0] = t.external, out[1] = t.internal, out[2] = t.supports, out[3] = t.damping, out[4] = t.lag;
     }
   });
   if constexpr (Ledger) {
@@ -72,6 +73,7 @@ void integrate(SheetStore& s, SheetGather& g, double dt, double alpha) {
     s.ledger.work_internal_J += h * sum_sheet_blocks(g, nb, 1);
     s.ledger.work_supports_J += h * sum_sheet_blocks(g, nb, 2);
     s.ledger.damping_J += h * sum_sheet_blocks(g, nb, 3);
+    s.ledger.elastic_lag_J = h * sum_sheet_blocks(g, nb, 4);
   }
 }
 

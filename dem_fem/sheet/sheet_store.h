@@ -65,6 +65,11 @@ struct SheetLedger {
   double work_supports_J = 0.0;  ///< of the reactions of fixed / prescribed DOFs
   double damping_J = 0.0;        ///< dissipated by Cundall local damping
   double broken_J = 0.0;         ///< elastic energy released by fibre breaks
+  /// Not cumulative: (dt/2) f_int^n . v^{n+1/2} of the last step, the elastic energy gained
+  /// from x^n (where the forces were evaluated) to x^{n+1/2}. The time-centred work reaches
+  /// x^{n+1/2}, so comparing it with E(x^n) alone would leave an O(dt) term (the power
+  /// times dt/2); with this lag the balance closes to O(dt^2). Reset by the force stage.
+  double elastic_lag_J = 0.0;
 };
 
 struct SheetStore {

@@ -42,9 +42,9 @@ TEST(SheetHencky, DiscWithinTwoPercent) {
   const HenckySolution exact = hencky_solution(kHenckyRadius, kHenckyLoad, young(), 1.0 / 3.0);
   const double e_w = run.fe.w0_m / exact.w0_m - 1, e_c = run.fe.nr_centre_N_per_m / exact.nr_centre_N_per_m - 1,
                e_a = run.fe.nr_edge_N_per_m / exact.nr_edge_N_per_m - 1;
-  RecordProperty("w0_rel_error", std::to_string(e_w));
-  RecordProperty("nr_centre_rel_error", std::to_string(e_c));
-  RecordProperty("nr_edge_rel_error", std::to_string(e_a));
+  RecordProperty("w0_rel_error", sci(e_w));
+  RecordProperty("nr_centre_rel_error", sci(e_c));
+  RecordProperty("nr_edge_rel_error", sci(e_a));
   RecordProperty("steps", std::to_string(run.relax.steps));
   EXPECT_LT(std::fabs(e_w), kTolerance) << run.fe.w0_m;
   EXPECT_LT(std::fabs(e_c), kTolerance) << run.fe.nr_centre_N_per_m;

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -82,6 +84,13 @@ inline std::array<double, 9> rotation(SheetVec3 axis, double angle) {
   const double x = axis[0] / n, y = axis[1] / n, z = axis[2] / n, c = std::cos(angle), s = std::sin(angle), C = 1 - c;
   return {c + x * x * C,     x * y * C - z * s, x * z * C + y * s, y * x * C + z * s, c + y * y * C,
           y * z * C - x * s, z * x * C - y * s, z * y * C + x * s, c + z * z * C};
+}
+
+/// A measured value for RecordProperty, 4 significant digits.
+inline std::string sci(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
 }
 
 inline void internal_forces(TestSheet& t) {

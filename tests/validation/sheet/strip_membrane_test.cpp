@@ -36,9 +36,9 @@ TEST(SheetStrip, FortyElementsAcrossWithinOnePercent) {
   const StripSolution exact = strip_closed_form(kStripSpan, kStripPressure, kStripStiffness);
   const double e_sag = run.sag_m / exact.sag_m - 1, e_t = run.tension_N_per_m / exact.tension_N_per_m - 1,
                e_eps = run.strain / exact.strain - 1;
-  RecordProperty("sag_rel_error", std::to_string(e_sag));
-  RecordProperty("tension_rel_error", std::to_string(e_t));
-  RecordProperty("strain_rel_error", std::to_string(e_eps));
+  RecordProperty("sag_rel_error", sci(e_sag));
+  RecordProperty("tension_rel_error", sci(e_t));
+  RecordProperty("strain_rel_error", sci(e_eps));
   RecordProperty("steps", std::to_string(run.relax.steps));
   EXPECT_LT(std::fabs(e_sag), kTolerance) << run.sag_m;
   EXPECT_LT(std::fabs(e_t), kTolerance) << run.tension_N_per_m;

@@ -160,7 +160,7 @@ TEST(SheetTimeStepGuard, EstimateIsBelowTheTrueLimitOnSheets) {
   for (const SheetMesh& mesh : sheets2d()) {
     TestSheet t = sheet2d(mesh, 7 + k);
     const double est = sheet_critical_time_step(t.store).critical_s, exact = true_limit(t);
-    RecordProperty("ratio_" + std::to_string(k++), std::to_string(est / exact));
+    RecordProperty("ratio_" + std::to_string(k++), sci(est / exact));
     EXPECT_LE(est, exact);
     EXPECT_GE(est, kMinTightness * exact);
   }
