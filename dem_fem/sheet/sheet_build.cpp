@@ -54,7 +54,7 @@ void check_def(const SheetDef& d, const std::string& c) {
 /// Reference data of one triangle: A0 and c_ik for every family (fem-dem §1.1), in the
 /// triangle's own orthonormal frame (a = fibre_axis projected on its plane, b = n x a).
 void reference_data(const SheetVec3 p[3], const SheetDef& d, const std::vector<FibreFamily>& fams, double& a0,
-                    double* c0, double* c1, double* c2, const std::string& f) {
+                    SheetStore& s, const SheetInfo& info, std::size_t e, const std::string& f) {
   const SheetVec3 n2 = svec::cross(svec::sub(p[1], p[0]), svec::sub(p[2], p[0]));
   const SheetVec3 n = svec::scale(n2, 1.0 / svec::norm(n2));
   const SheetVec3 ap = svec::sub(d.fibre_axis, svec::scale(n, svec::dot(d.fibre_axis, n)));
@@ -76,9 +76,11 @@ void reference_data(const SheetVec3 p[3], const SheetDef& d, const std::vector<F
                           {(Y[0] - Y[1]) / two_a, (X[1] - X[0]) / two_a}};
   for (std::size_t k = 0; k < fams.size(); ++k) {
     const auto [cs, sn] = cos_sin_deg(fams[k].orientation_deg);
-    c0[k] = g[0][0] * cs + g[0][1] * sn;
-    c1[k] = g[1][0] * cs + g[1][1] * sn;
-    c2[k] = g[2][0] * cs + g[2][1] * sn;
+    const std::size_t ef = element_family_index(info, e, k);
+    s.c0[ef] = g[0][0] * cs + g[0][1] * sn;
+    s.c1[ef] = g[1][0] * cs + g[1][1] * sn;
+    s.c2[ef] = g[2][0] * cs + g[2][1] * sn;
+    s.stretch[ef] = 1.0;
   }
 }
 
@@ -134,10 +136,7 @@ int add_sheet(SheetStore& s, const SheetMesh& mesh, const SheetDef& d, const std
     s.n2[e] = info.node_first + tr[2];
     s.element_sheet[e] = sheet;
     const SheetVec3 p[3] = {mesh.nodes[tr[0]], mesh.nodes[tr[1]], mesh.nodes[tr[2]]};
-    const std::size_t ef = info.ef_first + t * nf;
-    reference_data(p, d, fams, s.area0[e], &s.c0[ef], &s.c1[ef], &s.c2[ef],
-                   c + ".mesh.triangles[" + std::to_string(t) + "]");
-    for (std::size_t k = 0; k < nf; ++k) s.stretch[ef + k] = 1.0;
+    reference_data(p, d, fams, s.area0[e], s, info, e, c + ".mesh.triangles[" + std::to_string(t) + "]");
     for (std::int32_t i : tr) s.area[info.node_first + i] += s.area0[e] / 3.0;
   }
   s.sheets.push_back(info);

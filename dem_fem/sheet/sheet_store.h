@@ -2,9 +2,11 @@
 // any number of sheets; each sheet owns a contiguous range of nodes, of elements and of
 // element-family entries, and a contiguous run of fibre families:
 //   element-family entry of element e (of sheet s) and family k (0 <= k < K_s):
-//     ef = s.ef_first + (e - s.element_first) * K_s + k,   law: families[s.family_first + k].
-// Element order may be permuted within a sheet only if the element-family entries move
-// with it (blocks of K_s); the node -> element gather (sheet_gather.h) is rebuilt then.
+//     ef = s.ef_first + k * s.element_count + (e - s.element_first)   (element_family_index),
+//   law: families[s.family_first + k].
+// Family-major, so that the force kernel runs one family over contiguous elements (SIMD).
+// Element order may be permuted within a sheet if every family's run is permuted the same
+// way; the node -> element gather (sheet_gather.h) is rebuilt then.
 #pragma once
 
 #include <cstddef>
@@ -44,6 +46,12 @@ struct SheetInfo {
   double mass_scaling = 1.0;          ///< nodal masses are mass_scaling * rho_s * area
   SheetLoads loads;
 };
+
+/// The element-family entry of element e (store index) and family k of `sheet`.
+inline std::size_t element_family_index(const SheetInfo& sheet, std::size_t e, std::size_t k) {
+  return sheet.ef_first + k * static_cast<std::size_t>(sheet.element_count) +
+         (e - static_cast<std::size_t>(sheet.element_first));
+}
 
 /// A fibre family of an element went past its strain or strength at break.
 struct SheetBreakEvent {

@@ -16,7 +16,7 @@ void sheet_nodal_stiffness_bound(const SheetStore& s, std::vector<double>& k) {
       const std::size_t e = static_cast<std::size_t>(info.element_first + q);
       double k0 = 0.0, k1 = 0.0, k2 = 0.0;
       for (std::size_t f = 0; f < K; ++f) {
-        const std::size_t ef = info.ef_first + q * K + f;
+        const std::size_t ef = element_family_index(info, e, f);
         if (s.broken[ef]) continue;
         const FibreFamily& fam = s.families[info.family_first + f];
         const double mu = std::max(fam.stiffness_N_per_m, fam.compression_stiffness_N_per_m);

@@ -117,7 +117,7 @@ TEST(SheetBreak, StripPulledAtACornerBreaksTheYarnsOfTheCornerElementFirst) {
   for (const SheetBreakEvent& b : s.breaks) EXPECT_EQ(b.step, break_step);
   EXPECT_EQ(s.breaks.size(), 1u);
   // The corner's reaction drops to what the non-woven carries (J 25 kN/m vs 1100 kN/m).
-  const std::size_t ef = s.sheets[0].ef_first + static_cast<std::size_t>(corner_element) * 9 + 8;
+  const std::size_t ef = element_family_index(s.sheets[0], static_cast<std::size_t>(corner_element), 8);
   EXPECT_EQ(s.tension[ef], 0.0);
   EXPECT_LT(s.fint_x[corner], 0.2 * reaction_before);
   // ... and its yarns stay unloaded while the pull goes on.

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "validation/sheet/sheet_test_helpers.h"
+#include "sheet_test_helpers.h"  // relative: bench/ includes this file too
 
 namespace voidspan::dem::test {
 

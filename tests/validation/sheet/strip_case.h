@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "validation/sheet/sheet_test_helpers.h"
+#include "sheet_test_helpers.h"  // relative: bench/ includes this file too
 
 namespace voidspan::dem::test {
 
