@@ -44,14 +44,13 @@ std::vector<double> group_orientations(const FibreGroupDef& g, const std::string
   if (!g.orientations_deg.empty()) {
     for (std::size_t k = 0; k < g.orientations_deg.size(); ++k) {
       const double deg = g.orientations_deg[k];
-      if (!std::isfinite(deg))
-        throw SheetError(f + ".orientations_deg[" + std::to_string(k) + "]", "must be finite");
+      if (!std::isfinite(deg)) throw SheetError(f + ".orientations_deg[" + std::to_string(k) + "]", "must be finite");
       const double m = orientation_mod_180(deg);
       for (std::size_t j = 0; j < t.size(); ++j)
         if (orientation_distance(m, t[j]) < kSameOrientationDeg)
           throw SheetError(f + ".orientations_deg[" + std::to_string(k) + "]",
-                           num(deg) + " deg duplicates orientations_deg[" + std::to_string(j) + "] = " +
-                               num(g.orientations_deg[j]) +
+                           num(deg) + " deg duplicates orientations_deg[" + std::to_string(j) +
+                               "] = " + num(g.orientations_deg[j]) +
                                " deg: orientations are taken modulo 180 deg (N directions spread over 360 deg "
                                "give only N/2 orientations, each counted twice)");
       t.push_back(m);
@@ -82,8 +81,7 @@ double positive_optional(const std::optional<double>& v, const std::string& f) {
 
 }  // namespace
 
-std::vector<FibreFamily> resolve_fibre_families(const std::vector<FibreGroupDef>& groups,
-                                                const std::string& context) {
+std::vector<FibreFamily> resolve_fibre_families(const std::vector<FibreGroupDef>& groups, const std::string& context) {
   if (groups.empty()) throw SheetError(context, "a sheet needs at least one fibre group");
   std::vector<FibreFamily> out;
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
@@ -92,14 +90,14 @@ std::vector<FibreFamily> resolve_fibre_families(const std::vector<FibreGroupDef>
     if (!(g.stiffness_N_per_m > 0.0) || !std::isfinite(g.stiffness_N_per_m))
       throw SheetError(f + ".stiffness_N_per_m", num(g.stiffness_N_per_m) + ": must be > 0 and finite [N/m]");
     if (!(g.compression_ratio >= 0.0 && g.compression_ratio <= 1.0))
-      throw SheetError(f + ".compression_ratio",
-                       num(g.compression_ratio) + ": must be in [0, 1] (J_c = ratio J_f; fibres are not stiffer "
-                       "in compression, and the time-step bound assumes it)");
+      throw SheetError(f + ".compression_ratio", num(g.compression_ratio) +
+                                                     ": must be in [0, 1] (J_c = ratio J_f; fibres are not stiffer "
+                                                     "in compression, and the time-step bound assumes it)");
     const double strength = positive_optional(g.strength_N_per_m, f + ".strength_N_per_m");
     const double strain = positive_optional(g.strain_at_break, f + ".strain_at_break");
     const std::vector<double> t = group_orientations(g, f);
-    const double jf =
-        g.meaning == StiffnessMeaning::plane_strain ? g.stiffness_N_per_m / plane_strain_sum(g, t) : g.stiffness_N_per_m;
+    const double jf = g.meaning == StiffnessMeaning::plane_strain ? g.stiffness_N_per_m / plane_strain_sum(g, t)
+                                                                  : g.stiffness_N_per_m;
     for (double th : t) {
       FibreFamily fam;
       fam.orientation_deg = th;
@@ -116,7 +114,8 @@ std::vector<FibreFamily> resolve_fibre_families(const std::vector<FibreGroupDef>
 
 double plane_strain_stiffness(const std::vector<FibreFamily>& families, double phi_deg) {
   double s = 0.0;
-  for (const FibreFamily& f : families) s += f.stiffness_N_per_m * std::pow(std::cos(radians(f.orientation_deg - phi_deg)), 4);
+  for (const FibreFamily& f : families)
+    s += f.stiffness_N_per_m * std::pow(std::cos(radians(f.orientation_deg - phi_deg)), 4);
   return s;
 }
 

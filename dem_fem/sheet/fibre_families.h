@@ -52,7 +52,7 @@ struct FibreGroupDef {
 /// J_c (lambda - 1) otherwise; breaks when T > strength or lambda - 1 > strain_at_break
 /// (+infinity when the group gives none).
 struct FibreFamily {
-  double orientation_deg = 0.0;  ///< in [0, 180)
+  double orientation_deg = 0.0;                ///< in [0, 180)
   double stiffness_N_per_m = 0.0;              ///< J_f
   double compression_stiffness_N_per_m = 0.0;  ///< J_c, 0 <= J_c <= J_f
   double strength_N_per_m = 0.0;               ///< +inf: none

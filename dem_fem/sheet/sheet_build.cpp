@@ -43,7 +43,8 @@ void check_def(const SheetDef& d, const std::string& c) {
   if (!(na > 0.0) || !std::isfinite(na)) throw SheetError(c + ".fibre_axis", "must be a non-zero finite vector");
   if (!(nn > 0.0) || !std::isfinite(nn)) throw SheetError(c + ".reference_normal", "must be a non-zero finite vector");
   if (svec::norm(svec::cross(d.fibre_axis, d.reference_normal)) <= kMinProjectedAxis * na * nn)
-    throw SheetError(c + ".fibre_axis", "must not be parallel to reference_normal (it gives the in-plane 0 deg direction)");
+    throw SheetError(c + ".fibre_axis",
+                     "must not be parallel to reference_normal (it gives the in-plane 0 deg direction)");
   for (double v : d.loads.dead_load_Pa)
     if (!std::isfinite(v)) throw SheetError(c + ".loads.dead_load_Pa", "must be finite");
   if (!std::isfinite(d.loads.follower_pressure_Pa))

@@ -11,10 +11,10 @@
 namespace voidspan::dem {
 
 struct SheetDef {
-  std::string name;                    ///< for messages and output
-  std::vector<FibreGroupDef> fibres;   ///< at least one group (fibre_families.h)
-  double areal_mass_kg_per_m2 = 0.5;   ///< rho_s > 0 (geotextiles 0.2-1 kg/m^2)
-  double thickness_m = 0.005;          ///< e > 0: the contact body only (no bending)
+  std::string name;                   ///< for messages and output
+  std::vector<FibreGroupDef> fibres;  ///< at least one group (fibre_families.h)
+  double areal_mass_kg_per_m2 = 0.5;  ///< rho_s > 0 (geotextiles 0.2-1 kg/m^2)
+  double thickness_m = 0.005;         ///< e > 0: the contact body only (no bending)
   /// Nodal masses are mass_scaling rho_s A / 3 (> 0; > 1 for quasi-static runs whose
   /// step is set by the particles, physics.md decision 6; see sheet_time_step.h).
   /// Gravity always uses the physical rho_s.

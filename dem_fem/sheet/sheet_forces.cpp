@@ -34,7 +34,8 @@ SheetArrays arrays(SheetStore& s, SheetGather& g, const SheetInfo& info, const S
   a.n0 = s.n0.data(), a.n1 = s.n1.data(), a.n2 = s.n2.data();
   a.node_first = g.node_first.data(), a.node_slot = g.node_slot.data();
   a.stretch = s.stretch.data(), a.tension = s.tension.data(), a.broken = s.broken.data();
-  a.sx = g.sx.data(), a.sy = g.sy.data(), a.sz = g.sz.data(), a.px = g.px.data(), a.py = g.py.data(), a.pz = g.pz.data();
+  a.sx = g.sx.data(), a.sy = g.sy.data(), a.sz = g.sz.data(), a.px = g.px.data(), a.py = g.py.data(),
+  a.pz = g.pz.data();
   a.fx = s.fx.data(), a.fy = s.fy.data(), a.fz = s.fz.data();
   a.gx = s.fint_x.data(), a.gy = s.fint_y.data(), a.gz = s.fint_z.data();
   a.e_first = static_cast<std::size_t>(info.element_first);

@@ -6,12 +6,12 @@
 // kSheetBlock items, each summed in order, then the block sums in order.
 #pragma once
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <omp.h>
 
 #include "dem_fem/sheet/sheet_store.h"
 

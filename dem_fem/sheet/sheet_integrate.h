@@ -14,9 +14,9 @@
 namespace voidspan::dem {
 
 struct SheetIntegrateDef {
-  double dt_s = 0.0;          ///< > 0 (check it against sheet_critical_time_step)
-  double local_damping = 0.0; ///< Cundall alpha in [0, 1)
-  bool ledger = true;         ///< book the energy terms in store.ledger
+  double dt_s = 0.0;           ///< > 0 (check it against sheet_critical_time_step)
+  double local_damping = 0.0;  ///< Cundall alpha in [0, 1)
+  bool ledger = true;          ///< book the energy terms in store.ledger
 };
 
 /// f = 0 on every node (start of a step, before contact forces are added).

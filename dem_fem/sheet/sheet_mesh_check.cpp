@@ -65,8 +65,7 @@ std::vector<char> check_indices(const SheetMesh& m, const std::string& c, Proble
   return ok;
 }
 
-void check_shapes(const SheetMesh& m, const MeshCheckDef& d, const std::string& c, std::vector<char>& ok,
-                  Problems& p) {
+void check_shapes(const SheetMesh& m, const MeshCheckDef& d, const std::string& c, std::vector<char>& ok, Problems& p) {
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     if (!ok[t]) continue;
     const auto& tr = m.triangles[t];
@@ -117,8 +116,8 @@ void check_edges(const SheetMesh& m, const std::string& c, const std::vector<cha
       p.add(f, edge + " is shared by " + std::to_string(j - i) + " triangles (non-manifold; first triangles[" +
                    std::to_string(edges[i].tri) + "])");
     else if (j - i == 2 && edges[i].forward == edges[i + 1].forward)
-      p.add(f, "orientation inconsistent with its neighbour triangles[" + std::to_string(edges[i].tri) + "]: both run " +
-                   edge + " in the same direction (flipped or duplicated triangle)");
+      p.add(f, "orientation inconsistent with its neighbour triangles[" + std::to_string(edges[i].tri) +
+                   "]: both run " + edge + " in the same direction (flipped or duplicated triangle)");
     i = j;
   }
 }
@@ -138,16 +137,15 @@ void check_nodes(const SheetMesh& m, const MeshCheckDef& d, const std::string& c
   // Sort by x and compare within an x-window of tol: O(n log n) for any sheet.
   std::vector<std::int32_t> order(m.nodes.size());
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
-    return std::tie(m.nodes[a][0], a) < std::tie(m.nodes[b][0], b);
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::int32_t a, std::int32_t b) { return std::tie(m.nodes[a][0], a) < std::tie(m.nodes[b][0], b); });
   for (std::size_t i = 0; i < order.size(); ++i)
     for (std::size_t j = i + 1; j < order.size() && m.nodes[order[j]][0] - m.nodes[order[i]][0] <= tol; ++j) {
       const double dist = svec::norm(svec::sub(m.nodes[order[j]], m.nodes[order[i]]));
       if (dist <= tol) {
         const auto [a, b] = std::minmax(order[i], order[j]);
         p.add(c + ".nodes[" + std::to_string(b) + "]", "duplicates nodes[" + std::to_string(a) + "] (distance " +
-                                                         num(dist) + " m <= tolerance " + num(tol) + " m)");
+                                                           num(dist) + " m <= tolerance " + num(tol) + " m)");
       }
     }
 }

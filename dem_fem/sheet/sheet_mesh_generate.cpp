@@ -42,8 +42,8 @@ SheetMesh rectangular_sheet_mesh(const RectangularMeshDef& d, const std::string&
   // i * du, not a running sum: the far edge lands exactly on length (supports select it).
   for (int j = 0; j <= nv; ++j)
     for (int i = 0; i <= nu; ++i)
-      m.nodes.push_back(point(d.origin, d.axis_u, d.axis_v, i == nu ? d.length_u_m : i * du,
-                              j == nv ? d.length_v_m : j * dv));
+      m.nodes.push_back(
+          point(d.origin, d.axis_u, d.axis_v, i == nu ? d.length_u_m : i * du, j == nv ? d.length_v_m : j * dv));
   const auto id = [nu](int i, int j) { return static_cast<std::int32_t>(j * (nu + 1) + i); };
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
@@ -90,7 +90,8 @@ SheetMesh disc_sheet_mesh(const DiscMeshDef& d, const std::string& c) {
     const auto out = [&](int k) { return static_cast<std::int32_t>(fo + k % no); };
     int ka = 0, kb = 0;
     while (ka < (ni == 1 ? 0 : ni) || kb < no) {
-      const bool advance_inner = ni > 1 && ka < ni && (kb == no || static_cast<long>(ka + 1) * no < static_cast<long>(kb + 1) * ni);
+      const bool advance_inner =
+          ni > 1 && ka < ni && (kb == no || static_cast<long>(ka + 1) * no < static_cast<long>(kb + 1) * ni);
       if (advance_inner) {
         m.triangles.push_back({in(ka), out(kb), in(ka + 1)});
         ++ka;

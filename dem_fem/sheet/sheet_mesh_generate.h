@@ -15,9 +15,9 @@ enum class DiagonalPattern {
 };
 
 struct RectangularMeshDef {
-  SheetVec3 origin{0.0, 0.0, 0.0};  ///< corner of the rectangle [m] (z = z0 for a horizontal sheet)
-  SheetVec3 axis_u{1.0, 0.0, 0.0};  ///< unit in-plane axis of the length_u side
-  SheetVec3 axis_v{0.0, 1.0, 0.0};  ///< unit in-plane axis of the length_v side, orthogonal to axis_u
+  SheetVec3 origin{0.0, 0.0, 0.0};            ///< corner of the rectangle [m] (z = z0 for a horizontal sheet)
+  SheetVec3 axis_u{1.0, 0.0, 0.0};            ///< unit in-plane axis of the length_u side
+  SheetVec3 axis_v{0.0, 1.0, 0.0};            ///< unit in-plane axis of the length_v side, orthogonal to axis_u
   double length_u_m = 1.0, length_v_m = 1.0;  ///< > 0
   /// Cells along u and v (>= 1); 0 = ceil(length / element_size_m).
   int cells_u = 0, cells_v = 0;

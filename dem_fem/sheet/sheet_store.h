@@ -58,9 +58,9 @@ struct SheetBreakEvent {
   std::int32_t sheet = 0, element = 0, family = 0;  ///< element: store index; family: 0..K_s-1
   std::int64_t step = 0;
   double time_s = 0.0;
-  double stretch = 0.0;       ///< lambda that broke it
+  double stretch = 0.0;          ///< lambda that broke it
   double tension_N_per_m = 0.0;  ///< T(lambda) it would have carried
-  double energy_J = 0.0;      ///< elastic energy A0 W(lambda) released (booked as dissipated)
+  double energy_J = 0.0;         ///< elastic energy A0 W(lambda) released (booked as dissipated)
 };
 
 /// Cumulative energy terms booked by the integrator (sheet_integrate.h); the stored
@@ -82,14 +82,14 @@ struct SheetLedger {
 
 struct SheetStore {
   // --- per node
-  std::vector<double> x, y, z;                    // current position [m]
-  std::vector<double> vx, vy, vz;                 // velocity at the last half step [m/s]
-  std::vector<double> fx, fy, fz;                 // external + contact force of this step [N]
-  std::vector<double> fint_x, fint_y, fint_z;     // internal (resisting) force f_int [N]
-  std::vector<double> x_ref, y_ref, z_ref;        // reference (unstressed) position [m]
-  std::vector<double> area;                       // tributary reference area sum_e A0_e / 3 [m^2]
-  std::vector<double> mass;                       // lumped mass, scaled [kg]
-  std::vector<double> inv_mass;                   // 1 / mass; 0 when no DOF is free
+  std::vector<double> x, y, z;                                         // current position [m]
+  std::vector<double> vx, vy, vz;                                      // velocity at the last half step [m/s]
+  std::vector<double> fx, fy, fz;                                      // external + contact force of this step [N]
+  std::vector<double> fint_x, fint_y, fint_z;                          // internal (resisting) force f_int [N]
+  std::vector<double> x_ref, y_ref, z_ref;                             // reference (unstressed) position [m]
+  std::vector<double> area;                                            // tributary reference area sum_e A0_e / 3 [m^2]
+  std::vector<double> mass;                                            // lumped mass, scaled [kg]
+  std::vector<double> inv_mass;                                        // 1 / mass; 0 when no DOF is free
   std::vector<double> v_prescribed_x, v_prescribed_y, v_prescribed_z;  // of prescribed DOFs, else 0 [m/s]
   std::vector<std::uint8_t> motion_x, motion_y, motion_z;              // Motion per DOF
   std::vector<std::int32_t> node_sheet;
@@ -100,10 +100,10 @@ struct SheetStore {
   std::vector<std::int32_t> element_sheet;
 
   // --- per element and fibre family (layout in the header comment)
-  std::vector<double> c0, c1, c2;   // c_ik = g_i . a0_k [1/m] (sum_i c_ik = 0)
-  std::vector<double> stretch;      // lambda_k at the last force evaluation (1 before any)
-  std::vector<double> tension;      // T_k(lambda_k) [N/m] carried at the last force evaluation
-  std::vector<std::uint8_t> broken; // 1 = broken for good
+  std::vector<double> c0, c1, c2;    // c_ik = g_i . a0_k [1/m] (sum_i c_ik = 0)
+  std::vector<double> stretch;       // lambda_k at the last force evaluation (1 before any)
+  std::vector<double> tension;       // T_k(lambda_k) [N/m] carried at the last force evaluation
+  std::vector<std::uint8_t> broken;  // 1 = broken for good
 
   // --- per sheet and per family (small)
   std::vector<SheetInfo> sheets;
@@ -121,8 +121,27 @@ struct SheetStore {
   /// resize, permutation and serialisation so no array is ever forgotten.
   template <class F>
   void for_each_node_array(F&& f) {
-    for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &fx, &fy, &fz, &fint_x, &fint_y, &fint_z, &x_ref, &y_ref, &z_ref,
-                    &area, &mass, &inv_mass, &v_prescribed_x, &v_prescribed_y, &v_prescribed_z})
+    for (auto* a : {&x,
+                    &y,
+                    &z,
+                    &vx,
+                    &vy,
+                    &vz,
+                    &fx,
+                    &fy,
+                    &fz,
+                    &fint_x,
+                    &fint_y,
+                    &fint_z,
+                    &x_ref,
+                    &y_ref,
+                    &z_ref,
+                    &area,
+                    &mass,
+                    &inv_mass,
+                    &v_prescribed_x,
+                    &v_prescribed_y,
+                    &v_prescribed_z})
       f(*a);
     for (auto* a : {&motion_x, &motion_y, &motion_z}) f(*a);
     f(node_sheet);

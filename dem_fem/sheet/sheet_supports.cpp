@@ -45,20 +45,26 @@ bool selected(const NodeSelectorDef& d, const Box& sheet_box, double tol, const 
   using K = NodeSelectorDef::Kind;
   using E = NodeSelectorDef::Edge;
   switch (d.kind) {
-    case K::all: return true;
+    case K::all:
+      return true;
     case K::edge:
       switch (d.edge) {
-        case E::xmin: return p[0] <= sheet_box.lo[0] + tol;
-        case E::xmax: return p[0] >= sheet_box.hi[0] - tol;
-        case E::ymin: return p[1] <= sheet_box.lo[1] + tol;
-        case E::ymax: return p[1] >= sheet_box.hi[1] - tol;
+        case E::xmin:
+          return p[0] <= sheet_box.lo[0] + tol;
+        case E::xmax:
+          return p[0] >= sheet_box.hi[0] - tol;
+        case E::ymin:
+          return p[1] <= sheet_box.lo[1] + tol;
+        case E::ymax:
+          return p[1] >= sheet_box.hi[1] - tol;
       }
       return false;
     case K::box:
       for (int k = 0; k < 3; ++k)
         if (p[k] < d.box_min[k] - tol || p[k] > d.box_max[k] + tol) return false;
       return true;
-    case K::boundary: return false;  // by topology, not position (apply_sheet_support)
+    case K::boundary:
+      return false;  // by topology, not position (apply_sheet_support)
   }
   return false;
 }

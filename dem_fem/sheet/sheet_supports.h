@@ -15,9 +15,9 @@ namespace voidspan::dem {
 
 struct NodeSelectorDef {
   enum class Kind {
-    all,   ///< every node of the sheet
-    edge,  ///< the nodes at the sheet's extreme reference x or y (a rectangle's side)
-    box,   ///< the nodes whose reference position lies in [box_min, box_max]
+    all,       ///< every node of the sheet
+    edge,      ///< the nodes at the sheet's extreme reference x or y (a rectangle's side)
+    box,       ///< the nodes whose reference position lies in [box_min, box_max]
     boundary,  ///< the nodes on the mesh boundary (edges of one triangle only): clamps a perimeter
   };
   enum class Edge { xmin, xmax, ymin, ymax };
@@ -31,8 +31,8 @@ struct NodeSelectorDef {
 struct SupportDef {
   NodeSelectorDef nodes;
   Motion motion = Motion::fixed;
-  std::array<bool, 3> dofs{true, true, true};           ///< which of x, y, z it sets
-  SheetVec3 velocity_m_per_s{0.0, 0.0, 0.0};            ///< prescribed motion only
+  std::array<bool, 3> dofs{true, true, true};  ///< which of x, y, z it sets
+  SheetVec3 velocity_m_per_s{0.0, 0.0, 0.0};   ///< prescribed motion only
 };
 
 /// Applies the support to the sheet's nodes (sets the velocity of the selected DOFs to

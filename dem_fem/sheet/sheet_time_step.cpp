@@ -54,8 +54,7 @@ SheetTimeStep sheet_critical_time_step(const SheetStore& s, int sheet) {
 SheetMassScaling required_mass_scaling(const SheetStore& s, int sheet, double dt_target_s) {
   if (sheet < 0 || static_cast<std::size_t>(sheet) >= s.sheets.size())
     throw SheetError("sheet", std::to_string(sheet) + " does not exist");
-  if (!(dt_target_s > 0.0) || !std::isfinite(dt_target_s))
-    throw SheetError("dt_target_s", "must be > 0 and finite");
+  if (!(dt_target_s > 0.0) || !std::isfinite(dt_target_s)) throw SheetError("dt_target_s", "must be > 0 and finite");
   const double now = sheet_critical_time_step(s, sheet).critical_s;
   SheetMassScaling m;
   m.critical_s_physical = now / std::sqrt(s.sheets[static_cast<std::size_t>(sheet)].mass_scaling);

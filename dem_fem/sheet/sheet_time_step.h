@@ -41,8 +41,8 @@
 namespace voidspan::dem {
 
 struct SheetTimeStep {
-  double critical_s = 0.0;     ///< 2 min sqrt(m_i / K_i); +inf when nothing constrains it
-  std::int32_t node = -1;      ///< the limiting node (store index), -1 if none
+  double critical_s = 0.0;  ///< 2 min sqrt(m_i / K_i); +inf when nothing constrains it
+  std::int32_t node = -1;   ///< the limiting node (store index), -1 if none
   std::int32_t sheet = -1;
   double stiffness_N_per_m = 0.0;  ///< its K_i
   double mass_kg = 0.0;            ///< its m_i
@@ -58,7 +58,7 @@ void sheet_nodal_stiffness_bound(const SheetStore& store, std::vector<double>& k
 SheetTimeStep sheet_critical_time_step(const SheetStore& store, int sheet = -1);
 
 struct SheetMassScaling {
-  double factor = 1.0;             ///< mass_scaling to set (>= 1: never lighter than physical)
+  double factor = 1.0;               ///< mass_scaling to set (>= 1: never lighter than physical)
   double critical_s_physical = 0.0;  ///< dt_crit of the sheet at mass_scaling 1
   double critical_s_scaled = 0.0;    ///< dt_crit with `factor`
 };

@@ -1,7 +1,6 @@
 // Bitwise determinism of the sheet kernels for any thread count (per-element slots
 // gathered per node in a fixed order, fixed-block sums; sheet_gather.h).
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <cstring>
@@ -72,8 +71,12 @@ TEST(SheetDeterminism, ForcesAndStepsAreBitwiseIdenticalOnOneAndTwoThreads) {
     EXPECT_EQ(one.store.breaks[b].element, two.store.breaks[b].element);
     EXPECT_EQ(one.store.breaks[b].step, two.store.breaks[b].step);
   }
-  for (auto [a, b] : {std::pair{&one.store.x, &two.store.x}, {&one.store.y, &two.store.y}, {&one.store.z, &two.store.z},
-                      {&one.store.vx, &two.store.vx}, {&one.store.vz, &two.store.vz}, {&one.store.tension, &two.store.tension}})
+  for (auto [a, b] : {std::pair{&one.store.x, &two.store.x},
+                      {&one.store.y, &two.store.y},
+                      {&one.store.z, &two.store.z},
+                      {&one.store.vx, &two.store.vx},
+                      {&one.store.vz, &two.store.vz},
+                      {&one.store.tension, &two.store.tension}})
     EXPECT_TRUE(same_bits(*a, *b));
   const SheetEnergy e1 = sheet_energy(one.store, one.gather), e2 = sheet_energy(two.store, two.gather);
   EXPECT_TRUE(same_bits(e1.kinetic_J, e2.kinetic_J));

@@ -1,10 +1,11 @@
 // Stiffness mapping and validation of fibre groups (physics.md decision 3, fem-dem §1.6).
+#include "dem_fem/sheet/fibre_families.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "dem_fem/sheet/fibre_families.h"
 #include "dem_fem/sheet/sheet_error.h"
 
 namespace voidspan::dem {
@@ -82,7 +83,9 @@ TEST(FibreFamilies, DirectionsSpreadOver360AreAnInputError) {
 TEST(FibreFamilies, FieldErrorsNameTheField) {
   EXPECT_NE(error_of([] { resolve_fibre_families({}); }).find("fibres"), std::string::npos);
   EXPECT_NE(error_of([] { resolve_fibre_families({group(0, 1e3)}); }).find("fibres[0].count"), std::string::npos);
-  EXPECT_NE(error_of([] { resolve_fibre_families({group(8, 1e3), group(1, -5)}); }).find("fibres[1].stiffness_N_per_m"),
+  EXPECT_NE(error_of([] {
+              resolve_fibre_families({group(8, 1e3), group(1, -5)});
+            }).find("fibres[1].stiffness_N_per_m"),
             std::string::npos);
   FibreGroupDef c = group(8, 1e3);
   c.compression_ratio = 2;

@@ -143,9 +143,12 @@ TEST(SheetSupports, EdgesBoxesAndDofs) {
   SupportDef none = support(K::box);
   none.nodes.box_min = {5, 5, 5};
   none.nodes.box_max = {6, 6, 6};
-  EXPECT_NE(error_of([&] { apply_sheet_support(s, 0, none, "supports[3]"); }).find("supports[3].nodes: selects no node"),
-            std::string::npos);
-  EXPECT_NE(error_of([&] { apply_sheet_support(s, 0, support(K::all, {false, false, false})); }).find("dofs"),
+  EXPECT_NE(
+      error_of([&] { apply_sheet_support(s, 0, none, "supports[3]"); }).find("supports[3].nodes: selects no node"),
+      std::string::npos);
+  EXPECT_NE(error_of([&] {
+              apply_sheet_support(s, 0, support(K::all, {false, false, false}));
+            }).find("dofs"),
             std::string::npos);
   EXPECT_THROW(apply_sheet_support(s, 4, support(K::all)), SheetError);
 }

@@ -19,7 +19,8 @@ constexpr double kRoundOff = 1e-12;
 double mesh_area(const SheetMesh& m) {
   double a = 0;
   for (const auto& t : m.triangles)
-    a += 0.5 * svec::norm(svec::cross(svec::sub(m.nodes[t[1]], m.nodes[t[0]]), svec::sub(m.nodes[t[2]], m.nodes[t[0]])));
+    a +=
+        0.5 * svec::norm(svec::cross(svec::sub(m.nodes[t[1]], m.nodes[t[0]]), svec::sub(m.nodes[t[2]], m.nodes[t[0]])));
   return a;
 }
 
@@ -198,7 +199,9 @@ TEST(SheetMeshErrors, NonFiniteCoordinate) {
   EXPECT_NE(check_error(m).find("mesh.nodes[7]: has a non-finite coordinate"), std::string::npos);
 }
 
-TEST(SheetMeshErrors, EmptyMesh) { EXPECT_NE(check_error(SheetMesh{}).find("at least one triangle"), std::string::npos); }
+TEST(SheetMeshErrors, EmptyMesh) {
+  EXPECT_NE(check_error(SheetMesh{}).find("at least one triangle"), std::string::npos);
+}
 
 TEST(SheetMeshErrors, SeveralProblemsAreListedTogether) {
   SheetMesh m = square();

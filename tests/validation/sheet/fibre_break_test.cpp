@@ -130,9 +130,10 @@ TEST(SheetBreak, StripPulledAtACornerBreaksTheYarnsOfTheCornerElementFirst) {
   const SheetEnergy end = sheet_energy(s, t.gather);
   EXPECT_GT(end.ledger.broken_J, 0.0);
   RecordProperty("break_step", std::to_string(break_step));
-  RecordProperty("balance_residual_rel", sci(end.balance_residual(start) /
-                                                        (end.ledger.work_supports_J - start.ledger.work_supports_J)));
-  EXPECT_LT(std::fabs(end.balance_residual(start)), kBalance * (end.ledger.work_supports_J - start.ledger.work_supports_J));
+  RecordProperty("balance_residual_rel",
+                 sci(end.balance_residual(start) / (end.ledger.work_supports_J - start.ledger.work_supports_J)));
+  EXPECT_LT(std::fabs(end.balance_residual(start)),
+            kBalance * (end.ledger.work_supports_J - start.ledger.work_supports_J));
 }
 
 }  // namespace

@@ -10,13 +10,13 @@
 
 namespace voidspan::dem::test {
 
-inline constexpr double kHenckyRadius = 0.5;       // a [m]
-inline constexpr double kHenckyLoad = 200.0;       // q [Pa], dead load per reference area
-inline constexpr double kHenckyStiffness = 25e3;   // plane-strain J of 8 families: J_f = 8.333 kN/m
+inline constexpr double kHenckyRadius = 0.5;      // a [m]
+inline constexpr double kHenckyLoad = 200.0;      // q [Pa], dead load per reference area
+inline constexpr double kHenckyStiffness = 25e3;  // plane-strain J of 8 families: J_f = 8.333 kN/m
 inline constexpr int kHenckyFamilies = 8;
-inline constexpr double kHenckyArealMass = 0.5;    // only sets the time scale
+inline constexpr double kHenckyArealMass = 0.5;  // only sets the time scale
 inline constexpr double kHenckyDamping = 0.7;
-inline constexpr double kHenckySafety = 0.9;       // x the damped limit
+inline constexpr double kHenckySafety = 0.9;  // x the damped limit
 
 struct HenckySolution {
   double w0_m, nr_centre_N_per_m, nr_edge_N_per_m;
@@ -43,7 +43,8 @@ inline HenckySolution hencky_solution(double a, double q, double Y, double nu, i
       };
       const State k1 = rhs(r, s), k2 = rhs(r + h / 2, add(s, k1, h / 2)), k3 = rhs(r + h / 2, add(s, k2, h / 2)),
                   k4 = rhs(r + h, add(s, k3, h));
-      s = State{s.n + h / 6 * (k1.n + 2 * k2.n + 2 * k3.n + k4.n), s.dn + h / 6 * (k1.dn + 2 * k2.dn + 2 * k3.dn + k4.dn),
+      s = State{s.n + h / 6 * (k1.n + 2 * k2.n + 2 * k3.n + k4.n),
+                s.dn + h / 6 * (k1.dn + 2 * k2.dn + 2 * k3.dn + k4.dn),
                 s.w + h / 6 * (k1.w + 2 * k2.w + 2 * k3.w + k4.w)};
       r += h;
     }

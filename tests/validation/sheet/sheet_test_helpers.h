@@ -3,10 +3,10 @@
 #pragma once
 
 #include <cmath>
-#include <cstdio>
-#include <string>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "dem_fem/sheet/sheet_build.h"

@@ -9,11 +9,11 @@
 
 namespace voidspan::dem::test {
 
-inline constexpr double kStripSpan = 2.0;         // b [m]
-inline constexpr double kStripPressure = 20e3;    // p [Pa]
-inline constexpr double kStripStiffness = 1e6;    // J [N/m]
-inline constexpr double kStripArealMass = 0.5;    // rho_s [kg/m^2] (only sets the time scale)
-inline constexpr double kStripDamping = 0.7;      // Cundall alpha of the relaxation
+inline constexpr double kStripSpan = 2.0;       // b [m]
+inline constexpr double kStripPressure = 20e3;  // p [Pa]
+inline constexpr double kStripStiffness = 1e6;  // J [N/m]
+inline constexpr double kStripArealMass = 0.5;  // rho_s [kg/m^2] (only sets the time scale)
+inline constexpr double kStripDamping = 0.7;    // Cundall alpha of the relaxation
 // dt = safety x the damped limit dt_crit / sqrt(1 + alpha) (sheet_time_step.h).
 inline constexpr double kStripSafety = 0.9;
 

@@ -134,7 +134,8 @@ TestSheet sheet2d(const SheetMesh& mesh, unsigned seed) {
   for (std::size_t i = 0; i < t.store.node_count(); ++i)
     if (t.store.inv_mass[i] > 0) t.store.x[i] += u(rng), t.store.y[i] += u(rng), t.store.z[i] += u(rng);
   for (std::size_t i = 0; i < t.store.node_count(); ++i)
-    if (t.store.inv_mass[i] > 0) t.store.vx[i] = 1e-4 * std::sin(1.0 + 2.7 * i), t.store.vz[i] = 1e-4 * std::cos(3.1 * i);
+    if (t.store.inv_mass[i] > 0)
+      t.store.vx[i] = 1e-4 * std::sin(1.0 + 2.7 * i), t.store.vz[i] = 1e-4 * std::cos(3.1 * i);
   return t;
 }
 
