@@ -23,6 +23,8 @@ voidspan_add_test_exe(voidspan_tests_analytical
   DIRS unit/analytical validation/analytical LIBS voidspan_analytical GSL::gsl)
 voidspan_add_test_exe(voidspan_tests_dem
   DIRS unit/dem validation/dem regression/dem LIBS voidspan_dem_fem)
+voidspan_add_test_exe(voidspan_tests_sheet_contact
+  DIRS unit/sheet_contact validation/sheet_contact LIBS voidspan_dem_fem)
 voidspan_add_test_exe(voidspan_tests_cli
   DIRS unit/cli LIBS voidspan_cli)
 

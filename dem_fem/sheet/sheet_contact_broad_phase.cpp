@@ -10,6 +10,10 @@ using namespace scv;
 
 namespace {
 
+/// Below this many items a loop runs on one thread: a parallel region costs more than the
+/// work (and on a loaded machine a descheduled team member stalls it for a time slice).
+constexpr std::size_t kParallelMin = 4096;
+
 int cell_coord(const SheetBroadPhase& bp, double v, int a) {
   const double f = std::floor((v - bp.lo[a]) * bp.inv_h);
   return f < 0.0 ? 0 : (f >= bp.n[a] ? bp.n[a] - 1 : static_cast<int>(f));
@@ -106,7 +110,7 @@ void build_sheet_broad_phase(SheetBroadPhase& bp, const SheetTopology& topo, con
   double r_max = 0.0;
   for (double r : spheres.radius) r_max = std::max(r_max, r);
   bp.box.resize(6 * nt);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nt > kParallelMin)
   for (std::size_t t = 0; t < nt; ++t)
     sheet_triangle_box(topo, nodes, sheets, static_cast<std::uint32_t>(t), skin, &bp.box[6 * t]);
   set_grid(bp, nt, r_max);
@@ -136,7 +140,7 @@ void build_sheet_broad_phase(SheetBroadPhase& bp, const SheetTopology& topo, con
     return true;
   };
   bp.count.assign(ns, 0);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (ns > kParallelMin)
   for (std::size_t s = 0; s < ns; ++s) {
     std::size_t cell = 0;
     if (!cell_of(s, cell)) continue;
@@ -156,7 +160,7 @@ void build_sheet_broad_phase(SheetBroadPhase& bp, const SheetTopology& topo, con
     }
   bp.tri.resize(total);
   const std::size_t nw = bp.sphere.size();
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(dynamic, 64) if (nw > kParallelMin / 8)
   for (std::size_t k = 0; k < nw; ++k) {
     const std::size_t s = bp.sphere[k];
     std::size_t cell = 0;
@@ -172,13 +176,13 @@ bool sheet_broad_phase_valid(const SheetBroadPhase& bp, const SheetNodesView& no
   if (!bp.built || bp.sx0.size() != spheres.size() || bp.nx0.size() != nodes.size()) return false;
   const std::size_t ns = spheres.size(), nn = nodes.size();
   double ds = 0.0, dn2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : ds)
+#pragma omp parallel for schedule(static) reduction(max : ds) if (ns > kParallelMin)
   for (std::size_t s = 0; s < ns; ++s) {
     const double dx = spheres.x[s] - bp.sx0[s], dy = spheres.y[s] - bp.sy0[s], dz = spheres.z[s] - bp.sz0[s];
     const double m = std::sqrt(dx * dx + dy * dy + dz * dz) + std::max(0.0, spheres.radius[s] - bp.sr0[s]);
     ds = std::max(ds, m);
   }
-#pragma omp parallel for schedule(static) reduction(max : dn2)
+#pragma omp parallel for schedule(static) reduction(max : dn2) if (nn > kParallelMin)
   for (std::size_t i = 0; i < nn; ++i) {
     const double dx = nodes.x[i] - bp.nx0[i], dy = nodes.y[i] - bp.ny0[i], dz = nodes.z[i] - bp.nz0[i];
     dn2 = std::max(dn2, dx * dx + dy * dy + dz * dz);

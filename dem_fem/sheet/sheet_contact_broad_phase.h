@@ -3,8 +3,8 @@
 // triangle boxes (no all-pairs loop), and kept until the motion since the build could
 // let an unlisted pair touch.
 //
-// Listing rule: (s, t) is a candidate iff the centre c_s lies in the axis-aligned box of
-// t's nodes inflated by e/2 + R_s + skin. An unlisted pair is therefore farther apart
+// Listing rule: (s, t) is a candidate iff the sphere (c_s, R_s) overlaps the axis-aligned
+// box of t's nodes inflated by e/2 + skin. An unlisted pair is therefore farther apart
 // than e/2 + R_s + skin (the distance to a triangle is at least that to its box).
 // Rebuild criterion: the list stays valid while
 //     max_s (|c_s - c_s,build| + max(0, R_s - R_s,build)) + max_i |x_i - x_i,build| <= skin,
@@ -46,10 +46,15 @@ struct SheetBroadPhase {
 void sheet_triangle_box(const SheetTopology& topo, const SheetNodesView& nodes, std::span<const SheetProps> sheets,
                         std::uint32_t t, double skin, double box[6]);
 
-/// The listing rule: centre c within box +- r on every axis.
+/// The listing rule: the ball (c, r) overlaps the box (Euclidean distance to it <= r).
 inline bool sphere_in_sheet_box(const double box[6], scv::V3 c, double r) {
-  return c.x >= box[0] - r && c.x <= box[3] + r && c.y >= box[1] - r && c.y <= box[4] + r && c.z >= box[2] - r &&
-         c.z <= box[5] + r;
+  const double p[3] = {c.x, c.y, c.z};
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double e = p[a] < box[a] ? box[a] - p[a] : (p[a] > box[3 + a] ? p[a] - box[3 + a] : 0.0);
+    d2 += e * e;
+  }
+  return d2 <= r * r;
 }
 
 /// Builds the list (OpenMP over spheres; the result does not depend on the thread count).

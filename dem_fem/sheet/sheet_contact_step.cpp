@@ -16,6 +16,9 @@ using namespace scv;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+/// Below this many spheres near the sheet the step runs on one thread (a parallel region
+/// costs more than the work). Results are the same either way.
+constexpr std::size_t kParallelMinSpheres = 64;
 
 struct StepContext {
   const SheetTopology& topo;
@@ -196,7 +199,7 @@ void gather_node_forces(const SheetTopology& topo, const SheetContactStore& st, 
   std::size_t u = 0;
   for (std::size_t v = 0; v < nn; ++v)
     if (w.node_start[v + 1] > w.node_start[v]) out.node[u++] = static_cast<std::uint32_t>(v);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (touched > 8 * kParallelMinSpheres)
   for (std::size_t q = 0; q < touched; ++q) {
     const std::uint32_t v = out.node[q];
     double f[3] = {0.0, 0.0, 0.0};
@@ -236,7 +239,7 @@ void sheet_contact_step(const SheetTopology& topo, const SheetNodesView& nodes, 
   }
 
   const StepContext x{topo, nodes, sheets, spheres, bp, dt, params, slots, w};
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(dynamic, 16) if (nw > kParallelMinSpheres)
   for (std::size_t k = 0; k < nw; ++k) process_sphere(x, k);
 
   // Fixed-order reductions: spheres in list order, then the slots of spheres that left
@@ -270,8 +273,8 @@ void sheet_contact_step(const SheetTopology& topo, const SheetNodesView& nodes, 
   // Compaction: the staging ranges, in sphere order, become the new slot store.
   SheetContactStore::for_each_array_pair(slots, w.staging, [&](auto& dst, const auto& src) {
     dst.resize(cnt.contacts);
-    for (std::size_t k = 0; k < nw; ++k)
-      std::copy_n(src.begin() + bp.begin[k], w.sums[k].count, dst.begin() + w.out_begin[k]);
+    for (std::size_t k = 0; k < nw; ++k)  // 1-3 slots a sphere: a plain loop, not a memmove call
+      for (std::uint32_t i = 0; i < w.sums[k].count; ++i) dst[w.out_begin[k] + i] = src[bp.begin[k] + i];
   });
 
   out.sphere.resize(with_contact);
