@@ -114,7 +114,7 @@ TEST(SheetContactGeometry, DegenerateTrianglesFallBackToEdges) {
 TEST(SheetContactGeometry, CandidateSideAndCanonicalEdges) {
   SheetProps p;
   p.thickness = 0.002;
-  const test::TestSheet s = test::flat_sheet(1, 1, 1.0, 0.0, 0.0, test::Diagonals::kSame, p);
+  const test::TestSheet s = test::flat_sheet(1, 1, 1.0, 0, 0, test::Diagonals::kSame, p);
   const SheetTopology topo = build_sheet_topology(s.tri, s.tri_sheet, s.n_nodes());
   const double reach = 0.01 + 0.001;
   auto none = [](std::uint32_t, V3) { return 0; };

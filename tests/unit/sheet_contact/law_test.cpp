@@ -75,7 +75,7 @@ TEST(SheetContactLaw, NormalCentringIsTheSumByParts) {
   p.thickness = 0.002;
   p.e_ni = test::modulus_for(kn, R);
   p.e_ti = test::modulus_for(kn, R);
-  test::Harness H(test::flat_sheet(4, 4, 0.01, -0.02, -0.02, test::Diagonals::kSame, p));
+  test::Harness H(test::flat_sheet(4, 4, 0.01, -2, -2, test::Diagonals::kSame, p));
   test::TestSpheres sp;
   sp.add(0.003, 0.001, R + 0.001 + 1e-5, R);
   sp.vz[0] = -0.2;
@@ -108,7 +108,7 @@ TEST(SheetContactDt, SingleAndGershgorinBounds) {
   p.thickness = 0.002;
   p.e_ni = test::modulus_for(k, 0.01);
   p.e_ti = test::modulus_for(0.5 * k, 0.01);
-  test::Harness H(test::flat_sheet(2, 2, 0.01, 0.0, 0.0, test::Diagonals::kSame, p));
+  test::Harness H(test::flat_sheet(2, 2, 0.01, 0, 0, test::Diagonals::kSame, p));
   test::TestSpheres sp;
   sp.add(0.01, 0.01, 0.0109, 0.01);  // over the centre node
   H.step(sp, 1e-6);

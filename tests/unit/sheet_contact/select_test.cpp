@@ -23,7 +23,7 @@ void check_flat(Diagonals pattern) {
   p.thickness = 0.002;
   p.e_ni = test::modulus_for(kn, R);
   p.e_ti = test::modulus_for(5e4, R);
-  test::Harness H(test::flat_sheet(10, 10, h, 0.0, 0.0, pattern, p));
+  test::Harness H(test::flat_sheet(10, 10, h, 0, 0, pattern, p));
   const double z = R + 0.5 * p.thickness - U;
   test::TestSpheres sp;
   // Every interior node, every interior edge midpoint (grid and diagonal), random points.

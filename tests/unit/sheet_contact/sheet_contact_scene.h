@@ -41,15 +41,16 @@ struct TestSheet {
 /// kUnionJack: diagonals alternate with the parity of i + j: valences 8 and 4.
 enum class Diagonals { kSame, kUnionJack };
 
-/// nx x ny cells of size h, node (i, j) at (x0 + i h, y0 + j h, height(x, y)); triangles
+/// nx x ny cells of size h, node (i, j) at ((i0 + i) h, (j0 + j) h, height(x, y)) (an
+/// integer times h, so node coordinates are exact multiples a test can hit); triangles
 /// counter-clockwise seen from +z (reference normal up), all of sheet `sheet`.
 template <class Height>
-void add_grid_sheet(TestSheet& s, int nx, int ny, double h, double x0, double y0, Diagonals pattern, Height&& height,
+void add_grid_sheet(TestSheet& s, int nx, int ny, double h, int i0, int j0, Diagonals pattern, Height&& height,
                     std::uint32_t sheet = 0) {
   const std::uint32_t base = s.n_nodes();
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
-      const double px = x0 + i * h, py = y0 + j * h;
+      const double px = (i0 + i) * h, py = (j0 + j) * h;
       s.add_node(px, py, height(px, py));
     }
   auto id = [&](int i, int j) { return base + static_cast<std::uint32_t>(j * (nx + 1) + i); };
@@ -68,10 +69,10 @@ void add_grid_sheet(TestSheet& s, int nx, int ny, double h, double x0, double y0
     }
 }
 
-inline TestSheet flat_sheet(int nx, int ny, double h, double x0, double y0, Diagonals pattern, const SheetProps& p) {
+inline TestSheet flat_sheet(int nx, int ny, double h, int i0, int j0, Diagonals pattern, const SheetProps& p) {
   TestSheet s;
   s.props = {p};
-  add_grid_sheet(s, nx, ny, h, x0, y0, pattern, [](double, double) { return 0.0; });
+  add_grid_sheet(s, nx, ny, h, i0, j0, pattern, [](double, double) { return 0.0; });
   return s;
 }
 

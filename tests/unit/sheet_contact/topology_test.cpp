@@ -12,7 +12,7 @@ namespace {
 using test::Diagonals;
 
 TEST(SheetTopology, EdgesTrianglesAndValences) {
-  const test::TestSheet s = test::flat_sheet(2, 2, 1.0, 0.0, 0.0, Diagonals::kSame, SheetProps{});
+  const test::TestSheet s = test::flat_sheet(2, 2, 1.0, 0, 0, Diagonals::kSame, SheetProps{});
   const SheetTopology t = build_sheet_topology(s.tri, s.tri_sheet, s.n_nodes());
   EXPECT_EQ(t.n_tris(), 8u);
   EXPECT_EQ(t.n_edges(), 16u);  // Euler for a disc: E = V + T - 1
@@ -33,13 +33,13 @@ TEST(SheetTopology, EdgesTrianglesAndValences) {
       EXPECT_TRUE(et[0] == k || et[1] == k);
     }
   EXPECT_EQ(t.node_tri_begin[5] - t.node_tri_begin[4], 6u);  // centre node, valence 6
-  const test::TestSheet u = test::flat_sheet(2, 2, 1.0, 0.0, 0.0, Diagonals::kUnionJack, SheetProps{});
+  const test::TestSheet u = test::flat_sheet(2, 2, 1.0, 0, 0, Diagonals::kUnionJack, SheetProps{});
   const SheetTopology tu = build_sheet_topology(u.tri, u.tri_sheet, u.n_nodes());
   EXPECT_EQ(tu.node_tri_begin[5] - tu.node_tri_begin[4], 8u);  // union jack centre, valence 8
 }
 
 TEST(SheetTopology, FeatureIdsRoundTripAndAdjacency) {
-  const test::TestSheet s = test::flat_sheet(3, 2, 1.0, 0.0, 0.0, Diagonals::kSame, SheetProps{});
+  const test::TestSheet s = test::flat_sheet(3, 2, 1.0, 0, 0, Diagonals::kSame, SheetProps{});
   const SheetTopology t = build_sheet_topology(s.tri, s.tri_sheet, s.n_nodes());
   for (std::uint32_t k = 0; k < t.n_tris(); ++k) {
     EXPECT_EQ(t.kind(t.face_feature(k)), SheetFeatureKind::kFace);

@@ -1,0 +1,141 @@
+// Bitwise reproducibility (fem-dem §3.10): 1 and 2 OpenMP threads give the same bits, and
+// a restart from a copy of the slot store (what a checkpoint holds) continues bitwise.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "dem_fem/sheet/sheet_contact_energy.h"
+#include "unit/sheet_contact/sheet_contact_scene.h"
+
+namespace voidspan::dem {
+namespace {
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+/// Everything a step produces, flattened for bitwise comparison.
+struct Record {
+  std::vector<std::uint32_t> ids;
+  std::vector<double> values;
+};
+
+void append(Record& rec, const SheetContactResult& r, const SheetContactStore& st) {
+  rec.ids.insert(rec.ids.end(), r.sphere.begin(), r.sphere.end());
+  rec.ids.insert(rec.ids.end(), r.node.begin(), r.node.end());
+  for (const auto* a : {&r.fx, &r.fy, &r.fz, &r.tx, &r.ty, &r.tz, &r.nfx, &r.nfy, &r.nfz})
+    rec.values.insert(rec.values.end(), a->begin(), a->end());
+  rec.values.push_back(r.energy.friction);
+  rec.values.push_back(r.energy.centring_tangential);
+  rec.values.push_back(r.energy.centring_normal);
+  rec.ids.push_back(r.counts.contacts);
+  rec.ids.push_back(r.counts.lost);
+  st.for_each_array([&](const auto& v) {
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    if constexpr (std::is_same_v<T, double>)
+      rec.values.insert(rec.values.end(), v.begin(), v.end());
+    else
+      for (auto x : v) rec.ids.push_back(static_cast<std::uint32_t>(x));
+  });
+}
+
+struct MovingScene {
+  test::Harness H;
+  test::TestSpheres sp;
+  double t = 0.0;
+
+  MovingScene() : H(make_sheet()) {
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> ux(0.0, 0.6), uy(0.0, 0.4), uz(-0.03, 0.03), ur(0.006, 0.012), uv(-0.5, 0.5);
+    for (int k = 0; k < 4500; ++k) {  // > 4096: the broad phase runs its parallel loops too
+      const std::size_t q = sp.add(ux(rng), uy(rng), uz(rng), ur(rng));
+      sp.vx[q] = uv(rng);
+      sp.vy[q] = uv(rng);
+      sp.vz[q] = uv(rng);
+      sp.wx[q] = 50 * uv(rng);
+      sp.wy[q] = 50 * uv(rng);
+      sp.wz[q] = 50 * uv(rng);
+    }
+    H.skin = 0.002;
+  }
+  static test::TestSheet make_sheet() {
+    SheetProps p;
+    p.thickness = 0.004;
+    p.e_ni = 1e8;
+    p.e_ti = 5e7;
+    p.delta_upper = 0.5;
+    p.delta_lower = 0.4;
+    test::TestSheet s;
+    s.props = {p};
+    test::add_grid_sheet(s, 30, 20, 0.02, 0, 0, test::Diagonals::kSame,
+                         [](double x, double y) { return 0.01 * std::sin(10 * x) * std::cos(7 * y); });
+    return s;
+  }
+  /// One step: contact, then a prescribed motion of spheres and nodes (x += dt v).
+  const SheetContactResult& step(double dt) {
+    const SheetContactResult& r = H.step(sp, dt);
+    for (std::size_t q = 0; q < sp.size(); ++q) {
+      sp.x[q] += dt * sp.vx[q];
+      sp.y[q] += dt * sp.vy[q];
+      sp.z[q] += dt * sp.vz[q];
+    }
+    t += dt;
+    for (std::size_t i = 0; i < H.sheet.x.size(); ++i) {
+      H.sheet.vz[i] = 0.3 * std::cos(40 * t) * std::sin(15 * H.sheet.x[i]);
+      H.sheet.z[i] += dt * H.sheet.vz[i];
+    }
+    return r;
+  }
+};
+
+Record run(int threads, int steps) {
+  omp_set_num_threads(threads);
+  MovingScene s;
+  Record rec;
+  for (int k = 0; k < steps; ++k) append(rec, s.step(1e-4), s.H.slots);
+  return rec;
+}
+
+TEST(SheetContactDeterminism, OneAndTwoThreadsBitwiseEqual) {
+  const int old = omp_get_max_threads();
+  const Record a = run(1, 30), b = run(2, 30);
+  omp_set_num_threads(old);
+  EXPECT_TRUE(same_bits(a.ids, b.ids));
+  EXPECT_TRUE(same_bits(a.values, b.values));
+  EXPECT_GT(a.values.size(), 100000u);
+}
+
+TEST(SheetContactDeterminism, RestartFromSlotCopyContinuesBitwise) {
+  MovingScene full, part;
+  Record ref, got;
+  std::uint32_t lost = 0, built = 0;
+  for (int k = 0; k < 20; ++k) {
+    full.step(1e-4);
+    part.step(1e-4);
+  }
+  // "Checkpoint": only the slot arrays (and the scene state) survive.
+  SheetContactStore saved;
+  SheetContactStore::for_each_array_pair(saved, part.H.slots, [](auto& d, const auto& s) { d = s; });
+  part.H.slots = SheetContactStore{};
+  part.H.bp = SheetBroadPhase{};
+  part.H.work = SheetContactWork{};
+  SheetContactStore::for_each_array_pair(part.H.slots, saved, [](auto& d, const auto& s) { d = s; });
+  for (int k = 0; k < 20; ++k) {
+    const SheetContactResult& r = full.step(1e-4);
+    lost += r.counts.lost;
+    append(ref, r, full.H.slots);
+    append(got, part.step(1e-4), part.H.slots);
+    built = static_cast<std::uint32_t>(full.H.bp.builds);
+  }
+  EXPECT_GT(lost, 10u);   // contacts come and go
+  EXPECT_GT(built, 1u);   // and the uninterrupted run rebuilt its list on its own schedule
+  EXPECT_TRUE(same_bits(ref.ids, got.ids));
+  EXPECT_TRUE(same_bits(ref.values, got.values));
+}
+
+}  // namespace
+}  // namespace voidspan::dem
