@@ -46,6 +46,14 @@ void check_inputs(const SheetTopology& topo, const SheetNodesView& nodes, std::s
   for (std::uint32_t s : topo.tri_sheet)
     if (s >= sheets.size()) throw std::invalid_argument("sheet contact: triangle of sheet " + std::to_string(s) +
                                                         " but only " + std::to_string(sheets.size()) + " sheets");
+  for (std::size_t i = 0; i < sheets.size(); ++i) {
+    const SheetProps& p = sheets[i];
+    // k_t divides the slip work and the spring energy; tan(delta) must be finite.
+    if (!(p.thickness >= 0.0) || !(p.e_ni >= 0.0) || !(p.e_ti > 0.0) || !(p.delta_upper >= 0.0) ||
+        !(p.delta_upper < 1.5707963267948966) || !(p.delta_lower >= 0.0) || !(p.delta_lower < 1.5707963267948966))
+      throw std::invalid_argument("sheet contact: sheet " + std::to_string(i) +
+                                  " needs thickness >= 0 m, E_ni >= 0, E_ti > 0 N/m^3 and 0 <= delta < 90 deg");
+  }
   if (!bp.built || bp.sx0.size() != ns || bp.nx0.size() != nn)
     throw std::invalid_argument("sheet contact: broad phase not built for these spheres and nodes");
 }
@@ -223,6 +231,7 @@ void sheet_contact_step(const SheetTopology& topo, const SheetNodesView& nodes, 
                         const SheetContactParams& params, SheetContactStore& slots, SheetContactWork& w,
                         SheetContactResult& out) {
   check_inputs(topo, nodes, sheets, spheres, bp);
+  if (!(dt >= 0.0) || !std::isfinite(dt)) throw std::invalid_argument("sheet contact: dt must be finite and >= 0 s");
   const std::size_t np = bp.n_pairs(), nw = bp.sphere.size();
   w.cand.resize(np);
   w.match.resize(np);

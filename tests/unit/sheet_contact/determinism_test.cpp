@@ -137,5 +137,46 @@ TEST(SheetContactDeterminism, RestartFromSlotCopyContinuesBitwise) {
   EXPECT_TRUE(same_bits(ref.values, got.values));
 }
 
+TEST(SheetContactDeterminism, RemapFollowsSphereRenumbering) {
+  SheetProps p;
+  p.thickness = 0.002;
+  p.e_ni = test::modulus_for(1e5, 0.01);
+  p.e_ti = test::modulus_for(5e4, 0.01);
+  test::Harness a(test::flat_sheet(10, 10, 0.01, 0, 0, test::Diagonals::kSame, p));
+  test::Harness b(a.sheet);
+  test::TestSpheres sp;
+  for (int k = 0; k < 5; ++k) {
+    sp.add(0.02 + 0.015 * k, 0.05, 0.0109, 0.01);
+    sp.vx[k] = 0.01 * (k + 1);
+  }
+  auto advance = [&](test::TestSpheres& s) {
+    for (std::size_t q = 0; q < s.size(); ++q) s.x[q] += 1e-4 * s.vx[q];
+  };
+  for (int k = 0; k < 30; ++k) {
+    a.step(sp, 1e-4);
+    advance(sp);
+  }
+  b.slots = a.slots;
+  // New sphere k is old order[k]; old sphere 1 is removed.
+  const std::vector<std::uint32_t> order = {4, 2, 0, 3};
+  const double released = remap_sheet_contact_spheres(b.slots, order, sp.size());
+  EXPECT_DOUBLE_EQ(released, sheet_slot_tangential_energy(a.slots, 1));
+  EXPECT_GT(released, 0.0);
+  test::TestSpheres sq;
+  for (std::uint32_t o : order) {
+    const std::size_t q = sq.add(sp.x[o], sp.y[o], sp.z[o], sp.r[o]);
+    sq.vx[q] = sp.vx[o];
+  }
+  ASSERT_EQ(b.slots.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(b.slots.sphere[k], k);
+  const SheetContactResult& ra = a.step(sp, 1e-4);
+  const SheetContactResult& rb = b.step(sq, 1e-4);
+  ASSERT_EQ(rb.sphere.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(rb.fx[k], ra.fx[order[k]]);
+    EXPECT_EQ(rb.ty[k], ra.ty[order[k]]);
+  }
+}
+
 }  // namespace
 }  // namespace voidspan::dem

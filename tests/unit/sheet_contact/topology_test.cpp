@@ -84,5 +84,22 @@ TEST(SheetTopology, RejectsBadMeshes) {
   EXPECT_THROW(build_sheet_topology(tri, sh, 5), std::invalid_argument);  // sizes differ
 }
 
+TEST(SheetContactStep, RejectsBadInputs) {
+  SheetProps p;
+  test::Harness H(test::flat_sheet(2, 2, 0.01, 0, 0, Diagonals::kSame, p));
+  test::TestSpheres sp;
+  sp.add(0.01, 0.01, 0.0, 0.01);
+  EXPECT_THROW(sheet_contact_step(H.topo, H.sheet.view(), H.sheet.props, sp.view(), H.bp, 1e-6, H.params, H.slots,
+                                  H.work, H.res),
+               std::invalid_argument);  // broad phase not built
+  H.step(sp, 1e-6);
+  EXPECT_THROW(H.step(sp, -1.0), std::invalid_argument);
+  H.sheet.props[0].e_ti = 0.0;
+  EXPECT_THROW(H.step(sp, 1e-6), std::invalid_argument);
+  H.sheet.props[0].e_ti = 1e7;
+  H.sheet.props[0].delta_upper = 2.0;
+  EXPECT_THROW(H.step(sp, 1e-6), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace voidspan::dem
