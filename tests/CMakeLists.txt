@@ -26,6 +26,9 @@ voidspan_add_test_exe(voidspan_tests_dem
 # The sheet's fibre-membrane element (dem_fem/sheet/): unit and validation tests.
 voidspan_add_test_exe(voidspan_tests_sheet
   DIRS unit/sheet validation/sheet LIBS voidspan_dem_fem)
+# The particle-sheet contact (dem_fem/sheet/sheet_contact*).
+voidspan_add_test_exe(voidspan_tests_sheet_contact
+  DIRS unit/sheet_contact validation/sheet_contact LIBS voidspan_dem_fem)
 voidspan_add_test_exe(voidspan_tests_cli
   DIRS unit/cli LIBS voidspan_cli)
 
