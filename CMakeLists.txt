@@ -31,9 +31,16 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Optional: the calibrator's MPI evaluator (calibration/mpi_evaluator.h).
+find_package(MPI COMPONENTS CXX)
+option(VOIDSPAN_MPI "Build the MPI evaluator of the calibrator" ${MPI_CXX_FOUND})
+if(VOIDSPAN_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "VOIDSPAN_MPI is ON but no MPI C++ library was found (Debian: libopenmpi-dev)")
+endif()
 
 add_subdirectory(analytical)
 add_subdirectory(dem_fem)
+add_subdirectory(calibration)
 add_subdirectory(cli)
 
 if(VOIDSPAN_BUILD_TESTS)

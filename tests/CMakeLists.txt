@@ -25,6 +25,22 @@ voidspan_add_test_exe(voidspan_tests_dem
   DIRS unit/dem validation/dem regression/dem LIBS voidspan_dem_fem)
 voidspan_add_test_exe(voidspan_tests_cli
   DIRS unit/cli LIBS voidspan_cli)
+voidspan_add_test_exe(voidspan_tests_calibration
+  DIRS unit/calibration validation/calibration LIBS voidspan_calibration)
+
+# The MPI evaluator against the local one, with 1 and 3 ranks: the calibration must not
+# depend on the rank count (calibration/mpi_evaluator.h).
+if(VOIDSPAN_MPI)
+  add_executable(voidspan_mpi_calibration_check mpi/calibration/mpi_calibration_check.cpp)
+  target_include_directories(voidspan_mpi_calibration_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(voidspan_mpi_calibration_check PRIVATE voidspan_calibration voidspan_warnings)
+  foreach(ranks 1 3)
+    add_test(NAME calibration.mpi_ranks_${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+                     $<TARGET_FILE:voidspan_mpi_calibration_check>)
+    set_tests_properties(calibration.mpi_ranks_${ranks} PROPERTIES LABELS "unit;mpi" TIMEOUT 60)
+  endforeach()
+endif()
 
 # Tests through the real executable (every data/examples/*.json, bad inputs, outputs).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
