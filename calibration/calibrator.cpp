@@ -29,9 +29,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Floor of the polish's trust radius: below 1e-4 of a box side (0.05 % of k_n over
 // its two decades) no triaxial target is resolvable, whatever the noise.
 constexpr double kXtolFloor = 1e-4;
-// A surrogate whose fit explains less than 80 % of a target's variance over the DOE
-// is not trusted to place the start point; the best observed point is used instead.
-constexpr double kSurrogateMinR2 = 0.8;
+// A surrogate whose residuals over the data exceed this many combined uncertainties
+// sqrt(s^2 + sigma^2) of a single run, for any target, is not trusted to place the
+// start point; the best observed point is used instead. (Not R^2: a target that does
+// not vary over the box, e.g. nu with alpha fixed, has a low R^2 and a perfect fit.)
+constexpr double kSurrogateMaxMisfit = 3.0;
 // A parameter whose 95 % CI is at least as wide as the box is not determined by the
 // targets (calibration.md §4.3: tiny sensitivity or a degenerate Jacobian).
 constexpr double kUndeterminedHalfWidth = 0.5;
@@ -136,6 +138,7 @@ class Pipeline {
                             " fitted parameters: some parameters cannot be determined");
     s_.fit_seeds = fit_seeds_;
     s_.verify_seeds = seeds_.fresh;
+    for (const TargetDef& d : targets.targets()) in_log_.push_back(is_modulus(d.name));
   }
 
   CalibrationSummary run() {
@@ -158,7 +161,7 @@ class Pipeline {
     h.theta = space_.to_physical(u);
     h.seeds = p.seeds;
     h.seeds_ok = p.seeds_ok;
-    h.objective = p.seeds_ok > 0 ? targets_.objective(p.mean, noise_.sigma, p.seeds_ok) : kNaN;
+    h.objective = p.seeds_ok > 0 ? targets_.objective(p.mean, sigma_, p.seeds_ok) : kNaN;
     h.means = p.mean;
     h.runs_used = ledger_.used();
     s_.history.push_back(std::move(h));
@@ -204,10 +207,24 @@ class Pipeline {
     const auto runs = extract_all(targets_, ledger_.run(jobs));
     const auto half = runs.begin() + opt_.noise_seeds;
     const std::vector<std::optional<std::vector<double>>> at_centre(runs.begin(), half), at_offset(half, runs.end());
-    noise_ = estimate_noise(at_centre, at_offset, t_);
+    // Moduli in log: their noise is relative, and the two points differ in modulus by
+    // the offset's factor in kappa; pooled in Pa, the stiffer point would dominate.
+    auto in_scale = [this](std::vector<std::optional<std::vector<double>>> v) {
+      for (auto& r : v)
+        for (std::size_t i = 0; r && i < t_; ++i) {
+          if (!in_log_[i]) continue;
+          if ((*r)[i] <= 0.0) r.reset();  // a non-positive modulus is no usable run
+          else (*r)[i] = std::log((*r)[i]);
+        }
+      return v;
+    };
+    noise_ = estimate_noise(in_scale(at_centre), in_scale(at_offset), t_);
+    sigma_ = noise_.sigma;
+    for (std::size_t i = 0; i < t_; ++i)
+      if (in_log_[i]) sigma_[i] *= std::fabs(targets_.targets()[i].value);  // relative -> Pa at the target
 
     const int m = opt_.crn_seeds;
-    variances_ = targets_.variances(noise_.sigma, m);
+    variances_ = targets_.variances(sigma_, m);
     // Polish tolerances from the noise (calibration.md §4.2 rule 2). xtol: the unit
     // distance over which the most sensitive target changes by the noise of a CRN
     // difference (sensitivity measured along the phase-A diagonal).
@@ -217,7 +234,8 @@ class Pipeline {
       const double sd = crn_difference_sd(noise_.sigma[i], noise_.rho[i], m);
       const double slope = std::fabs(noise_.diagonal_change[i]) / diagonal;
       if (slope > 0.0) resolution = std::min(resolution, sd / slope);
-      const double a = std::sqrt(targets_.targets()[i].weight / variances_[i]) * sd;
+      const double to_abs = in_log_[i] ? std::fabs(targets_.targets()[i].value) : 1.0;
+      const double a = std::sqrt(targets_.targets()[i].weight / variances_[i]) * sd * to_abs;
       sum_a2 += a * a;
     }
     s_.xtol_abs = std::isfinite(resolution) ? std::clamp(resolution, kXtolFloor, 0.5 * opt_.initial_step)
@@ -235,15 +253,15 @@ class Pipeline {
       tr.target = d.value;
       tr.tolerance = d.tolerance;
       tr.weight = d.weight;
-      tr.noise_sigma = noise_.sigma[i];
+      tr.noise_sigma = sigma_[i];
       tr.crn_correlation = noise_.rho[i];
       s_.targets.push_back(tr);
     }
     const PointResult pc = aggregate(t_, at_centre), po = aggregate(t_, at_offset);
     record("noise", centre, pc);
     record("noise", offset, po);
-    observed_.push_back({centre, pc.seeds_ok ? targets_.objective(pc.mean, noise_.sigma, pc.seeds_ok) : kInf});
-    observed_.push_back({offset, po.seeds_ok ? targets_.objective(po.mean, noise_.sigma, po.seeds_ok) : kInf});
+    observed_.push_back({centre, pc.seeds_ok ? targets_.objective(pc.mean, sigma_, pc.seeds_ok) : kInf});
+    observed_.push_back({offset, po.seeds_ok ? targets_.objective(po.mean, sigma_, po.seeds_ok) : kInf});
     for (std::size_t k = 0; k < runs.size(); ++k)
       if (runs[k]) add_surrogate_point(jobs[k].unit, *runs[k]);
   }
@@ -266,7 +284,7 @@ class Pipeline {
         record("doe", pts[k], aggregate(t_, {runs[k]}));
         if (!runs[k]) continue;
         add_surrogate_point(pts[k], *runs[k]);
-        observed_.push_back({pts[k], targets_.objective(*runs[k], noise_.sigma, 1)});
+        observed_.push_back({pts[k], targets_.objective(*runs[k], sigma_, 1)});
       }
       s_.start_point = "doe_best";
     }
@@ -279,11 +297,10 @@ class Pipeline {
   void surrogate_start() {
     std::vector<QuadraticSurface> rs;
     std::vector<bool> in_log(t_, false);
+    bool trusted = true;
     for (std::size_t i = 0; i < t_; ++i) {
-      // Moduli scale with k_n (E ~ kappa), whose unit coordinate is log kappa: their
-      // log is near-linear in the box where the modulus itself is exponential.
-      const std::string& name = targets_.targets()[i].name;
-      in_log[i] = (name == "E50" || name == "E_initial") &&
+      // Moduli are exponential along the log-kappa axis, their log near-linear.
+      in_log[i] = in_log_[i] &&
                   std::all_of(surrogate_y_.begin(), surrogate_y_.end(), [i](const auto& v) { return v[i] > 0.0; });
       std::vector<double> y;
       for (const auto& v : surrogate_y_) y.push_back(in_log[i] ? std::log(v[i]) : v[i]);
@@ -291,13 +308,18 @@ class Pipeline {
       if (!fit) return;  // too few distinct points: keep the best observed point
       rs.push_back(*fit);
       s_.surrogate_r2.push_back(fit->r_squared());
+      // In log the residual is relative: compare with the relative uncertainty.
+      const TargetDef& d = targets_.targets()[i];
+      const double scale = in_log[i] ? std::fabs(d.value) : 1.0;
+      const double single = std::hypot(d.tolerance, sigma_[i]) / scale;
+      trusted = trusted && fit->rms_residual() <= kSurrogateMaxMisfit * single;
     }
-    if (*std::min_element(s_.surrogate_r2.begin(), s_.surrogate_r2.end()) < kSurrogateMinR2) return;
+    if (!trusted) return;
 
     Objective j_surrogate = [&](const std::vector<double>& u) {
       std::vector<double> y(t_);
       for (std::size_t i = 0; i < t_; ++i) y[i] = in_log[i] ? std::exp(rs[i](u)) : rs[i](u);
-      return targets_.objective(y, noise_.sigma, opt_.crn_seeds);
+      return targets_.objective(y, sigma_, opt_.crn_seeds);
     };
     // Multistart from every observed point: the surrogate is cheap, and J of a
     // quadratic per target can have several minima.
@@ -360,7 +382,7 @@ class Pipeline {
           best_by_point_.push_back(best_j_);
           return 2.0 * worst;  // failed point: worse than anything seen, deterministic
         }
-        const double j = targets_.objective(p.mean, noise_.sigma, m);
+        const double j = targets_.objective(p.mean, sigma_, m);
         worst = std::max(worst, j);
         if (j < best_j_) best_j_ = j, best_u_ = u, best_point_ = p;
         best_by_point_.push_back(best_j_);
@@ -518,7 +540,9 @@ class Pipeline {
   std::vector<std::uint64_t> fit_seeds_;
   CalibrationSummary s_;
 
-  NoiseEstimate noise_;
+  std::vector<bool> in_log_;          // per target: a modulus (noise and surrogate in log)
+  NoiseEstimate noise_;               // phase A, moduli in log
+  std::vector<double> sigma_;         // seed noise per target in its own unit (moduli at the target)
   std::vector<double> variances_;
   std::vector<std::pair<std::vector<double>, double>> observed_;  // (u, J) of A and B points
   std::vector<std::vector<double>> surrogate_u_, surrogate_y_;    // single runs

@@ -1,5 +1,7 @@
 #include "calibration/response_surface.h"
 
+#include <cmath>
+
 #include "calibration/least_squares.h"
 
 namespace voidspan::calib {
@@ -33,6 +35,7 @@ std::optional<QuadraticSurface> QuadraticSurface::fit(const std::vector<std::vec
     ss_tot += (y[i] - mean) * (y[i] - mean);
   }
   s.r2_ = ss_tot > 0.0 ? 1.0 - ss_res / ss_tot : 1.0;
+  s.rms_ = std::sqrt(ss_res / static_cast<double>(y.size()));
   return s;
 }
 

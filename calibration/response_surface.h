@@ -22,11 +22,14 @@ class QuadraticSurface {
   double operator()(const std::vector<double>& u) const;
   /// Coefficient of determination on the fitted data (1 when y is constant and fitted exactly).
   double r_squared() const { return r2_; }
+  /// Root-mean-square residual on the fitted data.
+  double rms_residual() const { return rms_; }
 
  private:
   static void basis(const std::vector<double>& u, std::vector<double>& row);
   std::vector<double> coef_;
   double r2_ = 0.0;
+  double rms_ = 0.0;
 };
 
 }  // namespace voidspan::calib

@@ -28,6 +28,8 @@ TargetSet::TargetSet(std::vector<TargetDef> defs) : defs_(std::move(defs)) {
   }
 }
 
+bool is_modulus(const std::string& target_name) { return target_name == "E50" || target_name == "E_initial"; }
+
 bool TargetSet::uses(const std::string& output) const {
   return std::any_of(defs_.begin(), defs_.end(), [&](const TargetDef& t) { return t.name == output; });
 }

@@ -20,6 +20,10 @@ namespace voidspan::calib {
 inline constexpr std::array<const char*, 6> kTargetOutputs = {"phi_peak", "phi_residual", "E50",
                                                               "E_initial", "nu", "psi_peak"};
 
+/// Moduli (E50, E_initial): k_n scales them and their seed noise is relative, so the
+/// calibrator measures their noise and fits their surrogate in log.
+bool is_modulus(const std::string& target_name);
+
 struct TargetDef {
   std::string name;        ///< one of kTargetOutputs
   double value = 0.0;      ///< y* (SI: rad, Pa, -)
