@@ -168,15 +168,15 @@ class Pipeline {
   }
 
   /// CRN means over S at each point, as one batch. A failed run is retried once with
-  /// the reserve seed of its CRN slot when `allowance` runs permit; a point is ok only
-  /// with all m seeds (a mean over fewer seeds is not comparable under CRN).
-  std::vector<PointResult> sample_crn(const std::vector<std::vector<double>>& points, int allowance) {
+  /// the reserve seed of its CRN slot if the budget still holds `keep` runs for the
+  /// later phases after the retries. A point is ok only with all m seeds: a mean over
+  /// fewer seeds is not comparable under CRN.
+  std::vector<PointResult> sample_crn(const std::vector<std::vector<double>>& points, int keep) {
     const std::size_t m = fit_seeds_.size();
     std::vector<RunJob> jobs;
     for (const auto& u : points)
       for (const std::uint64_t s : fit_seeds_) jobs.push_back({u, s});
     auto runs = extract_all(targets_, ledger_.run(jobs));
-    allowance -= static_cast<int>(jobs.size());  // upper bound of what was spent
 
     std::vector<RunJob> retry;
     std::vector<std::size_t> slot;
@@ -185,7 +185,7 @@ class Pipeline {
         retry.push_back({jobs[k].unit, seeds_.reserve[k % m]});
         slot.push_back(k);
       }
-    if (!retry.empty() && ledger_.cost(retry) <= std::max(allowance, 0)) {
+    if (!retry.empty() && ledger_.cost(retry) <= ledger_.remaining() - keep) {
       const auto again = extract_all(targets_, ledger_.run(retry));
       for (std::size_t r = 0; r < retry.size(); ++r) runs[slot[r]] = again[r];
     }
@@ -346,7 +346,8 @@ class Pipeline {
 
   // ---- phase D ------------------------------------------------------------------
 
-  int polish_allowance() const { return ledger_.remaining() - plan_.jacobian_runs - plan_.verify_runs; }
+  /// Runs the polish must leave for the phases after it.
+  int after_polish() const { return plan_.jacobian_runs + plan_.verify_runs; }
 
   /// The ftol rule, applied here rather than by NLopt: NLopt's BOBYQA stops at the
   /// first new best that improves by less than ftol_abs, and with a noisy J a single
@@ -371,11 +372,11 @@ class Pipeline {
       try {
         std::vector<RunJob> jobs;
         for (const std::uint64_t s : fit_seeds_) jobs.push_back({u, s});
-        if (ledger_.cost(jobs) > polish_allowance()) {
+        if (ledger_.cost(jobs) > ledger_.remaining() - after_polish()) {
           budget_stop = true;
           throw nlopt::forced_stop();
         }
-        const PointResult p = sample_crn({u}, polish_allowance()).front();
+        const PointResult p = sample_crn({u}, after_polish()).front();
         record("polish", u, p);
         ++s_.polish_points;
         if (!p.ok) {
@@ -468,7 +469,7 @@ class Pipeline {
       if (!c.lo_is_base) points.push_back(c.lo);
       if (!c.hi_is_base) points.push_back(c.hi);
     }
-    const std::vector<PointResult> res = sample_crn(points, ledger_.remaining());
+    const std::vector<PointResult> res = sample_crn(points, 0);  // the last phase: retries may take the rest
     std::size_t k = 0;
     s_.jacobian.assign(t_, std::vector<double>(n_, kNaN));
     for (std::size_t j = 0; j < n_; ++j) {

@@ -54,7 +54,10 @@ std::vector<EvalOutcome> RunLedger::run(const std::vector<RunJob>& jobs) {
     to_run.push_back(i);
   }
   for (const auto& k : keys)
-    if (!used_.count(k) && !scheduled.count(k) && used_.insert(k).second) ++replayed_;
+    if (!used_.count(k) && !scheduled.count(k) && used_.insert(k).second) {
+      ++replayed_;
+      failed_ += !store_.find(k)->outcome.ok;
+    }
 
   if (!to_run.empty()) {
     std::vector<EvalRequest> requests;
@@ -79,14 +82,13 @@ std::vector<EvalOutcome> RunLedger::run(const std::vector<RunJob>& jobs) {
     for (const std::size_t i : to_run) {
       used_.insert(keys[i]);
       ++executed_;
+      failed_ += !store_.find(keys[i])->outcome.ok;
     }
   }
 
   std::vector<EvalOutcome> out;
   out.reserve(jobs.size());
   for (const std::string& k : keys) out.push_back(store_.find(k)->outcome);
-  failed_ = 0;
-  for (const std::string& k : used_) failed_ += !store_.find(k)->outcome.ok;
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -223,6 +224,28 @@ TEST(Calibrator, ResumeAfterAKillReplaysTheStoreAndEndsWithTheSameAnswer) {
   EXPECT_EQ(again.runs_executed, 0);
   EXPECT_EQ(again.objective, reference.objective);
   std::filesystem::remove_all(dir);
+}
+
+TEST(Calibrator, FailedRunsAreRetriedWithReserveSeedsAndCounted) {
+  // One run in ten fails (by a hash of seed and theta, so a retry with the reserve
+  // seed usually succeeds), as a DEM run that misses its porosity would.
+  const SyntheticTriaxial model;
+  auto flaky = [&model](const EvalRequest& r) {
+    if (SyntheticTriaxial::normal(r.seed ^ std::bit_cast<std::uint64_t>(r.theta_physical[2])) > 1.2816)
+      throw RunFailure("porosity not reached");
+    return model(r);
+  };
+  LocalEvaluator ev(flaky, 2);
+  EvalStore store;
+  const CalibrationSummary s =
+      Calibrator(model.space(), TargetSet(model.targets_at(model.true_theta())), options(), ev, store).run();
+  EXPECT_GT(s.runs_failed, 0);
+  EXPECT_LE(s.triaxial_runs, kBudget);
+  for (std::size_t p = 0; p < 3; ++p) {
+    EXPECT_LE(s.parameters[p].ci_low, model.true_theta()[p]) << s.parameters[p].name;
+    EXPECT_GE(s.parameters[p].ci_high, model.true_theta()[p]) << s.parameters[p].name;
+  }
+  std::printf("[failures] %d of %d runs failed, status %s\n", s.runs_failed, s.triaxial_runs, s.status.c_str());
 }
 
 TEST(Calibrator, BudgetAndOptionErrorsNameTheField) {
