@@ -305,7 +305,10 @@ class Pipeline {
       std::vector<double> y;
       for (const auto& v : surrogate_y_) y.push_back(in_log[i] ? std::log(v[i]) : v[i]);
       const auto fit = QuadraticSurface::fit(surrogate_u_, y);
-      if (!fit) return;  // too few distinct points: keep the best observed point
+      if (!fit) {  // too few distinct points: keep the best observed point
+        s_.surrogate_r2.clear();
+        return;
+      }
       rs.push_back(*fit);
       s_.surrogate_r2.push_back(fit->r_squared());
       // In log the residual is relative: compare with the relative uncertainty.
