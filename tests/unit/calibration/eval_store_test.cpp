@@ -14,13 +14,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("voidspan_store_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / (name + ".jsonl");
-  fs::remove(p);
-  return p;
-}
+/// A store file in a fresh directory, removed with the directory at scope end.
+class Scratch {
+ public:
+  explicit Scratch(const std::string& name)
+      : dir_(fs::temp_directory_path() / ("voidspan_store_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  ~Scratch() { fs::remove_all(dir_); }
+  fs::path file() const { return dir_ / kStoreFileName; }
+
+ private:
+  fs::path dir_;
+};
 
 StoreRecord sample(std::uint64_t seed, double u) {
   StoreRecord r;
@@ -39,7 +46,8 @@ StoreRecord sample(std::uint64_t seed, double u) {
 }
 
 TEST(EvalStore, RecordsRoundTripBitwise) {
-  const fs::path p = scratch("roundtrip");
+  const Scratch scratch("roundtrip");
+  const fs::path p = scratch.file();
   {
     EvalStore s(p.string(), StoreMode::overwrite);
     for (int k = 0; k < 3; ++k) s.append(sample(100 + k, 0.1 * k));
@@ -65,7 +73,8 @@ TEST(EvalStore, RecordsRoundTripBitwise) {
 }
 
 TEST(EvalStore, TruncatedLastLineIsIgnoredWithAWarningAndCutOff) {
-  const fs::path p = scratch("truncated");
+  const Scratch scratch("truncated");
+  const fs::path p = scratch.file();
   {
     EvalStore s(p.string(), StoreMode::overwrite);
     s.append(sample(1, 0.1));
@@ -90,7 +99,8 @@ TEST(EvalStore, TruncatedLastLineIsIgnoredWithAWarningAndCutOff) {
 }
 
 TEST(EvalStore, DamageBeforeTheLastLineIsAnError) {
-  const fs::path p = scratch("damaged");
+  const Scratch scratch("damaged");
+  const fs::path p = scratch.file();
   std::ofstream(p) << encode_record(sample(1, 0.1)) << "\n{\"key\": oops\n" << encode_record(sample(2, 0.2)) << "\n";
   EXPECT_THROW(EvalStore(p.string(), StoreMode::resume), std::runtime_error);
   EvalStore fresh(p.string(), StoreMode::overwrite);
