@@ -14,6 +14,28 @@ option(VOIDSPAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(VOIDSPAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VOIDSPAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
+# What the build assumes about the CPU (`voidspan --version` says it too): no -march, so
+# the compiler's baseline for the target; on x86-64 the contact kernels are also compiled
+# as AVX-512 / AVX2 clones that the CPU picks from at load time (dem_fem/model/simd_clones.h,
+# which also needs GCC or Clang and ELF). Other CPUs run the baseline code.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(VOIDSPAN_SIMD_CLONES_DEFAULT ON)
+else()
+  set(VOIDSPAN_SIMD_CLONES_DEFAULT OFF)
+endif()
+option(VOIDSPAN_SIMD_CLONES "Compile the contact kernels as x86-64 AVX-512/AVX2/baseline clones" ${VOIDSPAN_SIMD_CLONES_DEFAULT})
+if(VOIDSPAN_SIMD_CLONES)
+  set(VOIDSPAN_CPU_NOTE "SIMD clones avx512f, avx2, default (picked at load time)")
+else()
+  set(VOIDSPAN_CPU_NOTE "no SIMD clones (baseline code only)")
+endif()
+set(VOIDSPAN_ISA_NOTE "no -march (the compiler's baseline ISA)")
+if(CMAKE_CXX_FLAGS MATCHES "-m(arch|cpu)=[^ ]+")
+  set(VOIDSPAN_ISA_NOTE "${CMAKE_MATCH_0} from CMAKE_CXX_FLAGS")
+endif()
+message(STATUS "voidspan: target ${CMAKE_SYSTEM_PROCESSOR}, ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, "
+               "${VOIDSPAN_ISA_NOTE}; ${VOIDSPAN_CPU_NOTE}")
+
 # Project-wide warning and sanitizer flags, applied through one interface target so
 # that third-party headers are not affected.
 add_library(voidspan_warnings INTERFACE)

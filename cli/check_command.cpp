@@ -2,11 +2,13 @@
 #include <iostream>
 
 #include "commands.h"
+#include "dem_fem/model/cpu_target.h"
 #include "version.h"
 
 namespace voidspan::cli {
 
-std::string version_string() { return std::string("voidspan ") + kVersion; }
+// The version and what the build assumed about the CPU (a bug report then says both).
+std::string version_string() { return std::string("voidspan ") + kVersion + " (" + dem::cpu_target_summary() + ")"; }
 
 Json resolve_any_config(const Json& doc, const std::string& source) {
   auto it = doc.find("kind");

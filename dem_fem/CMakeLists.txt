@@ -10,6 +10,9 @@ if(VOIDSPAN_DEM_SOURCES)
   # they change no result bit. No FMA contraction: the SIMD clones of the contact kernels
   # (model/simd_clones.h) must round exactly as the baseline build does.
   target_compile_options(voidspan_dem_fem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
+  if(NOT VOIDSPAN_SIMD_CLONES)
+    target_compile_definitions(voidspan_dem_fem PRIVATE VOIDSPAN_NO_SIMD_CLONES)
+  endif()
 else()
   add_library(voidspan_dem_fem INTERFACE)
   target_include_directories(voidspan_dem_fem INTERFACE ${PROJECT_SOURCE_DIR})

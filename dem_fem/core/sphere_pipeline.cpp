@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "dem_fem/core/block_partition.h"
+#include "dem_fem/core/cpu_relax.h"
 #include "dem_fem/core/simulation_state.h"
 
 namespace voidspan::dem {
@@ -19,7 +20,7 @@ namespace {
 /// than cores).
 void wait_for(const std::atomic<std::int64_t>& flag, std::int64_t epoch) {
   for (int spins = 0; flag.load(std::memory_order_acquire) < epoch; ++spins) {
-    if (spins < 4096) __builtin_ia32_pause();
+    if (spins < 4096) cpu_relax();
     else std::this_thread::yield();
   }
 }
