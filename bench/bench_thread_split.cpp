@@ -81,6 +81,11 @@ void report(const std::string& bed, dem::Simulation& sim, bool detail) {
     const std::vector<std::size_t> first = bench::apply_kpart_order(s, k);
     for (int nt : counts)
       if (nt <= k) bench::print_summary_row(bed, std::to_string(k) + "-part", nt, bench::thread_split(s, nt, bench::part_split(first)));
+    if (detail) {
+      std::printf("\n%s, %d-part order, %d threads:\n\n", bed.c_str(), k, k);
+      bench::print_thread_rows(bench::thread_split(s, k, bench::part_split(first)));
+      std::printf("\n");
+    }
   }
   dem::restore_snapshot(sim, snapshot);
 }
