@@ -6,13 +6,25 @@
 #   scene_cases.cmake   scene examples, simulate runs, invalid scenes (scenes/)
 # A new case is one voidspan_cli_test() call (or one file picked up by a glob).
 
+# The executable the cases run: in a cross build (cmake/toolchain-aarch64.cmake) a
+# wrapper that runs it through CMAKE_CROSSCOMPILING_EMULATOR, which ctest applies only
+# to commands that are targets, not to what a cmake -P script starts.
+set(VOIDSPAN_EXE $<TARGET_FILE:voidspan>)
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/voidspan_emulated.sh
+       CONTENT "#!/bin/sh\nexec ${emulator} \"$<TARGET_FILE:voidspan>\" \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(VOIDSPAN_EXE ${CMAKE_CURRENT_BINARY_DIR}/voidspan_emulated.sh)
+endif()
+
 # voidspan_cli_test(NAME EXIT code ARGS a b ... [CLEAN dir] [ERR re ...] [OUT re ...]
 #                   [KEYS k ...] [EQUAL path=v ...] [RANGE path=lo:hi ...] [FILES f ...]
 #                   [ABSENT f ...] [FILE_REGEX f=re ...] [ENV VAR=v ...])
 # Lists are passed to the driver joined with "|", so no value may contain "|" or ";".
 function(voidspan_cli_test name)
   cmake_parse_arguments(T "" "EXIT;CLEAN" "ARGS;ERR;OUT;KEYS;EQUAL;RANGE;FILES;ABSENT;FILE_REGEX;ENV" ${ARGN})
-  set(defs -DEXE=$<TARGET_FILE:voidspan> -DEXPECT_EXIT=${T_EXIT})
+  set(defs -DEXE=${VOIDSPAN_EXE} -DEXPECT_EXIT=${T_EXIT})
   if(T_CLEAN)
     list(APPEND defs -DCLEAN_DIR=${T_CLEAN})
   endif()

@@ -87,14 +87,14 @@ voidspan_scene_test(fail_coincident_nan EXIT 1 ARGS simulate ${s}/fail_coinciden
                     ERR "simulation failed: .*step")
 
 add_test(NAME scene_checkpoint_round_trip
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:voidspan> -DSCENE=${s}/good_two_spheres.json
+         COMMAND ${CMAKE_COMMAND} -DEXE=${VOIDSPAN_EXE} -DSCENE=${s}/good_two_spheres.json
                  -DWORK=${VOIDSPAN_SCENE_OUT}/checkpoint -P ${CMAKE_CURRENT_LIST_DIR}/checkpoint_case.cmake)
 set_tests_properties(scene_checkpoint_round_trip PROPERTIES LABELS "cli" TIMEOUT 120)
 
 # A resolved config (check output, simulate's resolved_config.json) reads back as itself.
 foreach(stem settle_small_scene clusters_small_scene)
   add_test(NAME scene_resolved_round_trip_${stem}
-           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:voidspan> -DSCENE=${PROJECT_SOURCE_DIR}/data/examples/${stem}.json
+           COMMAND ${CMAKE_COMMAND} -DEXE=${VOIDSPAN_EXE} -DSCENE=${PROJECT_SOURCE_DIR}/data/examples/${stem}.json
                    -DWORK=${VOIDSPAN_SCENE_OUT}/round_trip_${stem} -P ${CMAKE_CURRENT_LIST_DIR}/scene_round_trip_case.cmake)
   set_tests_properties(scene_resolved_round_trip_${stem} PROPERTIES LABELS "cli" TIMEOUT 240)
 endforeach()
