@@ -3,7 +3,7 @@
 #
 #   cmake -S . -B build-aarch64 -DCMAKE_TOOLCHAIN_FILE=cmake/toolchain-aarch64.cmake -DCMAKE_BUILD_TYPE=Release
 #   cmake --build build-aarch64 -j2
-#   ctest --test-dir build-aarch64 -L unit -j2 --output-on-failure
+#   ctest --test-dir build-aarch64 -j2 --output-on-failure     (unit tests and CLI cases, through qemu)
 #
 # Needs g++-aarch64-linux-gnu, qemu-user-static and the arm64 libraries (Debian
 # multiarch: `dpkg --add-architecture arm64`). Debian's libgsl-dev cannot be installed
