@@ -5,73 +5,48 @@
 #include <algorithm>
 #include <cmath>
 #include <charconv>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace voidspan::cli {
 
-void ConfigErrors::add(std::string pointer, std::string message) {
-  errors_.push_back({std::move(pointer), std::move(message)});
-}
-
 std::string ConfigErrors::format(const std::string& source) const {
   std::ostringstream out;
-  out << source << ": " << errors_.size() << (errors_.size() == 1 ? " error" : " errors") << '\n';
-  for (const auto& e : errors_) {
-    out << "  " << (e.pointer.empty() ? std::string("(document)") : e.pointer) << ": "
-        << e.message << '\n';
+  out << source << ": " << size() << (size() == 1 ? " error" : " errors") << '\n';
+  for (const auto& e : all()) {
+    out << "  " << (e.pointer.empty() ? std::string("(document)") : e.pointer) << ": " << e.message << '\n';
   }
   return out.str();
 }
 
 void ConfigErrors::throw_if_any(const std::string& source) const {
-  if (!errors_.empty()) throw InputError(format(source));
-}
-
-std::string format_number(double v) {
-  if (std::isnan(v)) return "NaN";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
-
-bool NumberRule::accepts(double v) const {
-  if (!std::isfinite(v)) return false;
-  if (integer && std::floor(v) != v) return false;
-  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
-  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
-  return true;
-}
-
-std::string NumberRule::describe() const {
-  const bool has_lo = std::isfinite(lo);
-  const bool has_hi = std::isfinite(hi);
-  std::string what = integer ? "a whole number" : "a finite number";
-  if (has_lo && has_hi) {
-    return "must be " + (integer ? what + " " : std::string()) + "in " + (lo_open ? "(" : "[") +
-           format_number(lo) + ", " + format_number(hi) + (hi_open ? ")" : "]");
-  }
-  if (has_lo) return "must be " + what + (lo_open ? " > " : " >= ") + format_number(lo);
-  if (has_hi) return "must be " + what + (hi_open ? " < " : " <= ") + format_number(hi);
-  return "must be " + what;
+  if (!empty()) throw InputError(format(source));
 }
 
 namespace {
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-    }
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
+/// `a` is `b` or an object/array above it ("/walls/0" above "/walls/0/max_m/1").
+bool at_or_above(const std::string& a, const std::string& b) {
+  return b.compare(0, a.size(), a) == 0 && (b.size() == a.size() || b[a.size()] == '/');
 }
+
+}  // namespace
+
+bool ConfigErrors::covers(const std::string& pointer) const {
+  auto related = [&](const std::string& p) { return at_or_above(p, pointer) || at_or_above(pointer, p); };
+  return std::any_of(all().begin(), all().end(), [&](const ConfigError& e) { return related(e.pointer); }) ||
+         std::any_of(unread_.begin(), unread_.end(), related);
+}
+
+void ConfigErrors::add_problems(const std::vector<dem::FieldProblem>& problems) {
+  std::vector<dem::FieldProblem> fresh;
+  for (const auto& p : problems)
+    if (!covers(p.pointer)) fresh.push_back(p);
+  for (auto& p : fresh) add(std::move(p.pointer), std::move(p.message));
+}
+
+namespace {
 
 std::string type_name(const Json& v) {
   switch (v.type()) {
@@ -93,39 +68,18 @@ std::string show(const Json& v) {
   return s;
 }
 
-std::string unit_suffix(const std::string& unit) { return unit.empty() ? "" : " " + unit; }
+std::string in_unit(const std::string& unit) { return unit.empty() ? "" : " in " + unit; }
 
-std::string join_choices(const std::vector<std::string>& choices) {
-  std::string s;
-  for (std::size_t i = 0; i < choices.size(); ++i) {
-    if (i) s += i + 1 == choices.size() ? " or " : ", ";
-    s += '"' + choices[i] + '"';
-  }
-  return s;
+/// What a missing key should have been: "must be a finite number > 0 kN/m", or for a
+/// value any number will do (its range is a validator's), "a number in m".
+std::string requirement(const NumberRule& rule, const std::string& unit) {
+  const std::string d = rule.describe();
+  if (d != NumberRule{-NumberRule::kInf, NumberRule::kInf, false, false, rule.integer}.describe())
+    return d + (unit.empty() ? "" : " " + unit);
+  return (rule.integer ? "a whole number" : "a number") + in_unit(unit);
 }
 
 }  // namespace
-
-std::optional<std::string> did_you_mean(const std::string& key,
-                                        const std::vector<std::string>& candidates) {
-  std::optional<std::string> best;
-  std::size_t best_d = std::numeric_limits<std::size_t>::max();
-  for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(key, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
-  }
-  // Accept up to a third of the key length in edits (at least 2): catches typos
-  // and unit-suffix slips ("height" vs "height_m") without absurd suggestions.
-  const std::size_t allowed = std::max<std::size_t>(2, key.size() / 3);
-  if (best && best_d <= allowed) return best;
-  // A known key that contains the typed one (a missing unit suffix) is also a good hint.
-  for (const auto& c : candidates)
-    if (key.size() >= 3 && c.rfind(key, 0) == 0) return c;
-  return std::nullopt;
-}
 
 ObjectReader::ObjectReader(const Json* node, std::string pointer, ConfigErrors& errors,
                            Json& resolved)
@@ -164,18 +118,16 @@ double ObjectReader::number(const std::string& key, const std::string& unit,
                             const NumberRule& rule) {
   mark_known(key);
   const Json* v = find(key);
-  if (!v) {
-    errors_.add(child_pointer(key), "is required (" + rule.describe() + unit_suffix(unit) + ")");
+  if (!v || v->is_null()) {  // null = absent, for a required key too
+    errors_.add(child_pointer(key), "is required (" + requirement(rule, unit) + ")");
     return std::numeric_limits<double>::quiet_NaN();
   }
   if (!v->is_number()) {
-    wrong_type(key, "a number" + (unit.empty() ? std::string() : " in " + unit), *v);
+    wrong_type(key, "a number" + in_unit(unit), *v);
     return std::numeric_limits<double>::quiet_NaN();
   }
   const double x = v->get<double>();
-  if (!rule.accepts(x)) {
-    errors_.add(child_pointer(key), rule.describe() + unit_suffix(unit) + ", got " + format_number(x));
-  }
+  errors_.number(child_pointer(key), x, rule, unit);
   resolved_[key] = x;
   return x;
 }
@@ -206,8 +158,7 @@ std::optional<double> ObjectReader::nullable_number(const std::string& key, cons
                                                     const std::string& null_meaning) {
   if (!present(key)) {
     mark_known(key);
-    errors_.add(child_pointer(key), "is required (" + rule.describe() + unit_suffix(unit) +
-                                        ", or null for " + null_meaning + ")");
+    errors_.add(child_pointer(key), "is required (" + requirement(rule, unit) + ", or null for " + null_meaning + ")");
     return std::nullopt;
   }
   if (find(key)->is_null()) {
@@ -218,19 +169,35 @@ std::optional<double> ObjectReader::nullable_number(const std::string& key, cons
   return number(key, unit, rule);
 }
 
-long long ObjectReader::integer(const std::string& key, const NumberRule& rule,
-                                long long default_value) {
+long long ObjectReader::integer(const std::string& key, const NumberRule& rule) {
   NumberRule r = rule;
   r.integer = true;
+  const double x = number(key, "", r);
+  if (!r.accepts(x)) return 0;  // reported; a whole number outside `rule` may not fit the C++ type
+  resolved_[key] = static_cast<long long>(x);
+  return static_cast<long long>(x);
+}
+
+long long ObjectReader::integer(const std::string& key, const NumberRule& rule, long long default_value) {
   if (!given(key)) {
     mark_known(key);
     resolved_[key] = default_value;
     return default_value;
   }
-  const double x = number(key, "", r);
-  if (!r.accepts(x)) return default_value;
-  resolved_[key] = static_cast<long long>(x);
-  return static_cast<long long>(x);
+  const std::size_t before = errors_.size();
+  const long long n = integer(key, rule);
+  return errors_.size() == before ? n : default_value;
+}
+
+std::optional<long long> ObjectReader::optional_integer(const std::string& key, const NumberRule& rule) {
+  if (!given(key)) {
+    mark_known(key);
+    resolved_[key] = nullptr;
+    return std::nullopt;
+  }
+  const std::size_t before = errors_.size();
+  const long long n = integer(key, rule);
+  return errors_.size() == before ? std::optional<long long>(n) : std::nullopt;
 }
 
 bool ObjectReader::boolean(const std::string& key, bool default_value) {
@@ -276,16 +243,16 @@ std::string ObjectReader::choice(const std::string& key, const std::vector<std::
   mark_known(key);
   const Json* v = find(key);
   if (!v) {
-    errors_.add(child_pointer(key), "is required (one of " + join_choices(choices) + ")");
+    errors_.add(child_pointer(key), "is required (one of " + dem::quoted_list(choices) + ")");
     return {};
   }
   if (!v->is_string()) {
-    wrong_type(key, "one of " + join_choices(choices), *v);
+    wrong_type(key, "one of " + dem::quoted_list(choices), *v);
     return {};
   }
   const std::string s = v->get<std::string>();
   if (std::find(choices.begin(), choices.end(), s) == choices.end()) {
-    std::string msg = "must be one of " + join_choices(choices) + ", got \"" + s + "\"";
+    std::string msg = "must be one of " + dem::quoted_list(choices) + ", got \"" + s + "\"";
     if (auto hint = did_you_mean(s, choices)) msg += " (did you mean \"" + *hint + "\"?)";
     errors_.add(child_pointer(key), msg);
     return {};
@@ -318,10 +285,91 @@ std::string ObjectReader::choice_or_number(const std::string& key,
   }
   if (v && !v->is_null() && !v->is_string()) {
     mark_known(key);
-    wrong_type(key, "one of " + join_choices(choices) + " or a number (" + rule.describe() + ")", *v);
+    wrong_type(key, "one of " + dem::quoted_list(choices) + " or a number (" + rule.describe() + ")", *v);
     return {};
   }
   return choice(key, choices, default_value);
+}
+
+std::optional<Vec3> ObjectReader::vec3(const std::string& key, const std::string& unit, const NumberRule& rule,
+                                       std::optional<Vec3> fallback) {
+  const Json* v = raw(key);
+  const std::string ptr = child_pointer(key);
+  const std::string what = std::string(rule.integer ? "an array of 3 whole numbers" : "an array of 3 numbers") + in_unit(unit);
+  if (!v || v->is_null()) {
+    if (!fallback) {
+      errors_.add(ptr, "is required (" + what + ")");
+      return std::nullopt;
+    }
+    resolved_[key] = *fallback;
+    return fallback;
+  }
+  if (!v->is_array() || v->size() != 3) {
+    errors_.add(ptr, "must be " + what + ", got " + show(*v));
+    return std::nullopt;
+  }
+  Vec3 out{};
+  bool ok = true;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Json& e = (*v)[i];
+    const std::string eptr = ptr + "/" + std::to_string(i);
+    if (!e.is_number()) {
+      errors_.add(eptr, std::string(rule.integer ? "must be a whole number" : "must be a number") + in_unit(unit) +
+                            ", got " + type_name(e) + " " + show(e));
+      ok = false;
+      continue;
+    }
+    out[i] = e.get<double>();
+    ok = errors_.number(eptr, out[i], rule, unit) && ok;
+  }
+  if (!ok) return std::nullopt;
+  resolved_[key] = out;
+  return out;
+}
+
+std::optional<ObjectReader::Box> ObjectReader::box(const std::string& min_key, const std::string& max_key,
+                                                   const std::string& unit, bool required) {
+  if (required) {
+    auto lo = vec3(min_key, unit, std::nullopt);
+    auto hi = vec3(max_key, unit, std::nullopt);
+    if (!lo || !hi) return std::nullopt;
+    return Box{*lo, *hi};
+  }
+  // null = absent (an automatic box), as a resolved config writes it.
+  const bool has_min = given(min_key), has_max = given(max_key);
+  mark_known(min_key);
+  mark_known(max_key);
+  resolved_[min_key] = nullptr;
+  resolved_[max_key] = nullptr;
+  if (has_min != has_max) {
+    errors_.add(pointer_, "give both \"" + min_key + "\" and \"" + max_key + "\" or neither");
+    return std::nullopt;
+  }
+  if (!has_min) return std::nullopt;
+  return box(min_key, max_key, unit, true);
+}
+
+void ObjectReader::for_each_object(const std::string& key, bool required,
+                                   const std::function<void(ObjectReader&, std::size_t)>& read) {
+  const auto items = array(key, required);
+  Json& slot = resolved_[key];
+  slot = Json::array();
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    slot.push_back(Json::object());
+    const std::string eptr = child_pointer(key) + "/" + std::to_string(i);
+    if (items[i]->is_object()) {
+      ObjectReader r(items[i], eptr, errors_, slot.back());
+      read(r, i);
+      r.finish();
+      continue;
+    }
+    errors_.add(eptr, "must be an object, got " + type_name(*items[i]) + " " + show(*items[i]));
+    errors_.mark_unread(eptr);
+    ConfigErrors dropped;  // every key of the placeholder would be "required"
+    Json scratch = Json::object();
+    ObjectReader r(nullptr, eptr, dropped, scratch);
+    read(r, i);
+  }
 }
 
 ObjectReader ObjectReader::object(const std::string& key, bool required) {
@@ -377,6 +425,26 @@ void ObjectReader::finish() {
     }
     errors_.add(child_pointer(k), msg);
   }
+}
+
+std::string config_dir(const std::string& source) {
+  const std::filesystem::path dir = std::filesystem::path(source).parent_path();
+  return dir.empty() ? std::string(".") : dir.string();
+}
+
+std::string resolve_path(ConfigErrors& errors, const std::string& pointer, const std::string& base_dir,
+                         const std::string& path, bool must_exist) {
+  namespace fs = std::filesystem;
+  if (path.empty()) return path;
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(base_dir) / p;
+  p = fs::absolute(p).lexically_normal();
+  std::error_code ec;
+  if (must_exist && !fs::is_regular_file(p, ec)) {
+    errors.add(pointer, "file not found: \"" + path + "\" (resolved against the directory of the config to " +
+                            p.string() + ")");
+  }
+  return p.string();
 }
 
 Json parse_json_text(const std::string& text, const std::string& source, const JsonLimits& limits) {

@@ -19,35 +19,6 @@ constexpr std::array kMethods = {an::Method::briancon_villard, an::Method::fixed
                                  an::Method::giroud, an::Method::bs8006,
                                  an::Method::rafael_inverse};
 
-template <class E>
-struct Named {
-  const char* name;
-  E value;
-};
-
-template <class E, std::size_t N>
-std::vector<std::string> names_of(const std::array<Named<E>, N>& table) {
-  std::vector<std::string> out;
-  for (const auto& e : table) out.emplace_back(e.name);
-  return out;
-}
-
-template <class E, std::size_t N>
-E lookup(const std::array<Named<E>, N>& table, const std::string& name, E fallback) {
-  for (const auto& e : table)
-    if (name == e.name) return e.value;
-  return fallback;  // only reached after the reader recorded an error
-}
-
-/// Optional enum-valued key: the default is the table entry holding `def`.
-template <class E, std::size_t N>
-E read_enum(ObjectReader& r, const std::string& key, const std::array<Named<E>, N>& table, E def) {
-  std::string def_name;
-  for (const auto& e : table)
-    if (e.value == def) def_name = e.name;
-  return lookup(table, r.choice(key, names_of(table), def_name), def);
-}
-
 constexpr std::array<Named<an::CavityShape>, 2> kShapes{
     {{"strip", an::CavityShape::strip}, {"circular", an::CavityShape::circular}}};
 constexpr std::array<Named<an::ArchingModel>, 2> kArching{
@@ -87,7 +58,7 @@ const NumberRule kLoadFactor = NumberRule::left_open(0, 10);
 
 void read_cavity(ObjectReader r, an::CavityDef& c) {
   c.width_m = r.number("width_m", "m", NumberRule::positive());
-  c.shape = lookup(kShapes, r.choice("shape", names_of(kShapes)), c.shape);
+  c.shape = r.enumeration("shape", kShapes).value_or(c.shape);
   r.finish();
 }
 
@@ -104,7 +75,7 @@ void read_fill(ObjectReader r, an::FillDef& f) {
 }
 
 void read_arching(ObjectReader r, an::ArchingDef& a) {
-  a.model = read_enum(r, "model", kArching, a.model);
+  a.model = r.enumeration("model", kArching, a.model).value_or(a.model);
   std::optional<double> k_number;
   const std::string k = r.choice_or_number("K", names_of(kKRules), NumberRule::left_open(0, 10),
                                            "one", k_number);
@@ -112,7 +83,7 @@ void read_arching(ObjectReader r, an::ArchingDef& a) {
     a.k_rule = an::KRule::value;
     a.k_value = *k_number;
   } else {
-    a.k_rule = lookup(kKRules, k, an::KRule::one);
+    a.k_rule = value_of(kKRules, k).value_or(an::KRule::one);  // an unknown name is reported
   }
   r.finish();
 }
@@ -147,10 +118,10 @@ void read_options(ObjectReader r, an::OptionsDef& o) {
     o.edge_friction = an::EdgeFriction::value;
     o.edge_friction_value = *mu;
   } else {
-    o.edge_friction = lookup(kEdgeRules, edge, an::EdgeFriction::lower);
+    o.edge_friction = value_of(kEdgeRules, edge).value_or(an::EdgeFriction::lower);  // as K
   }
-  o.cavity_strain = read_enum(r, "cavity_strain", kCavityStrain, o.cavity_strain);
-  o.settlement_rule = read_enum(r, "settlement_rule", kSettlementRules, o.settlement_rule);
+  o.cavity_strain = r.enumeration("cavity_strain", kCavityStrain, o.cavity_strain).value_or(o.cavity_strain);
+  o.settlement_rule = r.enumeration("settlement_rule", kSettlementRules, o.settlement_rule).value_or(o.settlement_rule);
   o.quadrature_points = static_cast<int>(
       r.integer("quadrature_points", NumberRule::closed(8, 1024), o.quadrature_points));
   o.profile_step_m = r.number("profile_step_m", "m", NumberRule::closed(0.001, 10), o.profile_step_m);
@@ -160,7 +131,7 @@ void read_options(ObjectReader r, an::OptionsDef& o) {
 void read_checks(ObjectReader r, an::ChecksDef& c) {
   c.load_factor_fill = r.number("load_factor_fill", "", kLoadFactor, c.load_factor_fill);
   c.load_factor_surcharge = r.number("load_factor_surcharge", "", kLoadFactor, c.load_factor_surcharge);
-  c.strength_scheme = read_enum(r, "strength_scheme", kSchemes, c.strength_scheme);
+  c.strength_scheme = r.enumeration("strength_scheme", kSchemes, c.strength_scheme).value_or(c.strength_scheme);
   c.rf_creep = r.number("rf_creep", "", kReduction, c.rf_creep);
   c.rf_installation = r.number("rf_installation", "", kReduction, c.rf_installation);
   c.rf_weathering = r.number("rf_weathering", "", kReduction, c.rf_weathering);

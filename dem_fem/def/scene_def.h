@@ -1,10 +1,14 @@
 // Scene definition: the typed, SI input of the DEM engine (no JSON here; the CLI's
-// scene reader fills these structs and validates ranges). Defaults are the values a
-// reader uses when a field is absent.
+// scene reader fills these structs from a config, C++ drivers fill them directly, and
+// def/validate_scene.h checks them for both). A field with a documented config default
+// (docs/config-scene.md) has that default here. A field the config requires has none:
+// it is NaN (kNotSet), so a caller who forgets it gets "not set" from validate_scene
+// rather than a plausible made-up value.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,23 +17,30 @@ namespace voidspan::dem {
 
 using Vec3d = std::array<double, 3>;
 
+/// The value of a required field nobody set (validate_scene reports it).
+inline constexpr double kNotSet = std::numeric_limits<double>::quiet_NaN();
+inline constexpr Vec3d kNotSet3{kNotSet, kNotSet, kNotSet};
+
 /// Viscous contact damping. LAMMPS gran/hooke uses a mass-proportional rate:
 /// F = -m_eff * gamma * v, so `rate_per_s` reproduces it exactly; `ratio` gives
 /// c = 2 zeta sqrt(m_eff k); `restitution` is converted to zeta = -ln e / sqrt(pi^2 + ln^2 e).
 struct ViscousDampingDef {
   enum class Mode { none, ratio, restitution, rate };
   Mode mode = Mode::none;
-  double normal = 0.0;      ///< zeta_n, e_n or gamma_n [1/s] depending on mode
-  double tangential = 0.0;  ///< zeta_t or gamma_t [1/s]; restitution mode: tangential zeta = normal zeta
+  double normal = kNotSet;      ///< zeta_n, e_n or gamma_n [1/s] depending on mode (unused with none)
+  double tangential = kNotSet;  ///< zeta_t or gamma_t [1/s]; unused with none and restitution (tangential zeta = normal zeta)
 };
 
 struct MaterialDef {
+  /// Sources and walls name their material; "default" is what they name when not told
+  /// otherwise, so a one-material C++ scene needs no names (the config reader always
+  /// writes the real names).
   std::string name = "default";
-  double density_kg_per_m3 = 2650.0;           ///< > 0
-  double normal_stiffness_N_per_m = 1e6;        ///< k_n > 0 (per contact, constant)
-  double tangential_stiffness_N_per_m = 5e5;    ///< k_t >= 0
-  double friction_coefficient = 0.5;            ///< mu >= 0 (Coulomb)
-  ViscousDampingDef viscous;                    ///< optional contact dashpots
+  double density_kg_per_m3 = kNotSet;            ///< > 0
+  double normal_stiffness_N_per_m = kNotSet;      ///< k_n > 0 (per contact, constant)
+  double tangential_stiffness_N_per_m = kNotSet;  ///< k_t >= 0
+  double friction_coefficient = kNotSet;          ///< mu >= 0 (Coulomb)
+  ViscousDampingDef viscous;                      ///< optional contact dashpots
 };
 
 /// Degrees of freedom a particle group may lose (kept outside the integrated ranges).
@@ -64,15 +75,15 @@ struct ParticleSourceDef {
   // random_cloud: seeded, non-overlapping, in an axis-aligned box.
   std::uint64_t seed = 1;
   std::int64_t count = 0;
-  Vec3d box_min{0, 0, 0}, box_max{1, 1, 1};
-  double diameter_min_m = 0.02, diameter_max_m = 0.02;  ///< uniform in [min, max]
+  Vec3d box_min = kNotSet3, box_max = kNotSet3;
+  double diameter_min_m = kNotSet, diameter_max_m = kNotSet;  ///< uniform in [min, max]
   int max_attempts_per_particle = 1000;                 ///< then the request is an input error
 
   // lattice: simple cubic, `spacing_m` apart, `counts` per axis starting at `origin`.
-  Vec3d origin{0, 0, 0};
-  std::array<int, 3> counts{1, 1, 1};
-  double spacing_m = 0.02;
-  double diameter_m = 0.02;
+  Vec3d origin = kNotSet3;
+  std::array<int, 3> counts{0, 0, 0};
+  double spacing_m = kNotSet;
+  double diameter_m = kNotSet;
   /// Lattice clusters: seeded random axes (`seed`, `max_attempts_per_particle`), each
   /// redrawn until it misses the clusters placed before, so the spacing may go below
   /// the cluster length (denser start). false = every axis along z.
@@ -80,8 +91,8 @@ struct ParticleSourceDef {
 
   // list: explicit particles (tests, small scenes): centre, diameter, velocity, spin.
   struct Item {
-    Vec3d position{0, 0, 0};
-    double diameter_m = 0.02;
+    Vec3d position = kNotSet3;
+    double diameter_m = kNotSet;
     Vec3d velocity{0, 0, 0};
     Vec3d angular_velocity{0, 0, 0};
     Vec3d axis{0, 0, 1};  ///< cluster body z-axis direction in the world frame
@@ -95,10 +106,10 @@ struct WallDef {
   std::string name;
   std::string material = "default";
   // plane: a point and the unit normal pointing into the domain (towards particles).
-  Vec3d point{0, 0, 0};
-  Vec3d normal{0, 0, 1};
+  Vec3d point = kNotSet3;
+  Vec3d normal = kNotSet3;
   // box: six inward planes of [box_min, box_max], named name.xmin ... name.zmax.
-  Vec3d box_min{0, 0, 0}, box_max{1, 1, 1};
+  Vec3d box_min = kNotSet3, box_max = kNotSet3;
   Vec3d velocity_m_per_s{0, 0, 0};  ///< prescribed translation velocity (0 = fixed)
 };
 

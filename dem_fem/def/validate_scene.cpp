@@ -1,9 +1,9 @@
 #include "dem_fem/def/validate_scene.h"
 
+#include <algorithm>
 #include <cmath>
-#include <set>
-#include <sstream>
-#include <vector>
+#include <cstdio>
+#include <numbers>
 
 #include "dem_fem/def/errors.h"
 
@@ -11,135 +11,267 @@ namespace voidspan::dem {
 
 namespace {
 
-class Problems {
- public:
-  void check(bool ok, const std::string& field, double value, const std::string& rule) {
-    if (ok) return;
-    std::ostringstream os;
-    os << field << " = " << value << ": " << rule;
-    lines_.push_back(os.str());
-  }
-  void add(const std::string& line) { lines_.push_back(line); }
-  void throw_if_any() const {
-    if (lines_.empty()) return;
-    std::string msg = "invalid scene:";
-    for (const auto& l : lines_) msg += "\n  " + l;
-    throw SceneError(msg);
-  }
+// Random close packing of monodisperse spheres: no random placement of the requested
+// particles can reach a higher solid fraction, so above it the request is impossible
+// rather than merely slow (the generator reports the slower failures after its attempts).
+constexpr double kMaxRandomSolidFraction = 0.64;
+// Lattice counts above this per axis are a typo (1e15 particles), not a scene.
+constexpr double kMaxLatticeCount = 100000;
 
- private:
-  std::vector<std::string> lines_;
+/// Geometry of one particle in units of its nominal diameter D.
+struct ShapeExtent {
+  double length = 1.0;      ///< largest extent (1 for a sphere, 1.5 for the default cluster)
+  double min_volume = 1.0;  ///< lower bound of the solid volume / (pi/6 D^3)
+  double member = 1.0;      ///< largest member sphere diameter (1 for a sphere)
 };
 
-bool finite3(const Vec3d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
+std::string three_digits(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
 
-void check_materials(const SceneDef& def, Problems& p) {
-  if (def.materials.empty()) p.add("/materials: at least one material is required");
-  std::set<std::string> names;
+std::vector<std::string> material_names(const SceneDef& def) {
+  std::vector<std::string> names;
+  for (const auto& m : def.materials) names.push_back(m.name);
+  return names;
+}
+
+void check_viscous(const ViscousDampingDef& v, const std::string& f, FieldProblems& p) {
+  using Mode = ViscousDampingDef::Mode;
+  switch (v.mode) {
+    case Mode::none: break;
+    case Mode::ratio:
+      // c = 2 zeta sqrt(m_eff k): zeta >= 1 is over-damped, which no granular contact is.
+      p.number(f + "/normal_ratio", v.normal, NumberRule::right_open(0, 1), "");
+      p.number(f + "/tangential_ratio", v.tangential, NumberRule::right_open(0, 1), "");
+      break;
+    case Mode::restitution:
+      p.number(f + "/restitution_coefficient", v.normal, NumberRule::left_open(0, 1), "");
+      break;
+    case Mode::rate:
+      p.number(f + "/normal_rate_per_s", v.normal, NumberRule::non_negative(), "1/s");
+      p.number(f + "/tangential_rate_per_s", v.tangential, NumberRule::non_negative(), "1/s");
+      break;
+  }
+}
+
+void check_materials(const SceneDef& def, FieldProblems& p) {
+  if (def.materials.empty())
+    p.add("/materials", "must list at least one material (the contact law that particles and walls name)");
+  std::vector<std::pair<std::string, std::string>> seen;
   for (std::size_t k = 0; k < def.materials.size(); ++k) {
     const MaterialDef& m = def.materials[k];
     const std::string f = "/materials/" + std::to_string(k);
-    if (!names.insert(m.name).second) p.add(f + "/name: duplicate material name \"" + m.name + "\"");
-    p.check(m.density_kg_per_m3 > 0, f + "/density_kg_per_m3", m.density_kg_per_m3, "must be > 0 [kg/m^3]");
-    p.check(m.normal_stiffness_N_per_m > 0, f + "/normal_stiffness_N_per_m", m.normal_stiffness_N_per_m, "must be > 0 [N/m]");
-    p.check(m.tangential_stiffness_N_per_m >= 0, f + "/tangential_stiffness_N_per_m", m.tangential_stiffness_N_per_m,
-            "must be >= 0 [N/m]");
-    p.check(m.friction_coefficient >= 0, f + "/friction_coefficient", m.friction_coefficient, "must be >= 0");
-    using Mode = ViscousDampingDef::Mode;
-    const auto& v = m.viscous;
-    if (v.mode == Mode::restitution) {
-      p.check(v.normal > 0 && v.normal <= 1, f + "/viscous/normal", v.normal, "restitution must be in (0, 1]");
-    } else if (v.mode == Mode::ratio) {
-      p.check(v.normal >= 0 && v.normal < 1, f + "/viscous/normal", v.normal, "damping ratio must be in [0, 1)");
-      p.check(v.tangential >= 0 && v.tangential < 1, f + "/viscous/tangential", v.tangential, "damping ratio must be in [0, 1)");
-    } else if (v.mode == Mode::rate) {
-      p.check(v.normal >= 0, f + "/viscous/normal", v.normal, "rate must be >= 0 [1/s]");
-      p.check(v.tangential >= 0, f + "/viscous/tangential", v.tangential, "rate must be >= 0 [1/s]");
-    }
+    p.unique_name(f + "/name", m.name, "material", seen);
+    p.number(f + "/density_kg_per_m3", m.density_kg_per_m3, NumberRule::positive(), "kg/m3");
+    p.number(f + "/normal_stiffness_N_per_m", m.normal_stiffness_N_per_m, NumberRule::positive(), "N/m");
+    p.number(f + "/tangential_stiffness_N_per_m", m.tangential_stiffness_N_per_m, NumberRule::non_negative(), "N/m");
+    p.number(f + "/friction_coefficient", m.friction_coefficient, NumberRule::non_negative(), "");
+    check_viscous(m.viscous, f + "/viscous_damping", p);
   }
 }
 
-void check_sources(const SceneDef& def, Problems& p) {
+/// The member spheres of a cluster; their extent when they are valid.
+std::optional<ShapeExtent> check_cluster_shape(const ClusterShapeDef& shape, const std::string& f, FieldProblems& p) {
+  const std::size_t before = p.size();
+  if (shape.offsets.empty())
+    p.add(f + "/offsets_D", "must list at least one member sphere, [x, y, z] in units of D");
+  if (shape.offsets.size() != shape.radii.size())
+    p.add(f + "/radii_D", "must hold one radius per offset: " + std::to_string(shape.radii.size()) + " radii for " +
+                              std::to_string(shape.offsets.size()) + " offsets in offsets_D");
+  for (std::size_t m = 0; m < shape.offsets.size(); ++m) p.finite3(f + "/offsets_D/" + std::to_string(m), shape.offsets[m], "D");
+  for (std::size_t m = 0; m < shape.radii.size(); ++m)
+    p.number(f + "/radii_D/" + std::to_string(m), shape.radii[m], NumberRule::positive(), "D");
+  if (p.size() != before) return std::nullopt;
+  ShapeExtent e{0.0, 0.0, 0.0};
+  for (std::size_t m = 0; m < shape.offsets.size(); ++m) {
+    const auto& o = shape.offsets[m];
+    const double reach = std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) + shape.radii[m];
+    e.length = std::max(e.length, 2 * reach);
+    e.min_volume = std::max(e.min_volume, std::pow(2 * shape.radii[m], 3));  // one member alone
+    e.member = std::max(e.member, 2 * shape.radii[m]);
+  }
+  return e;
+}
+
+void check_random_cloud(const ParticleSourceDef& s, const std::string& f, const std::optional<ShapeExtent>& shape,
+                        FieldProblems& p) {
+  const bool count_ok = p.number(f + "/count", static_cast<double>(s.count), NumberRule::count(1), "");
+  const bool dmin_ok = p.number(f + "/diameter_min_m", s.diameter_min_m, NumberRule::positive(), "m");
+  bool dmax_ok = p.number(f + "/diameter_max_m", s.diameter_max_m, NumberRule::positive(), "m");
+  if (dmin_ok && dmax_ok && s.diameter_max_m < s.diameter_min_m) {
+    p.add(f + "/diameter_max_m", "must be >= diameter_min_m = " + format_number(s.diameter_min_m) +
+                                     " m (D is uniform in [min, max]), got " + format_number(s.diameter_max_m) +
+                                     " m; raise it or lower diameter_min_m");
+    dmax_ok = false;
+  }
+  p.number(f + "/max_attempts_per_particle", s.max_attempts_per_particle, NumberRule::count(1), "");
+  const bool box_ok = p.box(f + "/box_min_m", f + "/box_max_m", s.box_min, s.box_max, "m");
+  if (!(count_ok && dmin_ok && dmax_ok && box_ok && shape)) return;
+  // Mean of D^3 for D uniform in [a, b]: (b^4 - a^4) / (4 (b - a)).
+  const double a = s.diameter_min_m, b = s.diameter_max_m;
+  const double mean_d3 = b > a ? (std::pow(b, 4) - std::pow(a, 4)) / (4 * (b - a)) : a * a * a;
+  const double solid = static_cast<double>(s.count) * std::numbers::pi / 6 * mean_d3 * shape->min_volume;
+  // Centres lie in the box, so the particles may reach half a length beyond it.
+  double container = 1.0;
+  for (std::size_t i = 0; i < 3; ++i) container *= s.box_max[i] - s.box_min[i] + shape->length * b;
+  if (solid > kMaxRandomSolidFraction * container) {
+    p.add(f + "/count", "cannot be satisfied: " + std::to_string(s.count) + " particles need at least " +
+                            three_digits(solid) + " m3 of solid, but a random packing fills at most " +
+                            three_digits(kMaxRandomSolidFraction) + " of the " + three_digits(container) +
+                            " m3 around the box; enlarge the box or lower the count");
+  }
+}
+
+void check_lattice(const ParticleSourceDef& s, const std::string& f, const std::optional<ShapeExtent>& shape,
+                   FieldProblems& p) {
+  p.finite3(f + "/origin_m", s.origin, "m");
+  for (std::size_t a = 0; a < 3; ++a)
+    p.number(f + "/counts/" + std::to_string(a), s.counts[a], NumberRule{1, kMaxLatticeCount, false, false, true}, "");
+  const bool spacing_ok = p.number(f + "/spacing_m", s.spacing_m, NumberRule::positive(), "m");
+  const bool d_ok = p.number(f + "/diameter_m", s.diameter_m, NumberRule::positive(), "m");
+  if (s.clusters && s.random_orientation)
+    p.number(f + "/max_attempts_per_particle", s.max_attempts_per_particle, NumberRule::count(1), "");
+  if (!(spacing_ok && d_ok && shape)) return;
+  // Aligned: neighbours must not overlap whatever the shape. Random: the generator
+  // turns each cluster until it fits, which needs at least one member diameter.
+  const bool random = s.clusters && s.random_orientation;
+  const double min_spacing = (random ? shape->member : shape->length) * s.diameter_m;
+  if (s.spacing_m < min_spacing) {
+    p.add(f + "/spacing_m", "must be >= the " + std::string(random ? "largest member diameter " : "particle length ") +
+                                format_number(min_spacing) + " m so that lattice neighbours do not overlap, got " +
+                                format_number(s.spacing_m) + " m");
+  }
+}
+
+void check_list(const ParticleSourceDef& s, const std::string& f, FieldProblems& p) {
+  if (s.items.empty()) p.add(f + "/items", "must list at least one particle");
+  for (std::size_t i = 0; i < s.items.size(); ++i) {
+    const auto& it = s.items[i];
+    const std::string fi = f + "/items/" + std::to_string(i);
+    p.finite3(fi + "/position_m", it.position, "m");
+    p.number(fi + "/diameter_m", it.diameter_m, NumberRule::positive(), "m");
+    p.finite3(fi + "/velocity_m_per_s", it.velocity, "m/s");
+    p.finite3(fi + "/angular_velocity_rad_per_s", it.angular_velocity, "rad/s");
+    if (p.finite3(fi + "/axis", it.axis, "") && it.axis == Vec3d{0, 0, 0})
+      p.add(fi + "/axis", "must be a non-zero direction (a cluster's body z axis in the world frame), got [0, 0, 0]");
+  }
+}
+
+void check_sources(const SceneDef& def, FieldProblems& p) {
+  const auto names = material_names(def);
   for (std::size_t k = 0; k < def.sources.size(); ++k) {
     const ParticleSourceDef& s = def.sources[k];
     const std::string f = "/sources/" + std::to_string(k);
+    p.name_in(f + "/material", s.material, names, "material", "/materials");
+    const std::optional<ShapeExtent> shape =
+        s.clusters ? check_cluster_shape(s.cluster_shape, f + "/cluster_shape", p) : ShapeExtent{};
     using Kind = ParticleSourceDef::Kind;
-    if (s.clusters) {
-      const auto& sh = s.cluster_shape;
-      if (sh.offsets.empty() || sh.offsets.size() != sh.radii.size())
-        p.add(f + "/cluster_shape: offsets and radii must be non-empty and of equal length");
-      for (std::size_t m = 0; m < sh.radii.size(); ++m)
-        p.check(sh.radii[m] > 0, f + "/cluster_shape/radii/" + std::to_string(m), sh.radii[m], "must be > 0");
-    }
-    if (s.kind == Kind::random_cloud) {
-      p.check(s.count >= 0, f + "/count", static_cast<double>(s.count), "must be >= 0");
-      p.check(s.diameter_min_m > 0, f + "/diameter_min_m", s.diameter_min_m, "must be > 0 [m]");
-      p.check(s.diameter_max_m >= s.diameter_min_m, f + "/diameter_max_m", s.diameter_max_m, "must be >= diameter_min_m");
-      p.check(s.max_attempts_per_particle > 0, f + "/max_attempts_per_particle", s.max_attempts_per_particle, "must be > 0");
-      for (int a = 0; a < 3; ++a)
-        p.check(s.box_max[static_cast<std::size_t>(a)] > s.box_min[static_cast<std::size_t>(a)],
-                f + "/box_max/" + std::to_string(a), s.box_max[static_cast<std::size_t>(a)], "must be > box_min");
-    } else if (s.kind == Kind::lattice) {
-      p.check(s.diameter_m > 0, f + "/diameter_m", s.diameter_m, "must be > 0 [m]");
-      p.check(s.spacing_m >= s.diameter_m, f + "/spacing_m", s.spacing_m, "must be >= diameter_m (no overlap)");
-      for (int a = 0; a < 3; ++a)
-        p.check(s.counts[static_cast<std::size_t>(a)] >= 0, f + "/counts/" + std::to_string(a),
-                s.counts[static_cast<std::size_t>(a)], "must be >= 0");
-    } else if (s.kind == Kind::list) {
-      for (std::size_t i = 0; i < s.items.size(); ++i) {
-        const std::string fi = f + "/items/" + std::to_string(i);
-        p.check(s.items[i].diameter_m > 0, fi + "/diameter_m", s.items[i].diameter_m, "must be > 0 [m]");
-        if (!finite3(s.items[i].position) || !finite3(s.items[i].velocity) || !finite3(s.items[i].angular_velocity))
-          p.add(fi + ": position, velocity and angular_velocity must be finite");
-      }
-    } else if (s.path.empty()) {
-      p.add(f + "/path: a file source needs a path");
+    switch (s.kind) {
+      case Kind::file:
+        if (s.path.empty())
+          p.add(f + "/path", "is required: the particle file (\"# N lx ly lz\", then \"x y z r\" per line, in m)");
+        break;
+      case Kind::random_cloud: check_random_cloud(s, f, shape, p); break;
+      case Kind::lattice: check_lattice(s, f, shape, p); break;
+      case Kind::list: check_list(s, f, p); break;
     }
   }
 }
 
-void check_rest(const SceneDef& def, Problems& p) {
+void check_walls(const SceneDef& def, FieldProblems& p) {
+  const auto names = material_names(def);
+  std::vector<std::pair<std::string, std::string>> seen;
   for (std::size_t k = 0; k < def.walls.size(); ++k) {
     const WallDef& w = def.walls[k];
     const std::string f = "/walls/" + std::to_string(k);
+    // An unnamed wall is called wall<index> (as build_simulation names it).
+    p.unique_name(f + "/name", w.name.empty() ? "wall" + std::to_string(k) : w.name, "wall", seen);
+    p.name_in(f + "/material", w.material, names, "material", "/materials");
+    p.finite3(f + "/velocity_m_per_s", w.velocity_m_per_s, "m/s");
     if (w.kind == WallDef::Kind::plane) {
-      const double n = std::sqrt(w.normal[0] * w.normal[0] + w.normal[1] * w.normal[1] + w.normal[2] * w.normal[2]);
-      p.check(n > 0 && std::isfinite(n), f + "/normal", n, "length must be > 0");
+      p.finite3(f + "/point_m", w.point, "m");
+      if (p.finite3(f + "/normal", w.normal, "") && w.normal == Vec3d{0, 0, 0})
+        p.add(f + "/normal", "must be a non-zero vector pointing into the domain (towards the particles), got [0, 0, 0]");
     } else {
-      for (int a = 0; a < 3; ++a)
-        p.check(w.box_max[static_cast<std::size_t>(a)] > w.box_min[static_cast<std::size_t>(a)],
-                f + "/box_max/" + std::to_string(a), w.box_max[static_cast<std::size_t>(a)], "must be > box_min");
+      p.box(f + "/min_m", f + "/max_m", w.box_min, w.box_max, "m");
     }
-    bool known = false;
-    for (const auto& m : def.materials) known = known || m.name == w.material;
-    if (!known) p.add(f + "/material: unknown material \"" + w.material + "\"");
   }
-  if (def.time_step.dt_s) p.check(*def.time_step.dt_s > 0, "/time_step/dt_s", *def.time_step.dt_s, "must be > 0 [s]");
-  p.check(def.time_step.safety_factor > 0 && def.time_step.safety_factor <= 1, "/time_step/safety_factor",
-          def.time_step.safety_factor, "must be in (0, 1]");
-  p.check(def.damping.local_alpha >= 0 && def.damping.local_alpha < 1, "/damping/local_alpha", def.damping.local_alpha,
-          "must be in [0, 1)");
-  p.check(def.neighbors.skin_m >= 0, "/neighbors/skin_m", def.neighbors.skin_m, "must be >= 0 [m] (0 = automatic)");
-  p.check(def.neighbors.inner_skin_fraction >= 0 && def.neighbors.inner_skin_fraction <= 1,
-          "/neighbors/inner_skin_fraction", def.neighbors.inner_skin_fraction, "must be in [0, 1] (0 = no active sublist)");
-  p.check(def.neighbors.sort_every_rebuilds >= 0, "/neighbors/sort_every_rebuilds", def.neighbors.sort_every_rebuilds,
-          "must be >= 0");
-  p.check(def.threads >= 1, "/threads", def.threads, "must be >= 1");
-  if (!finite3(def.gravity_m_per_s2)) p.add("/gravity_m_per_s2: must be finite");
-  if (def.domain.min && def.domain.max)
-    for (int a = 0; a < 3; ++a)
-      p.check((*def.domain.max)[static_cast<std::size_t>(a)] > (*def.domain.min)[static_cast<std::size_t>(a)],
-              "/domain/max/" + std::to_string(a), (*def.domain.max)[static_cast<std::size_t>(a)], "must be > /domain/min");
+}
+
+void check_run(const RunDef& run, FieldProblems& p) {
+  // The config must give one criterion (the reader's rule); a C++ driver that calls
+  // step() itself may give none, but two would leave it unclear which one stops.
+  std::vector<std::string> given;
+  if (run.steps) given.emplace_back("steps");
+  if (run.time_s) given.emplace_back("time_s");
+  if (run.unbalanced_force_ratio) given.emplace_back("unbalanced_force_ratio");
+  if (given.size() > 1)
+    p.add("/run", "must give at most one run-length criterion, got " + std::to_string(given.size()) + " (" +
+                      quoted_list(given, "and") + "); keep one (\"max_steps\" is only the guard of "
+                      "\"unbalanced_force_ratio\")");
+  // 0 steps builds the scene and writes its initial state (simulate --steps 0).
+  if (run.steps) p.number("/run/steps", static_cast<double>(*run.steps), NumberRule::count(0), "");
+  if (run.time_s) p.number("/run/time_s", *run.time_s, NumberRule::positive(), "s");
+  if (run.unbalanced_force_ratio)
+    p.number("/run/unbalanced_force_ratio", *run.unbalanced_force_ratio, NumberRule::open(0, 1), "");
+  p.number("/run/max_steps", static_cast<double>(run.max_steps), NumberRule::count(1), "");
+}
+
+void check_rest(const SceneDef& def, FieldProblems& p) {
+  p.finite3("/gravity_m_per_s2", def.gravity_m_per_s2, "m/s2");
+  if (def.time_step.dt_s) p.number("/time_step/dt_s", *def.time_step.dt_s, NumberRule::positive(), "s");
+  p.number("/time_step/safety_factor", def.time_step.safety_factor, NumberRule::left_open(0, 1), "");
+  // alpha = 1 would remove every unbalanced force: nothing could move.
+  p.number("/damping/local_alpha", def.damping.local_alpha, NumberRule::right_open(0, 1), "");
+  check_run(def.run, p);
+  p.number("/threads", def.threads, NumberRule::count(1), "");
+  const auto& d = def.domain;
+  if (d.min && d.max) p.box("/domain/min_m", "/domain/max_m", *d.min, *d.max, "m");
+  else if (d.min) p.finite3("/domain/min_m", *d.min, "m");
+  else if (d.max) p.finite3("/domain/max_m", *d.max, "m");
+  p.number("/neighbors/skin_m", def.neighbors.skin_m, NumberRule::non_negative(), "m");
+  p.number("/neighbors/sort_every_rebuilds", def.neighbors.sort_every_rebuilds, NumberRule::count(0), "");
+  p.number("/neighbors/inner_skin_fraction", def.neighbors.inner_skin_fraction, NumberRule::closed(0, 1), "");
+  const auto& o = def.output;
+  p.number("/output/vtu_every_steps", static_cast<double>(o.vtu_every_steps), NumberRule::count(0), "steps");
+  p.number("/output/csv_every_steps", static_cast<double>(o.csv_every_steps), NumberRule::count(0), "steps");
+  p.number("/output/checkpoint_every_steps", static_cast<double>(o.checkpoint_every_steps), NumberRule::count(0),
+           "steps");
+  if (def.restart_from && def.restart_from->empty())
+    p.add("/restart_from", "must name a checkpoint file, got \"\" (leave it out, or null, to start afresh)");
 }
 
 }  // namespace
 
-void validate_scene(const SceneDef& def) {
-  Problems p;
+std::vector<FieldProblem> scene_problems(const SceneDef& def) {
+  FieldProblems p;
   check_materials(def, p);
   check_sources(def, p);
+  check_walls(def, p);
   check_rest(def, p);
-  p.throw_if_any();
+  return p.all();
+}
+
+void validate_scene(const SceneDef& def) {
+  const auto problems = scene_problems(def);
+  if (problems.empty()) return;
+  std::string msg = "invalid scene, " + std::to_string(problems.size()) + (problems.size() == 1 ? " error:" : " errors:");
+  for (const auto& e : problems) msg += "\n  " + e.pointer + ": " + e.message;
+  throw SceneError(msg);
+}
+
+std::optional<std::int32_t> find_material(const SceneDef& def, const std::string& name) {
+  for (std::size_t m = 0; m < def.materials.size(); ++m)
+    if (def.materials[m].name == name) return static_cast<std::int32_t>(m);
+  return std::nullopt;
+}
+
+std::string unknown_material_message(const SceneDef& def, const std::string& pointer, const std::string& name) {
+  FieldProblems p;
+  p.name_in(pointer, name, material_names(def), "material", "/materials");
+  return p.empty() ? pointer + ": material \"" + name + "\" is known" : pointer + ": " + p.all().front().message;
 }
 
 }  // namespace voidspan::dem

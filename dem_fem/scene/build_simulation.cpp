@@ -154,10 +154,12 @@ void fill_stores(SimulationState& s, const std::vector<BodySpec>& bodies, const 
   s.ranges.begin[SphereRanges::kCount] = s.p.size();
 }
 
-std::int32_t material_of(const SceneDef& def, const std::string& name) {
-  for (std::size_t m = 0; m < def.materials.size(); ++m)
-    if (def.materials[m].name == name) return static_cast<std::int32_t>(m);
-  return 0;
+/// The index of the material a wall names. validate_scene has already rejected unknown
+/// names; this still refuses one instead of falling back to material 0, which would give
+/// the wall another material's stiffness without a word.
+std::int32_t material_of(const SceneDef& def, const std::string& name, const std::string& pointer) {
+  if (const auto m = find_material(def, name)) return *m;
+  throw SceneError(unknown_material_message(def, pointer, name));
 }
 
 void add_plane(WallStore& w, const std::string& name, std::int32_t mat, const Vec3d& pt, const Vec3d& n, const Vec3d& v) {
@@ -176,7 +178,7 @@ void build_walls(SimulationState& s) {
   static const char* kFace[6] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
   for (std::size_t k = 0; k < s.def.walls.size(); ++k) {
     const WallDef& w = s.def.walls[k];
-    const std::int32_t mat = material_of(s.def, w.material);
+    const std::int32_t mat = material_of(s.def, w.material, "/walls/" + std::to_string(k) + "/material");
     const std::string name = w.name.empty() ? "wall" + std::to_string(k) : w.name;
     if (w.kind == WallDef::Kind::plane) {
       add_plane(s.walls, name, mat, w.point, w.normal, w.velocity_m_per_s);

@@ -69,8 +69,8 @@ voidspan_scene_test(bad_zero_radius EXIT 2 ARGS simulate ${s}/bad_zero_radius.js
 voidspan_scene_test(bad_dt_too_large EXIT 2 ARGS simulate ${s}/bad_dt_too_large.json ERR "/time_step/dt_s")
 voidspan_scene_test(check_runs_engine_checks EXIT 2 ARGS check ${s}/bad_dt_too_large.json ERR "/time_step/dt_s = 0.01 s is above the stable limit")
 voidspan_scene_test(bad_unknown_material EXIT 2 ARGS simulate ${s}/bad_unknown_material.json ERR "/walls/0/material: .*did you mean \"sand\"")
-voidspan_scene_test(bad_inverted_box EXIT 2 ARGS simulate ${s}/bad_inverted_box.json ERR "/domain/max_m: box minimum must be below its maximum along x")
-voidspan_scene_test(bad_two_run_criteria EXIT 2 ARGS simulate ${s}/bad_two_run_criteria.json ERR "/run: must give exactly one of")
+voidspan_scene_test(bad_inverted_box EXIT 2 ARGS simulate ${s}/bad_inverted_box.json ERR "/domain/max_m/0: must be > 0.5 m, the value of /domain/min_m/0 \\(a box needs min < max on every axis\\), got -0.5 m")
+voidspan_scene_test(bad_two_run_criteria EXIT 2 ARGS simulate ${s}/bad_two_run_criteria.json ERR "/run: must give at most one run-length criterion, got 2")
 voidspan_scene_test(bad_several_errors EXIT 2 ARGS check ${s}/bad_several_errors.json
                     ERR "4 errors" "/materials/0/density: unknown key" "/sources/0/items/1/diameter_m" "/damping/local_alpha" "/run:")
 voidspan_scene_test(bad_unsatisfiable_cloud EXIT 2 ARGS simulate ${s}/bad_unsatisfiable_cloud.json ERR "/sources/0/count: cannot be satisfied")

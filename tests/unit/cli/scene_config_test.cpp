@@ -326,11 +326,15 @@ TEST(SceneConfig, RunNeedsExactlyOneCriterion) {
   Json doc = minimal();
   doc["run"] = {{"steps", 10}, {"time_s", 1.0}};
   auto lines = error_lines(doc);
-  EXPECT_NE(error_at(lines, "/run").find("must give exactly one of"), std::string::npos) << joined(lines);
-  EXPECT_NE(error_at(lines, "/run").find("got 2"), std::string::npos) << joined(lines);
+  // More than one is the engine's rule (a C++ driver may give none), none the reader's.
+  EXPECT_EQ(error_at(lines, "/run"), "/run: must give at most one run-length criterion, got 2 (\"steps\" and "
+                                     "\"time_s\"); keep one (\"max_steps\" is only the guard of "
+                                     "\"unbalanced_force_ratio\")")
+      << joined(lines);
   doc["run"] = {{"max_steps", 10}};
   lines = error_lines(doc);
-  EXPECT_NE(error_at(lines, "/run").find("got 0"), std::string::npos) << joined(lines);
+  EXPECT_NE(error_at(lines, "/run").find("must give one run-length criterion"), std::string::npos) << joined(lines);
+  EXPECT_NE(error_at(lines, "/run").find("got none"), std::string::npos) << joined(lines);
   doc.erase("run");
   lines = error_lines(doc);
   EXPECT_NE(joined(lines).find("/run: is required (an object)\n"), std::string::npos) << joined(lines);
@@ -363,11 +367,11 @@ TEST(SceneConfig, EveryErrorIsCollectedWithItsPointer) {
   EXPECT_EQ(error_at(lines, "/sources/0/items/0/diameter_m"),
             "/sources/0/items/0/diameter_m: must be a finite number > 0 m, got 0")
       << joined(lines);
-  EXPECT_EQ(error_at(lines, "/walls/0/max_m"),
-            "/walls/0/max_m: box minimum must be below its maximum along x, got min 1 m >= max 0 m")
+  EXPECT_EQ(error_at(lines, "/walls/0/max_m/0"),
+            "/walls/0/max_m/0: must be > 1 m, the value of /walls/0/min_m/0 (a box needs min < max on every axis), "
+            "got 0 m; swap or correct the two corners")
       << joined(lines);
-  EXPECT_EQ(error_at(lines, "/sources/0/material"),
-            "/sources/0/material: names no material defined in /materials, got \"snad\" (did you mean \"sand\"?)")
+  EXPECT_EQ(error_at(lines, "/sources/0/material"), "/sources/0/material: unknown material \"snad\" (did you mean \"sand\"?)")
       << joined(lines);
 
   try {
@@ -553,14 +557,21 @@ TEST_F(SceneConfigPaths, MissingFilesAndBadHeadersAreReportedAtTheirPointer) {
   doc["sources"].push_back({{"kind", "file"}, {"path", "data/headless.txt"}});
   doc["restart_from"] = "nowhere.checkpoint";
   const auto lines = error_lines(doc, scene_file());
-  ASSERT_EQ(lines.size(), 3u) << joined(lines);
+  ASSERT_EQ(lines.size(), 2u) << joined(lines);
   EXPECT_NE(error_at(lines, "/sources/0/path").find("file not found: \"data/missing.txt\""), std::string::npos)
-      << joined(lines);
-  EXPECT_NE(error_at(lines, "/sources/1/path").find("does not start with the header \"# N lx ly lz\""),
-            std::string::npos)
       << joined(lines);
   EXPECT_NE(error_at(lines, "/restart_from").find("file not found: \"nowhere.checkpoint\""), std::string::npos)
       << joined(lines);
+  // The file's contents, header included, are the engine's to check when it reads them.
+  Json headless = file_scene("data/headless.txt");
+  const SceneConfig cfg = read_scene_config(headless, scene_file());
+  try {
+    build_scene(cfg.def, scene_file());
+    FAIL() << "a particle file without its header was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/sources/0/path: \""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("line 1 must be \"# N lx ly lz\""), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(SceneConfigPaths, RestartMayOmitTheSources) {

@@ -49,7 +49,10 @@ TEST(SceneInput, UnknownMaterial) {
 TEST(SceneInput, UnsatisfiableRandomCloud) {
   ParticleSourceDef s;
   s.kind = ParticleSourceDef::Kind::random_cloud;
-  s.count = 1000;
+  // 250 spheres fill 0.6 of the box grown by one diameter: below random close packing
+  // (0.64, above which validate_scene rejects the count outright), so the generator
+  // tries, and fails after its attempts.
+  s.count = 250;
   s.box_min = {0, 0, 0};
   s.box_max = {0.1, 0.1, 0.1};
   s.diameter_min_m = s.diameter_max_m = 0.02;
@@ -79,6 +82,7 @@ ParticleSourceDef cluster_lattice(double spacing, std::uint64_t seed) {
   s.clusters = true;
   s.random_orientation = true;
   s.seed = seed;
+  s.origin = {0, 0, 0};
   s.counts = {4, 4, 4};
   s.spacing_m = spacing;
   s.diameter_m = 0.02;

@@ -136,6 +136,7 @@ TEST(SpatialSort, AClusterSceneIsCutBetweenClusters) {
   cloud.clusters = true;
   cloud.count = 1200;
   cloud.seed = 9;
+  cloud.box_min = {0, 0, 0};
   cloud.box_max = {0.5, 0.3, 0.3};
   cloud.diameter_min_m = cloud.diameter_max_m = 0.02;
   Simulation sim = build_simulation(scene(material(1e5, 5e4, 0.5), {cloud}));

@@ -27,7 +27,8 @@ Motion slide(double alpha_deg, double mu, Mobility mob) {
   const double a = alpha_deg * std::numbers::pi / 180.0;
   MaterialDef m = material(1e6, 8e5, mu);
   m.viscous.mode = ViscousDampingDef::Mode::ratio;
-  m.viscous.normal = 0.7;  // kills the normal bounce of the start, no tangential dashpot
+  m.viscous.normal = 0.7;  // kills the normal bounce of the start
+  m.viscous.tangential = 0.0;  // no tangential dashpot
   const double R = 0.01, mass = 2650 * 4.0 / 3.0 * std::numbers::pi * R * R * R;
   const double z0 = R - mass * kG * std::cos(a) / 1e6;  // static overlap
   SceneDef d = scene(m, {list_source({item({0, 0, z0}, 2 * R)}, false, mob)}, {plane({0, 0, 0}, {0, 0, 1})});
