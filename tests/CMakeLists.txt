@@ -1,30 +1,49 @@
 include(GoogleTest)
 
-# One GoogleTest executable per part; test files are picked up by folder so that
-# adding a test never needs a CMake edit.
-function(voidspan_add_test_exe name)
-  cmake_parse_arguments(ARG "" "" "DIRS;LIBS" ${ARGN})
-  set(srcs)
-  foreach(d ${ARG_DIRS})
-    file(GLOB s CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/*.cpp)
-    list(APPEND srcs ${s})
-  endforeach()
-  if(NOT srcs)
-    return()
-  endif()
-  add_executable(${name} ${srcs})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main voidspan_warnings)
-  target_compile_definitions(${name} PRIVATE VOIDSPAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
-endfunction()
+# One GoogleTest executable per kind of test and part of the code, voidspan_<kind>_<part>
+# (voidspan_unit_dem, voidspan_validation_analytical, ...). The kind is the folder the
+# test lives in and its ctest label, so `ctest -L validation` runs exactly
+# tests/validation/*:
+#   unit        tests/unit/<part>/        one function or type at a time
+#   validation  tests/validation/<part>/  results against theory, papers and limits
+#   regression  tests/regression/<part>/  results pinned against earlier runs (and the
+#                                         golden files of the examples, tests/cli/examples.cmake)
+#   cli         tests/cli/                the real executable (tests/cli/CMakeLists.txt)
+# Test files are picked up by folder, so adding a test never needs a CMake edit; a new
+# part folder needs its libraries here (the check below stops the configure otherwise).
+set(VOIDSPAN_TEST_KINDS unit validation regression)
+set(VOIDSPAN_TEST_LIBS_analytical voidspan_analytical GSL::gsl)
+set(VOIDSPAN_TEST_LIBS_dem voidspan_dem_fem)
+set(VOIDSPAN_TEST_LIBS_cli voidspan_cli)
 
-voidspan_add_test_exe(voidspan_tests_analytical
-  DIRS unit/analytical validation/analytical LIBS voidspan_analytical GSL::gsl)
-voidspan_add_test_exe(voidspan_tests_dem
-  DIRS unit/dem validation/dem regression/dem LIBS voidspan_dem_fem)
-voidspan_add_test_exe(voidspan_tests_cli
-  DIRS unit/cli LIBS voidspan_cli)
+foreach(kind ${VOIDSPAN_TEST_KINDS})
+  file(GLOB parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${kind} ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*)
+  foreach(part ${parts})
+    file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/${part}/*.cpp)
+    if(NOT srcs)
+      continue()  # data folders (regression/golden, unit/cli/data)
+    endif()
+    if(NOT DEFINED VOIDSPAN_TEST_LIBS_${part})
+      message(FATAL_ERROR "tests/${kind}/${part}/ holds tests but no libraries are set for part \"${part}\": "
+                          "add set(VOIDSPAN_TEST_LIBS_${part} ...) to tests/CMakeLists.txt")
+    endif()
+    set(name voidspan_${kind}_${part})
+    add_executable(${name} ${srcs})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE ${VOIDSPAN_TEST_LIBS_${part}} GTest::gtest_main voidspan_warnings)
+    target_compile_definitions(${name} PRIVATE VOIDSPAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    if(part STREQUAL "cli")
+      # Some cli tests run the program itself (the same message from the reader and from voidspan).
+      target_compile_definitions(${name} PRIVATE VOIDSPAN_EXE="$<TARGET_FILE:voidspan>")
+      add_dependencies(${name} voidspan)
+    endif()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
+  endforeach()
+endforeach()
+
+# Compares an example's --json output with its golden file (tests/regression/golden/).
+add_executable(voidspan_golden regression/golden_compare.cpp)
+target_link_libraries(voidspan_golden PRIVATE nlohmann_json::nlohmann_json voidspan_warnings)
 
 # Tests through the real executable (every data/examples/*.json, bad inputs, outputs).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)

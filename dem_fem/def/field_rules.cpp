@@ -119,7 +119,9 @@ bool FieldProblems::box(const std::string& min_pointer, const std::string& max_p
   if (!ok) return false;
   for (std::size_t a = 0; a < 3; ++a) {
     if (hi[a] > lo[a]) continue;
-    const std::string axis = "/" + std::to_string(a);
+    // Appended, not "/" + to_string(a): GCC 12 warns falsely (-Wrestrict) on that form.
+    std::string axis(1, '/');
+    axis += std::to_string(a);
     add(max_pointer + axis, "must be > " + format_number(lo[a]) + " " + unit + ", the value of " + min_pointer + axis +
                                 " (a box needs min < max on every axis), got " + format_number(hi[a]) + " " + unit +
                                 "; swap or correct the two corners");

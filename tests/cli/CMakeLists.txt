@@ -1,20 +1,31 @@
-# CLI tests through the real executable, all labelled "cli". One driver,
-# run_case.cmake, runs a command and checks how it ended (exit code, stderr/stdout
-# regexes, JSON keys and values, files written or not). Cases are listed per area:
-#   design_cases.cmake  design examples (data/examples/*design*.json), outputs, sweeps,
-#                       invalid design configs (bad/)
-#   scene_cases.cmake   scene examples, simulate runs, invalid scenes (scenes/)
-# A new case is one voidspan_cli_test() call (or one file picked up by a glob).
+# CLI tests through the real executable, labelled "cli" (the golden runs of the
+# examples: "regression"). One driver, run_case.cmake, runs a command and checks how it
+# ended (exit code, stderr/stdout regexes, JSON keys and values, files written or not,
+# and the --json output against a golden file). Cases are listed per area:
+#   design_cases.cmake  design outputs, sweeps, invalid design configs (bad/), and the
+#                       runner of design examples
+#   scene_cases.cmake   simulate runs, invalid scenes (scenes/), and the runner of scene examples
+#   examples.cmake      every data/examples/*.json, run by the runner of its "kind"
+# A new case is one voidspan_cli_test() call.
 
 # voidspan_cli_test(NAME EXIT code ARGS a b ... [CLEAN dir] [ERR re ...] [OUT re ...]
 #                   [KEYS k ...] [EQUAL path=v ...] [RANGE path=lo:hi ...] [FILES f ...]
-#                   [ABSENT f ...] [FILE_REGEX f=re ...] [ENV VAR=v ...])
+#                   [ABSENT f ...] [FILE_REGEX f=re ...] [ENV VAR=v ...]
+#                   [GOLDEN file KIND kind EXAMPLE stem] [LABEL label])
 # Lists are passed to the driver joined with "|", so no value may contain "|" or ";".
 function(voidspan_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;CLEAN" "ARGS;ERR;OUT;KEYS;EQUAL;RANGE;FILES;ABSENT;FILE_REGEX;ENV" ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;CLEAN;GOLDEN;KIND;EXAMPLE;LABEL" "ARGS;ERR;OUT;KEYS;EQUAL;RANGE;FILES;ABSENT;FILE_REGEX;ENV"
+                        ${ARGN})
   set(defs -DEXE=$<TARGET_FILE:voidspan> -DEXPECT_EXIT=${T_EXIT})
   if(T_CLEAN)
     list(APPEND defs -DCLEAN_DIR=${T_CLEAN})
+  endif()
+  if(T_GOLDEN)
+    list(APPEND defs -DGOLDEN=${T_GOLDEN} -DGOLDEN_KIND=${T_KIND} -DGOLDEN_EXAMPLE=${T_EXAMPLE}
+         -DGOLDEN_TOOL=$<TARGET_FILE:voidspan_golden> -DGOLDEN_ACTUAL=${CMAKE_CURRENT_BINARY_DIR}/golden_out/${name}.json)
+  endif()
+  if(NOT T_LABEL)
+    set(T_LABEL cli)
   endif()
   foreach(pair "ARGS;T_ARGS" "EXPECT_ERR;T_ERR" "EXPECT_OUT;T_OUT" "JSON_KEYS;T_KEYS" "JSON_EQUAL;T_EQUAL"
                "JSON_RANGE;T_RANGE" "EXPECT_FILES;T_FILES" "ABSENT_FILES;T_ABSENT" "FILE_REGEX;T_FILE_REGEX"
@@ -27,8 +38,9 @@ function(voidspan_cli_test name)
     endif()
   endforeach()
   add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_case.cmake)
-  set_tests_properties(${name} PROPERTIES LABELS "cli" TIMEOUT 120)
+  set_tests_properties(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT 120)
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/design_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scene_cases.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)

@@ -1,6 +1,7 @@
 # CLI tests of `voidspan design` / `voidspan check` on design configs, through the real
-# executable: every design example, the outputs of --out, the --json document, sweeps,
-# and invalid input (exit 2, the message names the field). Included from CMakeLists.txt.
+# executable: the runner of design examples, the outputs of --out, the --json document,
+# sweeps, and invalid input (exit 2, the message names the field). Included from
+# CMakeLists.txt.
 set(D ${CMAKE_CURRENT_BINARY_DIR}/design_out)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 set(paper ${PROJECT_SOURCE_DIR}/data/examples/paper_sinkhole_design.json)
@@ -15,16 +16,17 @@ foreach(side left right)
   endforeach()
 endforeach()
 
-# Every design example runs (exit 0) with all its outputs, and validates with `check`.
-file(GLOB design_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/*design*.json)
-foreach(f ${design_examples})
-  get_filename_component(stem ${f} NAME_WE)
+# The runner of "kind": "design" examples (examples.cmake calls it for every one): the
+# example validates with `check`, and runs with all its outputs, its --json result
+# holding the numbers of its golden file tests/regression/golden/<stem>.json.
+function(voidspan_example_design stem file)
   set(o ${D}/example_${stem})
-  voidspan_cli_test(design_example_${stem} EXIT 0 CLEAN ${o} ARGS design ${f} --out ${o} --json
+  voidspan_cli_test(golden_${stem} EXIT 0 CLEAN ${o} ARGS design ${file} --out ${o} --json
                     KEYS voidspan_version inputs/kind
-                    FILES ${o}/result.json ${o}/resolved_config.json ${o}/report.md)
-  voidspan_cli_test(design_check_${stem} EXIT 0 ARGS check ${f} OUT "\"kind\": \"design\"" "\"voidspan_version\"")
-endforeach()
+                    FILES ${o}/result.json ${o}/resolved_config.json ${o}/report.md
+                    GOLDEN ${VOIDSPAN_GOLDEN_DIR}/${stem}.json KIND design EXAMPLE ${stem} LABEL regression)
+  voidspan_cli_test(design_check_${stem} EXIT 0 ARGS check ${file} OUT "\"kind\": \"design\"" "\"voidspan_version\"")
+endfunction()
 
 # The bundled example: every output file, the keys of --json, the reference sag of
 # analytical-methods.md section 9 (f = 0.209529 m) and the infinite right anchorage as null.

@@ -13,6 +13,10 @@
 #   JSON_RANGE     path=lo:hi pairs: stdout JSON number in [lo, hi]
 #   ABSENT_FILES   files that must not exist afterwards
 #   FILE_REGEX     file=regex pairs: the file's content must match regex
+#   GOLDEN         golden file: stdout (one JSON object) is written to GOLDEN_ACTUAL and
+#                  compared with it by GOLDEN_TOOL (voidspan_golden) for GOLDEN_KIND and
+#                  GOLDEN_EXAMPLE; with the environment variable VOIDSPAN_REGENERATE_GOLDEN=1
+#                  the golden file is rewritten from this run instead
 cmake_minimum_required(VERSION 3.20)
 foreach(v EXE EXPECT_EXIT)
   if(NOT DEFINED ${v})
@@ -127,4 +131,19 @@ if(DEFINED FILE_REGEX)
       message(FATAL_ERROR "${_left} does not match \"${_right}\"\n${report}")
     endif()
   endforeach()
+endif()
+if(DEFINED GOLDEN)
+  file(WRITE "${GOLDEN_ACTUAL}" "${out}")
+  set(regenerate)
+  if("$ENV{VOIDSPAN_REGENERATE_GOLDEN}" STREQUAL "1")
+    set(regenerate --regenerate)
+  endif()
+  execute_process(COMMAND "${GOLDEN_TOOL}" --golden "${GOLDEN}" --actual "${GOLDEN_ACTUAL}" --kind "${GOLDEN_KIND}"
+                          --example "${GOLDEN_EXAMPLE}" ${regenerate}
+                  RESULT_VARIABLE grc OUTPUT_VARIABLE gout ERROR_VARIABLE gerr)
+  # Plain message(): FATAL_ERROR would re-wrap the lines of the report.
+  message("${gout}${gerr}")
+  if(NOT grc EQUAL 0)
+    message(FATAL_ERROR "${GOLDEN_EXAMPLE}: the output differs from its golden file (above)\ncommand: ${EXE} ${args}")
+  endif()
 endif()

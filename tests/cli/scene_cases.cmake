@@ -1,6 +1,6 @@
 # CLI tests of `voidspan check` / `voidspan simulate` on scenes, through the real
-# executable: every scene example in data/examples, bad inputs (exit 2 naming the
-# field), a runtime failure (exit 1), the --json summary and a checkpoint round trip.
+# executable: the runner of scene examples, bad inputs (exit 2 naming the field), a
+# runtime failure (exit 1), the --json summary and a checkpoint round trip.
 # Included from tests/cli/CMakeLists.txt; every test is labelled "cli".
 set(VOIDSPAN_SCENE_CASES ${CMAKE_CURRENT_LIST_DIR}/scenes)
 set(VOIDSPAN_SCENE_OUT ${CMAKE_CURRENT_BINARY_DIR}/scene_out)
@@ -11,39 +11,39 @@ function(voidspan_scene_test name)
   voidspan_cli_test(scene_${name} CLEAN ${VOIDSPAN_SCENE_OUT}/${name} ${ARGN})
 endfunction()
 
-# Every scene example validates; the small ones run to the end, the 10,000-particle
-# benchmarks run a few steps (their full runs belong to bench/, not the test suite).
+# The runner of "kind": "scene" examples (examples.cmake calls it for every one): the
+# example validates with `check` and runs (the small ones to the end, the 10,000-particle
+# benchmarks for 10 steps on 2 threads: their full runs belong to bench/), its --json
+# summary holding the numbers of its golden file tests/regression/golden/<stem>.json.
 # An example that restarts from another example's checkpoint (restart_source_<stem>)
-# is tested as a copy whose restart_from points at the checkpoint that the other
-# example's run test writes (a fixture), since a fresh clone has none.
+# is run as a copy whose restart_from points at the checkpoint that the other
+# example's run writes (a fixture), since a fresh clone has none.
 set(restart_source_bench_clusters_10000 bench_clusters_settle)
-file(GLOB scene_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/*scene*.json
-     ${PROJECT_SOURCE_DIR}/data/examples/bench_*.json)
-foreach(f ${scene_examples})
-  get_filename_component(stem ${f} NAME_WE)
-  set(scene ${f})
-  if(DEFINED restart_source_${stem})
-    file(READ ${f} json)
-    string(JSON json SET "${json}" restart_from "\"${VOIDSPAN_SCENE_OUT}/run_${restart_source_${stem}}/checkpoint.bin\"")
+function(voidspan_example_scene stem file)
+  set(scene ${file})
+  set(source ${restart_source_${stem}})
+  if(source)
+    file(READ ${file} json)
+    string(JSON json SET "${json}" restart_from "\"${VOIDSPAN_SCENE_OUT}/golden_${source}/checkpoint.bin\"")
     set(scene ${CMAKE_CURRENT_BINARY_DIR}/restart_examples/${stem}.json)
     file(WRITE ${scene} "${json}")
   endif()
   voidspan_scene_test(check_${stem} EXIT 0 ARGS check ${scene} OUT "\"kind\": \"scene\"")
-  set(out ${VOIDSPAN_SCENE_OUT}/run_${stem})
+  set(out ${VOIDSPAN_SCENE_OUT}/golden_${stem})
   set(extra)
   if(stem MATCHES "^bench_")
     set(extra --steps 10 --threads 2)
   endif()
-  voidspan_scene_test(run_${stem} EXIT 0 ARGS simulate ${scene} --out ${out} --json ${extra}
-                      KEYS ${VOIDSPAN_SUMMARY_KEYS} FILES ${out}/resolved_config.json)
-endforeach()
-foreach(f ${scene_examples})  # after the loop: the source example's test may come later
-  get_filename_component(stem ${f} NAME_WE)
-  if(DEFINED restart_source_${stem})
-    set_tests_properties(scene_run_${restart_source_${stem}} PROPERTIES FIXTURES_SETUP checkpoint_${stem})
-    set_tests_properties(scene_check_${stem} scene_run_${stem} PROPERTIES FIXTURES_REQUIRED checkpoint_${stem})
+  voidspan_cli_test(golden_${stem} EXIT 0 CLEAN ${out} ARGS simulate ${scene} --out ${out} --json ${extra}
+                    KEYS ${VOIDSPAN_SUMMARY_KEYS} FILES ${out}/resolved_config.json
+                    GOLDEN ${VOIDSPAN_GOLDEN_DIR}/${stem}.json KIND scene EXAMPLE ${stem} LABEL regression)
+  if(source)
+    # The source example's test may be added later: set its side at the end of the
+    # directory (EVAL, so that the names are expanded now, not then).
+    cmake_language(EVAL CODE "cmake_language(DEFER CALL set_tests_properties golden_${source} PROPERTIES FIXTURES_SETUP checkpoint_${stem})")
+    set_tests_properties(scene_check_${stem} golden_${stem} PROPERTIES FIXTURES_REQUIRED checkpoint_${stem})
   endif()
-endforeach()
+endfunction()
 
 set(s ${VOIDSPAN_SCENE_CASES})
 voidspan_scene_test(summary_json EXIT 0 ARGS simulate ${s}/good_two_spheres.json --out ${VOIDSPAN_SCENE_OUT}/summary_json --json
@@ -69,6 +69,8 @@ voidspan_scene_test(bad_zero_radius EXIT 2 ARGS simulate ${s}/bad_zero_radius.js
 voidspan_scene_test(bad_dt_too_large EXIT 2 ARGS simulate ${s}/bad_dt_too_large.json ERR "/time_step/dt_s")
 voidspan_scene_test(check_runs_engine_checks EXIT 2 ARGS check ${s}/bad_dt_too_large.json ERR "/time_step/dt_s = 0.01 s is above the stable limit")
 voidspan_scene_test(bad_unknown_material EXIT 2 ARGS simulate ${s}/bad_unknown_material.json ERR "/walls/0/material: .*did you mean \"sand\"")
+voidspan_scene_test(bad_all_fixed_without_dt EXIT 2 ARGS check ${s}/bad_all_fixed_without_dt.json
+                    ERR "/time_step/dt_s: is required when no particle can move")
 voidspan_scene_test(bad_inverted_box EXIT 2 ARGS simulate ${s}/bad_inverted_box.json ERR "/domain/max_m/0: must be > 0.5 m, the value of /domain/min_m/0 \\(a box needs min < max on every axis\\), got -0.5 m")
 voidspan_scene_test(bad_two_run_criteria EXIT 2 ARGS simulate ${s}/bad_two_run_criteria.json ERR "/run: must give at most one run-length criterion, got 2")
 voidspan_scene_test(bad_several_errors EXIT 2 ARGS check ${s}/bad_several_errors.json

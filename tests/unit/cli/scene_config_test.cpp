@@ -7,10 +7,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "design_config.h"
 #include "scene_config.h"
 
 namespace voidspan::cli {
@@ -685,32 +687,43 @@ TEST(SceneConfig, UnknownKeyListsEachAllowedKeyOnce) {
   EXPECT_NE(std::find(keys.begin(), keys.end(), "voidspan_version"), keys.end()) << list;
 }
 
-/// Every bundled scene: the resolved config read back resolves to itself, so a
-/// resolved_config.json (or `voidspan check` output) can be fed in again.
+/// Every bundled example, by its "kind": the resolved config read back resolves to
+/// itself, so a resolved_config.json (or `voidspan check` output) can be fed in again.
+/// A kind this test has no reader for fails, so a new kind of example is not skipped.
 TEST(SceneConfig, ResolvedConfigOfEveryExampleResolvesToItself) {
   const fs::path dir = fs::path(VOIDSPAN_SOURCE_DIR) / "data" / "examples";
-  std::vector<fs::path> scenes;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string name = e.path().filename().string();
-    if (e.path().extension() == ".json" &&
-        (name.find("scene") != std::string::npos || name.rfind("bench_", 0) == 0))
-      scenes.push_back(e.path());
-  }
-  std::sort(scenes.begin(), scenes.end());
-  ASSERT_GE(scenes.size(), 4u);
-  for (const auto& path : scenes) {
+  std::vector<fs::path> examples;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".json") examples.push_back(e.path());
+  std::sort(examples.begin(), examples.end());
+  ASSERT_GE(examples.size(), 10u);
+  int scenes = 0;
+  for (const auto& path : examples) {
     SCOPED_TRACE(path.string());
-    const Json first = read_scene_config(load_example(path.string()), path.string()).resolved;
+    const Json doc = load_example(path.string());
+    const std::string kind = doc.value("kind", "");
+    std::function<Json(const Json&)> resolve;
+    if (kind == "scene") {
+      ++scenes;
+      resolve = [&](const Json& d) { return read_scene_config(d, path.string()).resolved; };
+    } else if (kind == "design") {
+      resolve = [&](const Json& d) { return read_design_config(d, path.string()).resolved; };
+    } else {
+      ADD_FAILURE() << "no reader for kind \"" << kind << "\" in this test: add it";
+      continue;
+    }
+    const Json first = resolve(doc);
     // Through text, as a file would go: number formatting must survive too.
     const Json again = parse_json_text(first.dump(2), path.string());
     Json second;
     try {
-      second = read_scene_config(again, path.string()).resolved;
+      second = resolve(again);
     } catch (const InputError& e) {
       FAIL() << e.what();
     }
     EXPECT_EQ(second, first) << "first:\n" << first.dump(2) << "\nsecond:\n" << second.dump(2);
   }
+  EXPECT_GE(scenes, 4);
 }
 
 // The --steps override rewrites "run" with nulls for the unused criteria; that too reads back.

@@ -46,6 +46,29 @@ TEST(SceneInput, UnknownMaterial) {
   expect_scene_error(d, "/sources/0/material");
 }
 
+// No moving body means no contact stiffness limits the step, so none can be derived:
+// a step nobody chose (1e-5 s before) would still set how far a moving wall goes per
+// step and the output times. It must be given.
+TEST(SceneInput, WithoutAMovingParticleTheTimeStepMustBeGiven) {
+  SceneDef d = scene(material(1e6, 5e5, 0.5), {list_source({item({0, 0, 0.01}, 0.02), item({0.05, 0, 0.01}, 0.02)},
+                                                           false, Mobility::fixed)});
+  expect_scene_error(d, "/time_step/dt_s: is required when no particle can move");
+  d.time_step.dt_s = 2e-4;
+  const Simulation sim = build_simulation(d);
+  EXPECT_EQ(time_step_s(sim), 2e-4);
+}
+
+// An unknown wall material is refused, never taken as the first material.
+TEST(SceneInput, UnknownWallMaterialIsNamedWithASuggestion) {
+  SceneDef d = one_sphere();
+  d.materials[0].name = "sand";
+  d.sources[0].material = "sand";
+  d.walls = {plane({0, 0, -0.5}, {0, 0, 1}, "floor"), plane({0, 0, 0.5}, {0, 0, -1}, "lid")};
+  d.walls[0].material = "sand";
+  d.walls[1].material = "sandd";
+  expect_scene_error(d, "/walls/1/material: unknown material \"sandd\" (did you mean \"sand\"?)");
+}
+
 TEST(SceneInput, UnsatisfiableRandomCloud) {
   ParticleSourceDef s;
   s.kind = ParticleSourceDef::Kind::random_cloud;
