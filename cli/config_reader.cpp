@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <sstream>

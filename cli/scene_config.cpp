@@ -2,9 +2,8 @@
 // Particle sources are in scene_config_sources.cpp.
 #include "scene_config.h"
 
-#include <algorithm>
+#include <array>
 #include <cmath>
-#include <filesystem>
 
 #include "commands.h"
 #include "dem_fem/def/errors.h"

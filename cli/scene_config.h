@@ -1,11 +1,14 @@
 // JSON scene config ("kind": "scene") -> dem::SceneDef.
 //
 // All quantities are SI with the unit in the key name where it could be ambiguous
-// (density_kg_per_m3, normal_stiffness_N_per_m, dt_s, ...). Reading is strict: every
-// error (unknown key with a "did you mean", out-of-range value, dangling material
-// name, inverted box, impossible generator request) is collected with its JSON
-// pointer, value, unit and rule, and all are thrown together as one InputError.
-// Relative file paths inside the scene resolve against the scene file's directory.
+// (density_kg_per_m3, normal_stiffness_N_per_m, dt_s, ...). Reading is strict. This
+// reader checks the JSON shape (types, unknown keys with a "did you mean", required
+// keys, enum names, null = absent, paths); every value and cross-field rule (ranges,
+// material names, boxes, generator requests) is the engine's (dem::scene_problems),
+// whose problems it adds to its own: all are thrown together as one InputError, each
+// with its JSON pointer, value, unit and rule, and a C++ caller of the engine gets the
+// same lines. Relative file paths inside the scene resolve against the scene file's
+// directory.
 //
 // Keys (defaults in brackets; `voidspan check SCENE.json` prints them all resolved):
 //   kind "scene", description, threads [1], restart_from [null], gravity_m_per_s2 [0,0,-9.81]

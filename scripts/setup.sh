@@ -2,7 +2,7 @@
 # One entry point for a fresh Debian 12 machine (run as root, or with sudo available):
 #   scripts/setup.sh example   install what is missing, build (Release), run the bundled design
 #   scripts/setup.sh test      same set-up, then the whole test suite
-#   scripts/setup.sh sanitize  ASan + UBSan build (build-asan/) and the unit tests
+#   scripts/setup.sh sanitize  ASan + UBSan build (build-asan/): the unit, validation and regression tests
 #   scripts/setup.sh build     set-up and build only
 # Fast when nothing changed: packages are only installed when missing and the build is incremental.
 set -euo pipefail
@@ -51,7 +51,7 @@ case "$mode" in
   sanitize)
     build build-asan RelWithDebInfo -DVOIDSPAN_SANITIZE=ON -DVOIDSPAN_BUILD_BENCH=OFF
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-      ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit ;;
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L '^(unit|validation|regression)$' ;;
   *)
     echo "usage: scripts/setup.sh [example|test|sanitize|build]" >&2; exit 2 ;;
 esac

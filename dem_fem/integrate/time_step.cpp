@@ -134,14 +134,15 @@ double default_time_step(const SimulationState& s, double safety) {
     t = std::min(t, std::sqrt(cs.i_min[c] / (kmax * rmax * rmax)));
   }
   if (!std::isfinite(t)) {
-    // No moving body limits the step (every sphere is fixed, or there is none), so none
-    // can be derived. A made-up one would still set how far moving walls go per step
-    // and when the outputs are written, without anyone having chosen it: ask for it.
+    // No body limits the step (every sphere is fixed and there is no cluster, or there
+    // is no particle), so none can be derived. A made-up one would still set how far
+    // moving walls go per step and when the outputs are written, without anyone having
+    // chosen it: ask for it.
     if (s.def.time_step.dt_s) return *s.def.time_step.dt_s;  // the caller applies it
     throw SceneError(
-        "/time_step/dt_s: is required when no particle can move (every sphere is fixed, or there is none): no "
-        "contact stiffness limits the step, so none can be derived; give dt_s in s (it sets how far moving "
-        "walls go per step and the times of the outputs)");
+        "/time_step/dt_s: is required when no particle can move (every sphere is fixed and there is no cluster, "
+        "or there is no particle): no contact stiffness limits the step, so none can be derived; give dt_s in s "
+        "(it sets how far moving walls go per step and the times of the outputs)");
   }
   return safety * t;
 }
