@@ -46,10 +46,36 @@ TEST(SceneInput, UnknownMaterial) {
   expect_scene_error(d, "/sources/0/material");
 }
 
+// No moving body means no contact stiffness limits the step, so none can be derived:
+// a step nobody chose (1e-5 s before) would still set how far a moving wall goes per
+// step and the output times. It must be given.
+TEST(SceneInput, WithoutAMovingParticleTheTimeStepMustBeGiven) {
+  SceneDef d = scene(material(1e6, 5e5, 0.5), {list_source({item({0, 0, 0.01}, 0.02), item({0.05, 0, 0.01}, 0.02)},
+                                                           false, Mobility::fixed)});
+  expect_scene_error(d, "/time_step/dt_s: is required when no particle can move");
+  d.time_step.dt_s = 2e-4;
+  const Simulation sim = build_simulation(d);
+  EXPECT_EQ(time_step_s(sim), 2e-4);
+}
+
+// An unknown wall material is refused, never taken as the first material.
+TEST(SceneInput, UnknownWallMaterialIsNamedWithASuggestion) {
+  SceneDef d = one_sphere();
+  d.materials[0].name = "sand";
+  d.sources[0].material = "sand";
+  d.walls = {plane({0, 0, -0.5}, {0, 0, 1}, "floor"), plane({0, 0, 0.5}, {0, 0, -1}, "lid")};
+  d.walls[0].material = "sand";
+  d.walls[1].material = "sandd";
+  expect_scene_error(d, "/walls/1/material: unknown material \"sandd\" (did you mean \"sand\"?)");
+}
+
 TEST(SceneInput, UnsatisfiableRandomCloud) {
   ParticleSourceDef s;
   s.kind = ParticleSourceDef::Kind::random_cloud;
-  s.count = 1000;
+  // 250 spheres fill 0.6 of the box grown by one diameter: below random close packing
+  // (0.64, above which validate_scene rejects the count outright), so the generator
+  // tries, and fails after its attempts.
+  s.count = 250;
   s.box_min = {0, 0, 0};
   s.box_max = {0.1, 0.1, 0.1};
   s.diameter_min_m = s.diameter_max_m = 0.02;
@@ -79,6 +105,7 @@ ParticleSourceDef cluster_lattice(double spacing, std::uint64_t seed) {
   s.clusters = true;
   s.random_orientation = true;
   s.seed = seed;
+  s.origin = {0, 0, 0};
   s.counts = {4, 4, 4};
   s.spacing_m = spacing;
   s.diameter_m = 0.02;
