@@ -9,7 +9,7 @@ find_package(Threads REQUIRED)
 add_library(voidspan_calibration STATIC ${VOIDSPAN_CALIBRATION_SOURCES})
 target_include_directories(voidspan_calibration PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(voidspan_calibration
-  PUBLIC OpenMP::OpenMP_CXX Threads::Threads
+  PUBLIC OpenMP::OpenMP_CXX Threads::Threads voidspan_dem_fem
   PRIVATE NLopt::nlopt nlohmann_json::nlohmann_json Eigen3::Eigen voidspan_warnings)
 # The store records which version ran each evaluation, and the version is part of the
 # evaluation key.

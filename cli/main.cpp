@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "triaxial_config.h"
 
 int main(int argc, char** argv) {
   using namespace voidspan::cli;
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   add_design_command(app, action);
   add_simulate_command(app, action);
   add_check_command(app, action);
+  add_triaxial_command(app, action);
   // After the subcommands: CLI11 copies the footer into subcommands created later.
   app.footer(
       "\nCommands:\n"
@@ -25,6 +27,8 @@ int main(int argc, char** argv) {
       "      BS 8006, RAFAEL-style inverse design, or all); see: voidspan design --help\n"
       "  check CONFIG.json   validate a config of any kind and print it with defaults filled in\n"
       "  simulate SCENE.json FEM-DEM simulation of a scene\n"
+      "  triaxial CONFIG.json [--out DIR] [--json] [--threads N] [--seeds K]\n"
+      "      DEM drained triaxial test (REDF preparation, consolidation, shear); docs/triaxial.md\n"
       "Configs are strict JSON: unknown keys, wrong types and out-of-range values are reported\n"
       "together, each with its JSON pointer. See README.md and docs/config-design.md.\n"
       "Exit codes: 0 success, 1 runtime failure, 2 invalid input.");

@@ -1,0 +1,365 @@
+// The triaxial test driver (docs/triaxial.md): scene, REDF preparation with a search on
+// the growth friction, consolidation, shear with output rows.
+#include "calibration/triaxial_dem.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "calibration/errors.h"
+#include "dem_fem/def/errors.h"
+#include "dem_fem/scene/simulation.h"
+
+namespace voidspan::calib {
+
+namespace {
+
+using dem::Simulation;
+
+constexpr const char* kMaterial = "soil";
+constexpr std::size_t kZmin = 4, kZmax = 5;
+/// Inertial numbers above this are not quasi-static (GDR MiDi 2004: I < 1e-3 quasi-static,
+/// 1e-2 the start of the dense-flow regime).
+constexpr double kMaxQuasiStaticInertialNumber = 1e-2;
+/// Solid fraction of the final sample the box is sized for (porosity ~0.4, looser
+/// than any target): the cloud then starts at initial_size_factor^3 of it.
+constexpr double kBoxSolidFraction = 0.6;
+/// Steps between checks of the equilibrium criteria and between growth increments.
+constexpr std::int64_t kChunk = 50;
+constexpr std::int64_t kGrowthEvery = 10;
+/// Guards: a state that never comes to rest is a failed run, not a hang.
+constexpr std::int64_t kMaxSettleSteps = 200'000;
+/// Jammed packing: porosity change below kJamPorosityChange over kJamWindow steps with
+/// the faces within kJamStressError of sigma3 (a tenth of the REDF tolerance 0.003).
+constexpr std::int64_t kJamWindow = 1000;
+constexpr double kJamPorosityChange = 3e-4;
+constexpr double kJamStressError = 2e-2;
+
+double mean_body_volume(const TriaxialSampleSpec& s) {
+  const double a = s.diameter_min_m, b = s.diameter_max_m;
+  const double d3 = a == b ? a * a * a : (b * b * b * b - a * a * a * a) / (4.0 * (b - a));  // E[D^3], D uniform
+  // Two spheres of radius R, centres R apart: V = 9/4 pi R^3 (fem-dem §3.2).
+  return s.clusters ? 2.25 * std::numbers::pi * d3 / 8.0 : std::numbers::pi * d3 / 6.0;
+}
+
+double mean_diameter(const TriaxialSampleSpec& s) { return 0.5 * (s.diameter_min_m + s.diameter_max_m); }
+
+/// Runs `n` steps keeping the contact forces only for the last one (the measures read it).
+class LastStepForces : public dem::Observer {
+ public:
+  explicit LastStepForces(std::int64_t last) : last_(last) {}
+  bool needs_contact_forces(const Simulation&, std::int64_t step) const override { return step >= last_; }
+
+ private:
+  std::int64_t last_;
+};
+
+void advance(Simulation& sim, std::int64_t n) {
+  dem::RunDef r;
+  r.steps = n;
+  LastStepForces obs(dem::step_count(sim) + n);
+  try {
+    dem::run(sim, r, obs);
+  } catch (const dem::SimulationFailure& e) {
+    throw RunFailure(std::string("triaxial: the simulation failed: ") + e.what());
+  }
+}
+
+bool at_rest(const Simulation& sim, const TriaxialProtocol& p, double unbalanced) {
+  if (dem::unbalanced_force_ratio(sim) > unbalanced) return false;
+  return measure_sample(sim, p.sample.density_kg_per_m3, p.sigma3_Pa).max_face_error <= p.equilibrium_stress_error;
+}
+
+/// Runs until at rest; RunFailure after kMaxSettleSteps.
+void settle(Simulation& sim, const TriaxialProtocol& p, const char* stage, double unbalanced) {
+  for (std::int64_t done = 0; !at_rest(sim, p, unbalanced); done += kChunk) {
+    if (done >= kMaxSettleSteps) {
+      std::ostringstream o;
+      o << "triaxial: " << stage << " did not come to rest in " << kMaxSettleSteps << " steps (unbalanced force ratio "
+        << dem::unbalanced_force_ratio(sim) << ")";
+      throw RunFailure(o.str());
+    }
+    advance(sim, kChunk);
+  }
+}
+
+/// The end of a REDF growth: at rest, or jammed: the porosity has stopped changing
+/// (a frictionless packing creeps for 1e5 steps with its unbalanced force ratio near
+/// 0.03 while its porosity is already fixed to 1e-4).
+void settle_packing(Simulation& sim, const TriaxialProtocol& p) {
+  const double rho = p.sample.density_kg_per_m3;
+  double n_last = measure_sample(sim, rho, p.sigma3_Pa).porosity;
+  for (std::int64_t done = 0;; done += kJamWindow) {
+    if (at_rest(sim, p, p.preparation_unbalanced)) return;
+    if (done >= kMaxSettleSteps)
+      throw RunFailure("triaxial: REDF preparation did not come to rest in " + std::to_string(kMaxSettleSteps) + " steps");
+    advance(sim, kJamWindow);
+    const SampleMeasures m = measure_sample(sim, rho, p.sigma3_Pa);
+    if (std::abs(m.porosity - n_last) < kJamPorosityChange && m.max_face_error < kJamStressError) return;
+    n_last = m.porosity;
+  }
+}
+
+struct Prepared {
+  Simulation sim;
+  double porosity = 0;
+};
+
+/// One REDF preparation: the cloud grows from initial_size_factor to full size while the
+/// six faces hold sigma3, with friction mu_g; then it settles.
+Prepared prepare(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed, double mu_g) {
+  Prepared out{dem::build_simulation(triaxial_scene(p, m, seed)), 0.0};
+  Simulation& sim = out.sim;
+  dem::set_friction(sim, kMaterial, mu_g);
+  const dem::TimeStepEstimate e0 = dem::time_step_estimate(sim);
+  const double s0 = p.preparation.initial_size_factor;
+  const std::int64_t increments = std::max<std::int64_t>(1, p.preparation.growth_steps / kGrowthEvery);
+  const double f = std::pow(1.0 / s0, 1.0 / static_cast<double>(increments));
+  for (std::int64_t k = 0; k < increments; ++k) {
+    dem::scale_particle_sizes(sim, f);
+    advance(sim, kGrowthEvery);
+  }
+  // The grown bodies are heavier: the stable step grew with sqrt(m) (same k).
+  const double dt = p.dt_s ? *p.dt_s : e0.chosen_s * std::pow(1.0 / s0, 1.5);
+  try {
+    dem::set_time_step(sim, dt);
+  } catch (const dem::SceneError& e) {
+    throw CalibInputError("dt_s", e.what());
+  }
+  settle_packing(sim, p);
+  out.porosity = measure_sample(sim, p.sample.density_kg_per_m3, p.sigma3_Pa).porosity;
+  return out;
+}
+
+std::string format_trial(double mu_g, double n, std::int64_t steps) {
+  std::ostringstream o;
+  o << "REDF mu_g = " << mu_g << " -> porosity " << n << " (" << steps << " steps)";
+  return o.str();
+}
+
+/// REDF to the target porosity: n(mu_g) rises with mu_g, so the target is bracketed by
+/// mu_g = 0 (densest) and mu (loosest) and found by regula falsi (Illinois variant, which
+/// keeps the bracket shrinking from both sides).
+Prepared prepare_to_target(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed,
+                           std::vector<std::string>& notes, double& mu_used) {
+  const double target = p.preparation.target_porosity, tol = p.preparation.porosity_tolerance;
+  double a = 0.0, b = m.mu;
+  Prepared pa = prepare(p, m, seed, a);
+  notes.push_back(format_trial(a, pa.porosity, dem::step_count(pa.sim)));
+  mu_used = a;
+  if (std::abs(pa.porosity - target) <= tol) return pa;
+  if (target < pa.porosity) {
+    std::ostringstream o;
+    o << "target porosity " << target << " is below the densest state this sample reaches (n_min = " << pa.porosity
+      << " with zero growth friction); raise it to at least " << pa.porosity - tol;
+    throw CalibInputError("preparation.target_porosity", o.str());
+  }
+  Prepared pb = prepare(p, m, seed, b);
+  notes.push_back(format_trial(b, pb.porosity, dem::step_count(pb.sim)));
+  mu_used = b;
+  if (std::abs(pb.porosity - target) <= tol) return pb;
+  if (target > pb.porosity) {
+    std::ostringstream o;
+    o << "target porosity " << target << " is above the loosest state this sample reaches (n_max = " << pb.porosity
+      << " with growth friction mu = " << m.mu << "); lower it to at most " << pb.porosity + tol;
+    throw CalibInputError("preparation.target_porosity", o.str());
+  }
+  double fa = pa.porosity - target, fb = pb.porosity - target;
+  int side = 0;
+  for (int trial = 2; trial < p.preparation.max_trials; ++trial) {
+    double c = (a * fb - b * fa) / (fb - fa);
+    c = std::clamp(c, a + 0.02 * (b - a), b - 0.02 * (b - a));
+    Prepared pc = prepare(p, m, seed, c);
+    notes.push_back(format_trial(c, pc.porosity, dem::step_count(pc.sim)));
+    const double fc = pc.porosity - target;
+    if (std::abs(fc) <= tol) {
+      mu_used = c;
+      return pc;
+    }
+    if ((fc < 0) == (fa < 0)) {
+      a = c, fa = fc;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    } else {
+      b = c, fb = fc;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    }
+  }
+  std::ostringstream o;
+  o << "REDF did not reach porosity " << target << " +- " << tol << " in " << p.preparation.max_trials
+    << " preparations (the packing noise exceeds the tolerance; trials:";
+  for (const auto& n : notes) o << ' ' << n << ';';
+  o << ")";
+  throw RunFailure(o.str());
+}
+
+}  // namespace
+
+void validate_protocol(const TriaxialProtocol& p) {
+  const auto& s = p.sample;
+  if (s.count < 1) throw CalibInputError("sample.count", "must be >= 1");
+  if (!(s.diameter_min_m > 0) || !(s.diameter_max_m >= s.diameter_min_m))
+    throw CalibInputError("sample.diameter_max_m", "need 0 < diameter_min_m <= diameter_max_m");
+  if (!(s.density_kg_per_m3 > 0)) throw CalibInputError("sample.density_kg_per_m3", "must be > 0");
+  if (!(p.sigma3_Pa > 0) || !std::isfinite(p.sigma3_Pa)) throw CalibInputError("sigma3_Pa", "must be > 0");
+  const auto& r = p.preparation;
+  if (r.mode == TriaxialPreparationSpec::Mode::redf && !(r.target_porosity > 0 && r.target_porosity < 1))
+    throw CalibInputError("preparation.target_porosity", "must be in (0, 1)");
+  if (!(r.initial_size_factor > 0 && r.initial_size_factor <= 1))
+    throw CalibInputError("preparation.initial_size_factor", "must be in (0, 1]");
+  if (!(p.shear.max_axial_strain > 0 && p.shear.max_axial_strain < 0.5))
+    throw CalibInputError("shear.max_axial_strain", "must be in (0, 0.5)");
+  const double i = p.shear.strain_rate_per_s
+                       ? *p.shear.strain_rate_per_s * mean_diameter(s) * std::sqrt(s.density_kg_per_m3 / p.sigma3_Pa)
+                       : p.shear.inertial_number;
+  const char* field = p.shear.strain_rate_per_s ? "shear.strain_rate_per_s" : "shear.inertial_number";
+  if (!(i > 0)) throw CalibInputError(field, "must be > 0");
+  if (i > kMaxQuasiStaticInertialNumber && !p.shear.allow_dynamic) {
+    std::ostringstream o;
+    o << "inertial number " << i << " is above " << kMaxQuasiStaticInertialNumber
+      << " (not quasi-static); lower the rate or set allow_dynamic";
+    throw CalibInputError(field, o.str());
+  }
+}
+
+dem::SceneDef triaxial_scene(const TriaxialProtocol& p, const MicroParameters& mp, std::uint64_t seed) {
+  dem::SceneDef d;
+  dem::MaterialDef m;
+  m.name = kMaterial;
+  m.density_kg_per_m3 = p.sample.density_kg_per_m3;
+  m.normal_stiffness_N_per_m = mp.k_n;
+  m.tangential_stiffness_N_per_m = mp.kt_over_kn * mp.k_n;
+  m.friction_coefficient = mp.mu;
+  d.materials = {m};
+  const double side = std::cbrt(static_cast<double>(p.sample.count) * mean_body_volume(p.sample) / kBoxSolidFraction);
+  const double s0 = p.preparation.initial_size_factor;
+  dem::ParticleSourceDef src;
+  src.kind = dem::ParticleSourceDef::Kind::random_cloud;
+  src.material = kMaterial;
+  src.clusters = p.sample.clusters;
+  src.seed = seed;
+  src.count = p.sample.count;
+  src.box_min = {0, 0, 0};
+  src.box_max = {side, side, side};
+  src.diameter_min_m = s0 * p.sample.diameter_min_m;
+  src.diameter_max_m = s0 * p.sample.diameter_max_m;
+  d.sources = {src};
+  dem::WallDef box;
+  box.kind = dem::WallDef::Kind::box;
+  box.name = "box";
+  box.material = kMaterial;
+  box.box_min = {0, 0, 0};
+  box.box_max = {side, side, side};
+  for (auto& f : box.face_control) {
+    f.mode = dem::WallControlDef::Mode::stress;
+    f.stress_Pa = p.sigma3_Pa;
+    f.gain = p.servo_gain;
+  }
+  d.walls = {box};
+  d.gravity_m_per_s2 = {0, 0, 0};
+  d.damping.local_alpha = p.local_damping;
+  d.output.energy_ledger = false;  // not reported; saves time per step
+  d.threads = p.threads;
+  return d;
+}
+
+TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed,
+                            const std::string& from_checkpoint) {
+  validate_protocol(p);
+  const auto t0 = std::chrono::steady_clock::now();
+  TriaxialResult res;
+  const double rho = p.sample.density_kg_per_m3;
+  Prepared prep;
+  try {
+    if (!from_checkpoint.empty()) {
+      prep.sim = dem::build_simulation(triaxial_scene(p, m, seed));
+      dem::read_checkpoint(prep.sim, from_checkpoint);
+      prep.porosity = measure_sample(prep.sim, rho, p.sigma3_Pa).porosity;
+      res.notes.push_back("restored the consolidated sample from " + from_checkpoint);
+    } else if (p.preparation.mode == TriaxialPreparationSpec::Mode::redf) {
+      prep = prepare_to_target(p, m, seed, res.notes, res.growth_friction);
+    } else {
+      res.growth_friction = p.preparation.compaction_friction;
+      prep = prepare(p, m, seed, res.growth_friction);
+      res.notes.push_back(format_trial(res.growth_friction, prep.porosity, dem::step_count(prep.sim)));
+    }
+  } catch (const dem::SceneError& e) {
+    throw CalibInputError("sample", e.what());
+  }
+  Simulation& sim = prep.sim;
+  res.porosity_after_preparation = prep.porosity;
+
+  // Consolidation: working friction, all faces at sigma3 (raising friction keeps the
+  // packing stable; REDF, fem-dem §3.5 step 5).
+  dem::set_friction(sim, kMaterial, m.mu);
+  for (std::size_t f = 0; f < 6; ++f) dem::set_wall_stress_control(sim, f, p.sigma3_Pa, p.servo_gain);
+  const std::int64_t before = dem::step_count(sim);
+  settle(sim, p, "consolidation", p.equilibrium_unbalanced);
+  res.notes.push_back("consolidation: " + std::to_string(dem::step_count(sim) - before) + " steps");
+  SampleMeasures m0 = measure_sample(sim, rho, p.sigma3_Pa);
+  res.porosity_after_consolidation = m0.porosity;
+  res.coordination_after_consolidation = m0.coordination_raw;
+  if (!p.checkpoint_path.empty() && from_checkpoint.empty()) dem::write_checkpoint(sim, p.checkpoint_path);
+
+  // Shear: top and bottom faces approach at a constant engineering strain rate.
+  const double d = mean_diameter(p.sample);
+  const double rate = p.shear.strain_rate_per_s ? *p.shear.strain_rate_per_s
+                                                : p.shear.inertial_number / (d * std::sqrt(rho / p.sigma3_Pa));
+  res.strain_rate_per_s = rate;
+  const double h0 = m0.height_m, v0 = m0.volume_m3;
+  dem::set_wall_velocity(sim, kZmin, {0, 0, 0.5 * rate * h0});
+  dem::set_wall_velocity(sim, kZmax, {0, 0, -0.5 * rate * h0});
+  const double dt = dem::time_step_s(sim);
+  PeakPassedMonitor monitor;
+  double next_output = 0.0;
+  for (;;) {
+    const SampleMeasures s = measure_sample(sim, rho, p.sigma3_Pa);
+    TriaxialRow r;
+    r.step = dem::step_count(sim);
+    r.eps_a = -(s.height_m - h0) / h0;
+    r.eps_v = -(s.volume_m3 - v0) / v0;
+    r.sigma1_Pa = s.sigma_axial_Pa;
+    r.sigma3_Pa = s.sigma_lateral_Pa;
+    r.q_Pa = r.sigma1_Pa - r.sigma3_Pa;
+    r.p_Pa = (r.sigma1_Pa + 2.0 * r.sigma3_Pa) / 3.0;
+    r.phi_mobilised_deg = mobilised_friction(r.sigma1_Pa, r.sigma3_Pa) * 180.0 / std::numbers::pi;
+    r.porosity = s.porosity;
+    r.coordination_raw = s.coordination_raw;
+    r.coordination_mechanical = s.coordination_mechanical;
+    r.inertial_number = rate * d * std::sqrt(rho / std::max(r.p_Pa, 1e-12));
+    r.unbalanced_force_ratio = dem::unbalanced_force_ratio(sim);
+    r.lw_sigma_xx_Pa = s.love_weber_Pa[0];
+    r.lw_sigma_yy_Pa = s.love_weber_Pa[4];
+    r.lw_sigma_zz_Pa = s.love_weber_Pa[8];
+    if (res.rows.empty() || r.eps_a > res.rows.back().eps_a) {
+      res.rows.push_back(r);
+      auto& h = res.history;
+      h.eps_a.push_back(r.eps_a);
+      h.eps_v.push_back(r.eps_v);
+      h.sigma1.push_back(r.sigma1_Pa);
+      h.sigma3.push_back(r.sigma3_Pa);
+      h.porosity.push_back(r.porosity);
+      h.coordination.push_back(r.coordination_raw);
+    }
+    if (r.eps_a >= p.shear.max_axial_strain) break;
+    if (monitor.update(r.eps_a, r.q_Pa) && p.shear.stop_at_peak) break;
+    // Dense sampling over the first 1 % (the initial modulus and nu need several samples).
+    next_output += r.eps_a < 0.01 ? 0.2 * p.shear.output_every_strain : p.shear.output_every_strain;
+    const double left = std::max(next_output - r.eps_a, 0.0);
+    advance(sim, std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(left / (rate * dt)))));
+  }
+  res.steps = dem::step_count(sim);
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+TriaxialHistory DemTriaxialRunner::run(const MicroParameters& params, std::uint64_t seed) const {
+  TriaxialProtocol p = protocol_;
+  p.checkpoint_path.clear();  // concurrent runs must not share a file
+  return run_triaxial(p, params, seed).history;
+}
+
+}  // namespace voidspan::calib
