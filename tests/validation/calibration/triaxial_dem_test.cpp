@@ -26,7 +26,11 @@ TriaxialProtocol small_protocol() {
   p.shear.max_axial_strain = 0.03;
   p.shear.output_every_strain = 1e-3;
   p.preparation.mode = TriaxialPreparationSpec::Mode::compaction;
-  p.preparation.compaction_friction = 0.1;
+  p.preparation.compaction_friction = 0.0;
+  // "At equilibrium": the Love-Weber average misses sum x_p (x) R_p of the residual
+  // forces R_p, which add up coherently while servo faces still creep; at an unbalanced
+  // force ratio of 5e-3 a loose frictional 300-cluster box is off by up to 17 %.
+  p.equilibrium_unbalanced = 1e-3;
   return p;
 }
 
