@@ -32,3 +32,4 @@ endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/design_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scene_cases.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/triaxial_cases.cmake)

@@ -19,6 +19,7 @@ endfunction()
 set(restart_source_bench_clusters_10000 bench_clusters_settle)
 file(GLOB scene_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/*scene*.json
      ${PROJECT_SOURCE_DIR}/data/examples/bench_*.json)
+list(FILTER scene_examples EXCLUDE REGEX "triaxial")  # kind "triaxial": triaxial_cases.cmake
 foreach(f ${scene_examples})
   get_filename_component(stem ${f} NAME_WE)
   set(scene ${f})

@@ -1,0 +1,33 @@
+# CLI tests of `voidspan triaxial` (docs/triaxial.md) through the real executable: the
+# examples validate, the quick one runs with its files, bad inputs exit 2 naming the
+# JSON pointer. Included from tests/cli/CMakeLists.txt; every test is labelled "cli".
+set(VOIDSPAN_TRIAXIAL_CASES ${CMAKE_CURRENT_LIST_DIR}/triaxial)
+set(VOIDSPAN_TRIAXIAL_OUT ${CMAKE_CURRENT_BINARY_DIR}/triaxial_out)
+
+file(GLOB triaxial_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/*triaxial*.json)
+foreach(f ${triaxial_examples})
+  get_filename_component(stem ${f} NAME_WE)
+  voidspan_cli_test(triaxial_check_${stem} EXIT 0 ARGS check ${f} OUT "\"kind\": \"triaxial\"")
+endforeach()
+
+set(out ${VOIDSPAN_TRIAXIAL_OUT}/quick)
+voidspan_cli_test(triaxial_run_quick EXIT 0 CLEAN ${out}
+                  ARGS triaxial ${PROJECT_SOURCE_DIR}/data/examples/triaxial_quick.json --out ${out} --json
+                  KEYS phi_peak_deg axial_strain_at_peak phi_residual_deg residual_window E50_Pa poisson_ratio
+                       dilatancy_angle_deg porosity_after_preparation porosity_after_consolidation coordination
+                       steps wall_time_s
+                  RANGE porosity_after_preparation=0.397:0.403 phi_peak_deg=20:70
+                  FILES ${out}/history.csv ${out}/summary.json ${out}/q_axial.gp ${out}/volumetric_axial.gp
+                        ${out}/consolidated.ckpt
+                  FILE_REGEX "${out}/history.csv=axial_strain,volumetric_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,phi_mobilised_deg,porosity,coordination_raw,coordination_mechanical,inertial_number,unbalanced_force_ratio")
+
+# Bad input: exit 2 naming the field (file name = case name, the pointer is expected on stderr).
+set(triaxial_bad_sigma3_zero "/consolidation/sigma3_Pa")
+set(triaxial_bad_porosity_out_of_range "/preparation/target_porosity")
+set(triaxial_bad_porosity_unreachable "/preparation/target_porosity.*densest")
+set(triaxial_bad_inertial_number_dynamic "/shear/inertial_number.*allow_dynamic")
+set(triaxial_bad_unknown_key "/shear/max_axial_strian.*did you mean.*max_axial_strain")
+foreach(name sigma3_zero porosity_out_of_range porosity_unreachable inertial_number_dynamic unknown_key)
+  voidspan_cli_test(triaxial_bad_${name} EXIT 2 ARGS triaxial ${VOIDSPAN_TRIAXIAL_CASES}/${name}.json
+                    ERR "${triaxial_bad_${name}}")
+endforeach()
