@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "calibrate_config.h"
 #include "triaxial_config.h"
 #include "version.h"
 
@@ -18,8 +19,9 @@ Json resolve_any_config(const Json& doc, const std::string& source) {
   if (kind == "design") return resolve_design_config_json(doc, source);
   if (kind == "scene") return resolve_scene_config_json(doc, source);
   if (kind == "triaxial") return resolve_triaxial_config_json(doc, source);
-  std::string msg = source + ": /kind: must be \"design\", \"scene\" or \"triaxial\", got \"" + kind + "\"";
-  if (auto hint = did_you_mean(kind, {"design", "scene", "triaxial"})) msg += " (did you mean \"" + *hint + "\"?)";
+  if (kind == "calibration") return resolve_calibrate_config_json(doc, source);
+  std::string msg = source + ": /kind: must be \"design\", \"scene\", \"triaxial\" or \"calibration\", got \"" + kind + "\"";
+  if (auto hint = did_you_mean(kind, {"design", "scene", "triaxial", "calibration"})) msg += " (did you mean \"" + *hint + "\"?)";
   throw InputError(msg);
 }
 

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "calibrate_config.h"
 #include "triaxial_config.h"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   add_simulate_command(app, action);
   add_check_command(app, action);
   add_triaxial_command(app, action);
+  add_calibrate_command(app, action);
   // After the subcommands: CLI11 copies the footer into subcommands created later.
   app.footer(
       "\nCommands:\n"
@@ -29,9 +31,11 @@ int main(int argc, char** argv) {
       "  simulate SCENE.json FEM-DEM simulation of a scene\n"
       "  triaxial CONFIG.json [--out DIR] [--json] [--threads N] [--seeds K]\n"
       "      DEM drained triaxial test (REDF preparation, consolidation, shear); docs/triaxial.md\n"
+      "  calibrate CONFIG.json [--out DIR] [--json] [--resume]\n"
+      "      fit k_n, k_t/k_n, mu to triaxial targets (mpirun -n R voidspan calibrate ... spreads the runs)\n"
       "Configs are strict JSON: unknown keys, wrong types and out-of-range values are reported\n"
       "together, each with its JSON pointer. See README.md and docs/config-design.md.\n"
-      "Exit codes: 0 success, 1 runtime failure, 2 invalid input.");
+      "Exit codes: 0 success, 1 runtime failure, 2 invalid input, 3 calibration targets not met.");
 
   try {
     app.parse(argc, argv);

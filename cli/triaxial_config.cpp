@@ -22,7 +22,9 @@ void read_sample(ObjectReader r, TriaxialConfig& c) {
   r.finish();
 }
 
-void read_material(ObjectReader r, TriaxialConfig& c) {
+}  // namespace
+
+void read_triaxial_material(ObjectReader r, TriaxialConfig& c) {
   c.micro.k_n = r.number("normal_stiffness_N_per_m", "N/m", NumberRule::positive(), 1e6);
   const double kt = r.number("tangential_stiffness_N_per_m", "N/m", NumberRule::non_negative(), 0.5 * c.micro.k_n);
   c.micro.kt_over_kn = kt / c.micro.k_n;
@@ -30,6 +32,8 @@ void read_material(ObjectReader r, TriaxialConfig& c) {
   c.protocol.sample.density_kg_per_m3 = r.number("density_kg_per_m3", "kg/m3", NumberRule::positive(), 2650.0);
   r.finish();
 }
+
+namespace {
 
 void read_preparation(ObjectReader r, TriaxialConfig& c) {
   auto& p = c.protocol.preparation;
@@ -119,7 +123,7 @@ TriaxialConfig read_triaxial_config(const Json& doc, const std::string& source) 
   top.string("title", "");
   cfg.from_checkpoint = top.string("from_checkpoint", "");
   read_triaxial_protocol(top, cfg);
-  read_material(top.object("material", false), cfg);
+  read_triaxial_material(top.object("material", false), cfg);
   top.finish();
   errors.throw_if_any(source);
   return cfg;

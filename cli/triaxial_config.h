@@ -24,6 +24,8 @@ struct TriaxialConfig {
 /// Reads the protocol objects (sample, preparation, consolidation, shear, damping,
 /// time_step, threads) of `top`; shared with the calibration config.
 void read_triaxial_protocol(ObjectReader& top, TriaxialConfig& cfg);
+/// The "material" object: k_n, k_t, mu (the micro-parameters) and the density.
+void read_triaxial_material(ObjectReader r, TriaxialConfig& cfg);
 /// Whole "kind": "triaxial" document; throws InputError listing every error.
 TriaxialConfig read_triaxial_config(const Json& doc, const std::string& source);
 Json resolve_triaxial_config_json(const Json& doc, const std::string& source);

@@ -31,3 +31,13 @@ foreach(name sigma3_zero porosity_out_of_range porosity_unreachable inertial_num
   voidspan_cli_test(triaxial_bad_${name} EXIT 2 ARGS triaxial ${VOIDSPAN_TRIAXIAL_CASES}/${name}.json
                     ERR "${triaxial_bad_${name}}")
 endforeach()
+
+# Calibration configs: the examples validate; a bad one exits 2 naming the field.
+file(GLOB calibration_examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/*calibration*.json
+     ${PROJECT_SOURCE_DIR}/data/examples/calibrate_*.json)
+foreach(f ${calibration_examples})
+  get_filename_component(stem ${f} NAME_WE)
+  voidspan_cli_test(calibrate_check_${stem} EXIT 0 ARGS check ${f} OUT "\"kind\": \"calibration\"")
+endforeach()
+voidspan_cli_test(calibrate_bad_target EXIT 2 ARGS calibrate ${VOIDSPAN_TRIAXIAL_CASES}/calibrate_bad_target.json
+                  ERR "/targets/phi_peak_degs.*did you mean.*phi_peak_deg")

@@ -1,0 +1,110 @@
+#include "calibrate_config.h"
+
+#include <numbers>
+
+#include "version.h"
+
+namespace voidspan::cli {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+/// Config name (unit in the key) -> the library's target output and its unit scale.
+struct TargetName {
+  const char* key;
+  const char* output;
+  const char* unit;
+  double to_si;
+  NumberRule rule;
+};
+const std::vector<TargetName>& target_names() {
+  static const std::vector<TargetName> t = {
+      {"phi_peak_deg", "phi_peak", "deg", kRadPerDeg, NumberRule::open(0, 90)},
+      {"phi_residual_deg", "phi_residual", "deg", kRadPerDeg, NumberRule::open(0, 90)},
+      {"E50_Pa", "E50", "Pa", 1.0, NumberRule::positive()},
+      {"poisson_ratio", "nu", "", 1.0, NumberRule::open(-1, 0.5)},
+  };
+  return t;
+}
+
+void read_parameters(ObjectReader r, CalibrateConfig& c) {
+  const auto& s = c.triaxial.protocol.sample;
+  c.parameters = calib::default_dem_params(0.5 * (s.diameter_min_m + s.diameter_max_m), c.triaxial.protocol.sigma3_Pa);
+  const double current[3] = {c.triaxial.micro.k_n, c.triaxial.micro.kt_over_kn, c.triaxial.micro.mu};
+  const char* units[3] = {"N/m", "", ""};
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+    calib::ParamDef& d = c.parameters[i];
+    ObjectReader p = r.object(d.name, false);
+    const bool fit = p.boolean("fit", true);
+    d.lower = p.number("lower", units[i], NumberRule::positive(), d.lower);
+    d.upper = p.number("upper", units[i], NumberRule::positive(), d.upper);
+    if (!fit) d.fixed = current[i];  // the material's value
+    if (d.lower >= d.upper) p.errors().add(p.child_pointer("upper"), "must be > lower (" + format_number(d.lower) + ")");
+    p.finish();
+  }
+  r.finish();
+}
+
+void read_targets(ObjectReader r, CalibrateConfig& c) {
+  for (const auto& t : target_names()) {
+    if (!r.given(t.key)) {
+      r.mark_known(t.key);
+      continue;
+    }
+    ObjectReader o = r.object(t.key, true);
+    calib::TargetDef d;
+    d.name = t.output;
+    d.value = t.to_si * o.number("value", t.unit, t.rule);
+    d.tolerance = t.to_si * o.number("tolerance", t.unit, NumberRule::positive());
+    d.weight = o.number("weight", "", NumberRule::positive(), 1.0);
+    o.finish();
+    c.targets.push_back(d);
+  }
+  if (c.targets.empty()) r.errors().add(r.pointer(), "needs at least one target (phi_peak_deg, phi_residual_deg, E50_Pa, poisson_ratio)");
+  r.finish();
+}
+
+void read_options(ObjectReader r, CalibrateConfig& c) {
+  auto& o = c.options;
+  o.budget = static_cast<int>(r.integer("budget_runs", NumberRule::count(1), 100));
+  o.noise_seeds = static_cast<int>(r.integer("noise_seeds", NumberRule::count(2), 4));
+  o.crn_seeds = static_cast<int>(r.integer("crn_seeds", NumberRule::count(1), 3));
+  o.verify_seeds = static_cast<int>(r.integer("verify_seeds", NumberRule::count(2), 8));
+  o.doe_points = static_cast<int>(r.integer("doe_points", NumberRule::count(-1), -1));
+  o.seed = static_cast<std::uint64_t>(r.integer("seed", NumberRule::count(0), 1));
+  c.workers = static_cast<int>(r.integer("workers", NumberRule::count(1), 1));
+  r.finish();
+}
+
+}  // namespace
+
+CalibrateConfig read_calibrate_config(const Json& doc, const std::string& source) {
+  const auto kind = doc.find("kind");
+  if (kind != doc.end() && kind->is_string() && kind->get<std::string>() != "calibration")
+    throw InputError(source + ": /kind: must be \"calibration\" for the calibrate command, got \"" + kind->get<std::string>() + "\"");
+  ConfigErrors errors;
+  CalibrateConfig cfg;
+  ObjectReader top(&doc, "", errors, cfg.resolved);
+  top.choice("kind", {"calibration"});
+  top.string("voidspan_version", kVersion);
+  cfg.resolved["voidspan_version"] = kVersion;
+  top.string("title", "");
+  read_triaxial_protocol(top, cfg.triaxial);
+  read_triaxial_material(top.object("material", false), cfg.triaxial);
+  read_parameters(top.object("parameters", false), cfg);
+  read_targets(top.object("targets", true), cfg);
+  read_options(top.object("options", false), cfg);
+  top.finish();
+  errors.throw_if_any(source);
+  // Everything that fixes a run besides theta and the seed: part of every store key.
+  Json protocol = cfg.resolved;
+  for (const char* k : {"parameters", "targets", "options", "title", "threads"}) protocol.erase(k);
+  cfg.options.protocol = protocol.dump();
+  return cfg;
+}
+
+Json resolve_calibrate_config_json(const Json& doc, const std::string& source) {
+  return read_calibrate_config(doc, source).resolved;
+}
+
+}  // namespace voidspan::cli
