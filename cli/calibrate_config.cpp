@@ -2,7 +2,6 @@
 
 #include <numbers>
 
-#include "version.h"
 
 namespace voidspan::cli {
 namespace {
@@ -79,16 +78,10 @@ void read_options(ObjectReader r, CalibrateConfig& c) {
 }  // namespace
 
 CalibrateConfig read_calibrate_config(const Json& doc, const std::string& source) {
-  const auto kind = doc.find("kind");
-  if (kind != doc.end() && kind->is_string() && kind->get<std::string>() != "calibration")
-    throw InputError(source + ": /kind: must be \"calibration\" for the calibrate command, got \"" + kind->get<std::string>() + "\"");
   ConfigErrors errors;
   CalibrateConfig cfg;
   ObjectReader top(&doc, "", errors, cfg.resolved);
-  top.choice("kind", {"calibration"});
-  top.string("voidspan_version", kVersion);
-  cfg.resolved["voidspan_version"] = kVersion;
-  top.string("title", "");
+  read_config_head(doc, top, "calibration", source);
   read_triaxial_protocol(top, cfg.triaxial);
   read_triaxial_material(top.object("material", false), cfg.triaxial);
   read_parameters(top.object("parameters", false), cfg);

@@ -110,17 +110,23 @@ void read_triaxial_protocol(ObjectReader& top, TriaxialConfig& cfg) {
   cfg.protocol.threads = static_cast<int>(top.integer("threads", NumberRule::count(1), 1));
 }
 
+void read_config_head(const Json& doc, ObjectReader& top, const std::string& kind, const std::string& source) {
+  // Another kind of config would drown the one useful message in missing-key errors.
+  const auto k = doc.find("kind");
+  if (k != doc.end() && k->is_string() && k->get<std::string>() != kind)
+    throw InputError(source + ": /kind: must be \"" + kind + "\" for this command, got \"" + k->get<std::string>() + "\"");
+  top.choice("kind", {kind});
+  // Accepted so that a written resolved_config.json can be run again.
+  top.string("voidspan_version", kVersion);
+  top.resolved()["voidspan_version"] = kVersion;
+  top.string("title", "");
+}
+
 TriaxialConfig read_triaxial_config(const Json& doc, const std::string& source) {
-  const auto kind = doc.find("kind");
-  if (kind != doc.end() && kind->is_string() && kind->get<std::string>() != "triaxial")
-    throw InputError(source + ": /kind: must be \"triaxial\" for the triaxial command, got \"" + kind->get<std::string>() + "\"");
   ConfigErrors errors;
   TriaxialConfig cfg;
   ObjectReader top(&doc, "", errors, cfg.resolved);
-  top.choice("kind", {"triaxial"});
-  top.string("voidspan_version", kVersion);
-  cfg.resolved["voidspan_version"] = kVersion;
-  top.string("title", "");
+  read_config_head(doc, top, "triaxial", source);
   cfg.from_checkpoint = top.string("from_checkpoint", "");
   read_triaxial_protocol(top, cfg);
   read_triaxial_material(top.object("material", false), cfg);

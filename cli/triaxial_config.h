@@ -26,6 +26,8 @@ struct TriaxialConfig {
 void read_triaxial_protocol(ObjectReader& top, TriaxialConfig& cfg);
 /// The "material" object: k_n, k_t, mu (the micro-parameters) and the density.
 void read_triaxial_material(ObjectReader r, TriaxialConfig& cfg);
+/// kind (must be `kind`: InputError otherwise), voidspan_version, title.
+void read_config_head(const Json& doc, ObjectReader& top, const std::string& kind, const std::string& source);
 /// Whole "kind": "triaxial" document; throws InputError listing every error.
 TriaxialConfig read_triaxial_config(const Json& doc, const std::string& source);
 Json resolve_triaxial_config_json(const Json& doc, const std::string& source);
