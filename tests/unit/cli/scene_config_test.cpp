@@ -12,8 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "calibrate_config.h"
 #include "design_config.h"
 #include "scene_config.h"
+#include "triaxial_config.h"
 
 namespace voidspan::cli {
 namespace {
@@ -708,6 +710,10 @@ TEST(SceneConfig, ResolvedConfigOfEveryExampleResolvesToItself) {
       resolve = [&](const Json& d) { return read_scene_config(d, path.string()).resolved; };
     } else if (kind == "design") {
       resolve = [&](const Json& d) { return read_design_config(d, path.string()).resolved; };
+    } else if (kind == "triaxial") {
+      resolve = [&](const Json& d) { return read_triaxial_config(d, path.string()).resolved; };
+    } else if (kind == "calibration") {
+      resolve = [&](const Json& d) { return read_calibrate_config(d, path.string()).resolved; };
     } else {
       ADD_FAILURE() << "no reader for kind \"" << kind << "\" in this test: add it";
       continue;
