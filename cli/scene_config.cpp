@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "dem_fem/def/errors.h"
+#include "scene_config_sheets.h"
 #include "scene_config_util.h"
 #include "version.h"
 
@@ -278,7 +279,9 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
 
   // A restarted run may take all its particles from the checkpoint.
   const bool restarting = root.given("restart_from");
-  read_sources(root, names, base_dir, restarting, def.sources);
+  // A scene of sheets alone needs no particle source.
+  read_sources(root, names, base_dir, restarting || root.given("sheets"), def.sources);
+  read_sheets(root, base_dir, def.sheets);
   if (restarting) {
     const std::string given = root.string("restart_from");
     def.restart_from = scene_path(errors, "/restart_from", base_dir, given, true);

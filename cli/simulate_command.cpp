@@ -94,6 +94,33 @@ Json summary_json(const dem::Simulation& sim, const dem::RunSummary& s, int thre
   Json stages = Json::array();
   for (const auto& t : s.timings) stages.push_back({{"name", t.name}, {"seconds", t.seconds}, {"calls", t.calls}});
   j["stages"] = stages;
+  const dem::SheetOutput sh = dem::sheets(sim);
+  if (sh.size() > 0) {  // only scenes with sheets: the summary of the others is unchanged
+    Json js;
+    js["count"] = sh.size();
+    js["names"] = sh.names;
+    js["mass_scaling"] = sh.mass_scaling;
+    js["nodes"] = sh.position.size();
+    js["elements"] = sh.triangles.size();
+    js["dt_limit_s"] = sh.sheet_dt_limit_s;
+    js["contact_dt_limit_s"] = sh.contact_dt_limit_s;
+    js["contacts"] = sh.contacts;
+    double min_uz = 0.0;
+    for (const auto& u : sh.displacement) min_uz = std::min(min_uz, u[2]);
+    js["min_displacement_z_m"] = min_uz;
+    js["kinetic_energy_J"] = e.sheet_kinetic;
+    js["elastic_energy_J"] = e.sheet_elastic;
+    js["dissipation_J"] = e.sheet_dissipation;
+    js["load_work_J"] = e.work_sheet_loads;
+    js["contact_elastic_J"] = e.sheet_contact_elastic;
+    js["contact_friction_J"] = e.sheet_contact_friction;
+    Json breaks = Json::array();
+    for (const auto& b : sh.breaks)
+      breaks.push_back({{"sheet", b.sheet}, {"element", b.element}, {"family", b.family}, {"step", b.step},
+                        {"time_s", b.time_s}, {"strain", b.strain}, {"tension_N_per_m", b.tension_N_per_m}});
+    js["breaks"] = breaks;
+    j["sheets"] = js;
+  }
   return j;
 }
 
@@ -134,6 +161,14 @@ int simulate(const SimulateOptions& opt) {
          << j["contacts"] << " contacts, E_kin = " << j["kinetic_energy_J"].get<double>() << " J, "
          << summary.wall_seconds << " s wall, " << summary.particle_steps_per_s << " particle-steps/s on "
          << def.threads << (def.threads == 1 ? " thread\n" : " threads\n");
+  if (j.contains("sheets")) {
+    const Json& js = j["sheets"];
+    report << "voidspan: " << js["count"] << " sheet(s), " << js["elements"] << " elements, " << js["contacts"]
+           << " particle-sheet contacts, lowest node moved " << js["min_displacement_z_m"].get<double>()
+           << " m, sheet dt limit " << js["dt_limit_s"].get<double>() << " s (contact "
+           << js["contact_dt_limit_s"].get<double>() << " s), mass scaling " << js["mass_scaling"].dump() << ", "
+           << js["breaks"].size() << " fibre break(s)\n";
+  }
   for (const auto& w : summary.warnings) report << "voidspan: warning: " << w << '\n';
   report << dem::format_stage_table(summary.timings);
   report << "voidspan: outputs in " << dir << '\n';

@@ -50,7 +50,7 @@ void SimulateObserver::on_start(const dem::Simulation& s) {
     std::vector<std::string> names;
     for (const auto& w : dem::walls(s)) names.push_back(w.name);
     const std::string path = (fs::path(dir_) / "time_series.csv").string();
-    csv_.emplace(path, names);
+    csv_.emplace(path, names, !def_.sheets.empty());
     files_.push_back(path);
   }
   write_frame(s);
@@ -97,7 +97,8 @@ void SimulateObserver::write_frame(const dem::Simulation& s) {
   const auto p = dem::particles(s);
   const auto records = dem::contacts(s);
   const auto walls = dem::walls(s);
-  vtu_->write(n, dem::time_s(s), p, dem::io::contact_lines(p, records), walls, *box_);
+  const auto sheets = dem::sheets(s);  // empty without sheets: no file
+  vtu_->write(n, dem::time_s(s), p, dem::io::contact_lines(p, records), walls, *box_, &sheets);
 }
 
 void SimulateObserver::write_row(const dem::Simulation& s) {
@@ -120,6 +121,10 @@ void SimulateObserver::write_row(const dem::Simulation& s) {
   row.coordination_number = dem::coordination_number(s);
   row.contacts = dem::contact_count(s);
   row.wall_forces_N = forces;
+  if (!def_.sheets.empty())
+    row.sheet = {e.sheet_kinetic,         e.sheet_elastic,          e.sheet_dissipation,
+                 e.work_sheet_loads,      e.sheet_contact_elastic,  e.sheet_contact_friction,
+                 static_cast<double>(dem::sheets(s).contacts)};
   csv_->append(row);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -48,6 +49,13 @@ struct BlockSums {
 /// Fixed-size blocks of particles for reductions: partial sums per block, then summed
 /// in block order, so results do not depend on the thread count.
 inline constexpr std::size_t kReduceBlock = 512;
+
+/// The sheets and their contact (coupling/sheet_system.h). core/ may not include the
+/// kernel folders, so the state holds them by a pointer to an incomplete type.
+struct SheetSystem;
+struct SheetSystemDeleter {
+  void operator()(SheetSystem* p) const;  // coupling/sheet_system.cpp
+};
 
 struct SimulationState {
   SceneDef def;  // the resolved scene (material names, run options)
@@ -98,6 +106,11 @@ struct SimulationState {
   /// The stores' checkpoint sections and sphere-keyed remaps (core/state_registry.h).
   std::vector<StateSection> sections;
   std::vector<SphereKeyedStore> sphere_keyed;
+  /// The scene's sheets; null without (then nothing of the sheet runs).
+  std::unique_ptr<SheetSystem, SheetSystemDeleter> sheets;
+  /// Adds the sheets' terms to a ledger (set by build_sheet_system; diagnostics/ may
+  /// not include the sheet either).
+  void (*add_sheet_ledger)(const SimulationState&, EnergyLedger&) = nullptr;
 };
 
 }  // namespace voidspan::dem

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -169,6 +170,11 @@ struct OutputDef {
   bool energy_ledger = true;
 };
 
+/// A sheet of the scene (dem_fem/sheet/sheet_scene_def.h). Held by a pointer because
+/// the sheet's types live in a kernel folder above def/ (tests/unit/dem/layering_test.cpp);
+/// shared and const, so copying a SceneDef stays cheap and the mesh is not duplicated.
+struct SheetSceneDef;
+
 struct SceneDef {
   std::vector<MaterialDef> materials{MaterialDef{}};
   std::vector<ParticleSourceDef> sources;
@@ -182,6 +188,7 @@ struct SceneDef {
   OutputDef output;
   int threads = 1;
   std::optional<std::string> restart_from;  ///< checkpoint file to resume from
+  std::vector<std::shared_ptr<const SheetSceneDef>> sheets;  ///< fibre-membrane sheets (may be empty)
 };
 
 }  // namespace voidspan::dem

@@ -24,9 +24,21 @@ struct EnergyLedger {
   /// dem_fem/diagnostics/energy.h): the contact law books its heat with v^{n-1/2}, the
   /// leapfrog does the work with (v^{n-1/2} + v^{n+1/2})/2; counted with the dissipation.
   double contact_time_centring = 0.0;
+  // The sheets' terms (0 without sheets; coupling/sheet_system.cpp, docs/sheet.md).
+  double sheet_kinetic = 0.0;           ///< nodal kinetic energy, scaled masses
+  double sheet_elastic = 0.0;           ///< fibre strain energy (at x^{n+1/2})
+  double sheet_dissipation = 0.0;       ///< local damping of the nodes + energy of broken fibres, cumulative
+  double work_sheet_loads = 0.0;        ///< gravity, loads and supports on the sheet, cumulative
+  double sheet_contact_elastic = 0.0;   ///< particle-sheet contact springs now
+  double sheet_contact_friction = 0.0;  ///< particle-sheet Coulomb slip + released springs, cumulative
   double initial_kinetic = 0.0;        ///< kinetic + ... at step 0 of the run
   double initial_elastic = 0.0;
   double kinetic() const { return kinetic_translational + kinetic_rotational; }
+  /// The sheets' stored and dissipated energy (they start at rest, unstressed, free of
+  /// contacts: no initial term); exactly 0 without sheets, so adding it changes no bit.
+  double sheet_stored_and_lost() const {
+    return sheet_kinetic + sheet_elastic + sheet_dissipation + sheet_contact_elastic + sheet_contact_friction;
+  }
   /// Input - (stored change + dissipation); 0 for a perfect ledger.
   double residual() const;
   /// |residual| / max(|work_gravity| + |work_walls|, stored + dissipated), 0 if nothing happened.

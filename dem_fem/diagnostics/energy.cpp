@@ -128,6 +128,7 @@ EnergyLedger compute_ledger(const SimulationState& s) {
   L.contact_time_centring = s.energy.centring + (s.ledger ? pending_spring_lag(s) : 0.0);
   L.initial_kinetic = s.energy.initial_kinetic;
   L.initial_elastic = s.energy.initial_elastic;
+  if (s.add_sheet_ledger) s.add_sheet_ledger(s, L);
   return L;
 }
 

@@ -3,6 +3,7 @@
 // job can be plotted (gnuplot, pandas) while it goes.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <fstream>
 #include <span>
@@ -27,18 +28,25 @@ struct TimeSeriesRow {
   double coordination_number = 0;       ///< 2 N_c / N_bodies
   std::int64_t contacts = 0;            ///< particle-particle
   std::span<const Vec3d> wall_forces_N;  ///< one per wall, in the order given at construction
+  /// Scenes with sheets only (columns "sheet_*", kSheetColumns): kinetic, elastic,
+  /// dissipation, work of loads, contact elastic, contact friction [J], contacts.
+  std::array<double, 7> sheet{};
 };
+inline constexpr const char* kSheetColumns[7] = {
+    "sheet_kinetic_energy_J",  "sheet_elastic_energy_J",          "sheet_dissipation_J", "sheet_load_work_J",
+    "sheet_contact_elastic_J", "sheet_contact_friction_J", "sheet_contacts"};
 
 class TimeSeriesCsv {
  public:
   /// Creates (truncates) `path` and writes the header.
-  TimeSeriesCsv(const std::string& path, std::vector<std::string> wall_names);
+  TimeSeriesCsv(const std::string& path, std::vector<std::string> wall_names, bool sheet_columns = false);
   void append(const TimeSeriesRow& row);
-  static std::vector<std::string> header(const std::vector<std::string>& wall_names);
+  static std::vector<std::string> header(const std::vector<std::string>& wall_names, bool sheet_columns = false);
 
  private:
   std::string path_;
   std::vector<std::string> walls_;
+  bool sheets_ = false;
   std::ofstream out_;
 };
 

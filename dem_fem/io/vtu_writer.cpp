@@ -19,6 +19,7 @@ namespace {
 constexpr int kVtkVertex = 1;
 constexpr int kVtkLine = 3;
 constexpr int kVtkPolygon = 7;
+constexpr int kVtkTriangle = 5;
 
 void put(std::ostream& os, double v) {
   char buf[32];
@@ -54,7 +55,8 @@ void put_array(std::ostream& os, const Array& a, std::size_t tuples) {
 struct Grid {
   std::size_t points = 0;
   std::function<Vec3d(std::size_t)> point;
-  std::vector<std::int64_t> cell_sizes;  // points per cell; cells use consecutive points
+  std::vector<std::int64_t> cell_sizes;  // points per cell; cells use consecutive points ...
+  std::vector<std::int64_t> connectivity;  // ... unless this lists them (shared points: a mesh)
   int cell_type = kVtkVertex;
   std::vector<Array> point_data, cell_data;
 };
@@ -78,7 +80,9 @@ void write_grid(const std::string& path, const Grid& g) {
     std::int64_t end = 0;
     for (std::size_t i = 0; i < offsets.size(); ++i) offsets[i] = end += g.cell_sizes[i];
     put_array(os, {"connectivity", "Int64", 1,
-                   [](std::ostream& o, std::size_t i, int) { put(o, static_cast<std::int64_t>(i)); }},
+                   [&](std::ostream& o, std::size_t i, int) {
+                     put(o, g.connectivity.empty() ? static_cast<std::int64_t>(i) : g.connectivity[i]);
+                   }},
               static_cast<std::size_t>(end));
     put_array(os, {"offsets", "Int64", 1, [&](std::ostream& o, std::size_t i, int) { put(o, offsets[i]); }},
               offsets.size());
@@ -229,18 +233,56 @@ void PvdSeries::add(double time_s, const std::string& file) {
   });
 }
 
+void write_sheets_vtu(const std::string& path, const SheetOutput& s) {
+  Grid g;
+  g.points = s.position.size();
+  g.point = [&](std::size_t i) { return s.position[i]; };
+  g.cell_sizes.assign(s.triangles.size(), 3);
+  for (const auto& t : s.triangles)
+    for (std::int32_t v : t) g.connectivity.push_back(v);
+  g.cell_type = kVtkTriangle;
+  auto vec = [&](const char* name, const std::vector<Vec3d>& v) {
+    g.point_data.push_back({name, "Float64", 3, [&v](std::ostream& o, std::size_t i, int c) { put(o, v[i][c]); }});
+  };
+  vec("displacement_m", s.displacement);
+  vec("velocity_m_per_s", s.velocity);
+  vec("contact_force_N", s.contact_force);
+  g.point_data.push_back({"sheet", "Int64", 1, [&](std::ostream& o, std::size_t i, int) {
+                            put(o, static_cast<std::int64_t>(s.node_sheet[i]));
+                          }});
+  g.cell_data.push_back({"sheet", "Int64", 1, [&](std::ostream& o, std::size_t e, int) {
+                           put(o, static_cast<std::int64_t>(s.element_sheet[e]));
+                         }});
+  // One array per fibre family slot (families of different sheets share a slot).
+  const std::size_t K = s.families;
+  for (std::size_t k = 0; k < K; ++k) {
+    const std::string f = "family" + std::to_string(k);
+    g.cell_data.push_back({f + "_strain", "Float64", 1, [&s, k, K](std::ostream& o, std::size_t e, int) {
+                             put(o, s.strain[e * K + k]);
+                           }});
+    g.cell_data.push_back({f + "_tension_N_per_m", "Float64", 1, [&s, k, K](std::ostream& o, std::size_t e, int) {
+                             put(o, s.tension_N_per_m[e * K + k]);
+                           }});
+    g.cell_data.push_back({f + "_broken", "Int64", 1, [&s, k, K](std::ostream& o, std::size_t e, int) {
+                             put(o, static_cast<std::int64_t>(s.broken[e * K + k]));
+                           }});
+  }
+  write_grid(path, g);
+}
+
 VtuSeriesWriter::VtuSeriesWriter(std::string directory, bool with_contacts)
     : dir_(std::move(directory)),
       with_contacts_(with_contacts),
       particles_((std::filesystem::path(dir_) / "particles.pvd").string()),
       contacts_((std::filesystem::path(dir_) / "contacts.pvd").string()),
-      walls_((std::filesystem::path(dir_) / "walls.pvd").string()) {
+      walls_((std::filesystem::path(dir_) / "walls.pvd").string()),
+      sheets_((std::filesystem::path(dir_) / "sheets.pvd").string()) {
   std::filesystem::create_directories(dir_);
 }
 
 void VtuSeriesWriter::write(std::int64_t step, double time_s, const ParticleView& particles,
                             const ContactLines& contacts, std::span<const WallState> walls,
-                            const Box& domain) {
+                            const Box& domain, const SheetOutput* sheets) {
   char tag[32];
   std::snprintf(tag, sizeof tag, "%010lld.vtu", static_cast<long long>(step));
   auto emit = [&](PvdSeries& series, const std::string& kind, auto&& writer) {
@@ -251,6 +293,7 @@ void VtuSeriesWriter::write(std::int64_t step, double time_s, const ParticleView
   emit(particles_, "particles", [&](const std::string& p) { write_particles_vtu(p, particles); });
   if (with_contacts_) emit(contacts_, "contacts", [&](const std::string& p) { write_contacts_vtu(p, contacts); });
   if (!walls.empty()) emit(walls_, "walls", [&](const std::string& p) { write_walls_vtu(p, walls, domain); });
+  if (sheets && sheets->size() > 0) emit(sheets_, "sheets", [&](const std::string& p) { write_sheets_vtu(p, *sheets); });
 }
 
 }  // namespace voidspan::dem::io

@@ -20,6 +20,10 @@ void write_contacts_vtu(const std::string& path, const ContactLines& contacts);
 /// One polygon per wall: the wall plane clipped to `domain`; walls missing the box are skipped.
 void write_walls_vtu(const std::string& path, std::span<const WallState> walls, const Box& domain);
 
+/// The sheets' triangles: per node displacement, velocity, contact force; per element
+/// strain, tension and broken flag of each fibre family slot ("family<k>_...").
+void write_sheets_vtu(const std::string& path, const SheetOutput& sheets);
+
 /// Corners of plane ∩ box, ordered around the polygon (empty when they do not meet).
 std::vector<Vec3d> clip_plane_to_box(const Vec3d& point, const Vec3d& normal, const Box& box);
 
@@ -46,13 +50,14 @@ class VtuSeriesWriter {
  public:
   VtuSeriesWriter(std::string directory, bool with_contacts);
   void write(std::int64_t step, double time_s, const ParticleView& particles,
-             const ContactLines& contacts, std::span<const WallState> walls, const Box& domain);
+             const ContactLines& contacts, std::span<const WallState> walls, const Box& domain,
+             const SheetOutput* sheets = nullptr);
   std::size_t frames() const { return particles_.size(); }
 
  private:
   std::string dir_;
   bool with_contacts_;
-  PvdSeries particles_, contacts_, walls_;
+  PvdSeries particles_, contacts_, walls_, sheets_;
 };
 
 }  // namespace voidspan::dem::io

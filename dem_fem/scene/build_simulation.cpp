@@ -4,6 +4,7 @@
 // it contains).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "dem_fem/core/added_forces.h"
 #include "dem_fem/clusters/cluster_integrate.h"
 #include "dem_fem/contacts/pair_forces.h"
+#include "dem_fem/coupling/sheet_system.h"
 #include "dem_fem/diagnostics/domain_check.h"
 #include "dem_fem/diagnostics/energy.h"
 #include "dem_fem/integrate/leapfrog.h"
@@ -256,20 +258,26 @@ void build_stages(SimulationState& s) {
   StageList& L = s.stages;
   const bool has_walls = s.walls.size() > 0;
   const bool damped = s.local_alpha > 0.0;
-  L.add("neighbors", &refresh_neighbors_stage);
-  const bool integrated = s.ranges.first(SphereRanges::kFree) < s.ranges.last(SphereRanges::kVertical);
-  SpherePipeline phases;
-  phases[SpherePhase::pair_forces] = select_pair_phase(s.materials, s.ledger);
-  phases[SpherePhase::pair_gather] = pair_gather_phase();
-  if (has_walls) phases[SpherePhase::wall_forces] = select_wall_phase(s.materials, s.ledger);
-  if (!s.inboxes.empty()) phases[SpherePhase::added_forces] = added_forces_phase();
-  if (integrated) phases[SpherePhase::integrate_spheres] = select_sphere_integrate_phase(damped, s.ledger);
-  add_sphere_pipeline_stage(s, phases);
-  if (s.clusters.size() > 0) L.add("cluster_reduce", &cluster_reduce_stage);
-  L.add("check_finite", &check_finite_stage);
-  if (s.clusters.size() > 0) L.add("integrate_clusters", select_cluster_integrate_stage(damped, s.ledger));
+  // A scene of sheets alone has no sphere to find neighbours of, move or check.
+  const bool spheres = s.p.size() > 0;
+  if (spheres) L.add("neighbors", &refresh_neighbors_stage);
+  add_sheet_contact_stage(s);  // before "spheres": it fills their inbox
+  if (spheres) {
+    const bool integrated = s.ranges.first(SphereRanges::kFree) < s.ranges.last(SphereRanges::kVertical);
+    SpherePipeline phases;
+    phases[SpherePhase::pair_forces] = select_pair_phase(s.materials, s.ledger);
+    phases[SpherePhase::pair_gather] = pair_gather_phase();
+    if (has_walls) phases[SpherePhase::wall_forces] = select_wall_phase(s.materials, s.ledger);
+    if (!s.inboxes.empty()) phases[SpherePhase::added_forces] = added_forces_phase();
+    if (integrated) phases[SpherePhase::integrate_spheres] = select_sphere_integrate_phase(damped, s.ledger);
+    add_sphere_pipeline_stage(s, phases);
+    if (s.clusters.size() > 0) L.add("cluster_reduce", &cluster_reduce_stage);
+    L.add("check_finite", &check_finite_stage);
+    if (s.clusters.size() > 0) L.add("integrate_clusters", select_cluster_integrate_stage(damped, s.ledger));
+  }
+  add_sheet_stage(s);  // after every particle integration (time levels: coupling/sheet_system.h)
   if (has_walls && s.walls.any_movable()) L.add("walls_move", &walls_move_stage);
-  L.add("domain", &domain_check_stage);
+  if (spheres) L.add("domain", &domain_check_stage);
 }
 
 /// A given /time_step/dt_s replaces the default (or, on a restart, the checkpoint's
@@ -285,12 +293,26 @@ void apply_given_time_step(SimulationState& s) {
        << "); use dt <= " << s.dt_estimate.critical_s << " s or omit dt_s (default " << s.dt << " s)";
     throw SceneError(os.str());
   }
+  check_sheet_time_step(s, dt);
   s.dt = dt;
 }
 
+/// dt = min of the particles', the sheets' and the sheet contacts' limits times the
+/// safety factor (physics.md decision 6), or the given dt_s once it passes all three.
 void choose_time_step(SimulationState& s) {
-  s.dt = default_time_step(s, s.def.time_step.safety_factor);
-  s.dt_estimate = estimate_critical_time_step(s);
+  const double safety = s.def.time_step.safety_factor;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const bool particles = s.p.size() > 0;
+  double dt = particles ? default_time_step(s, safety) : kInf;
+  if (particles) s.dt_estimate = estimate_critical_time_step(s);
+  else s.dt_estimate.critical_s = kInf;
+  if (s.sheets) {
+    // Auto mass scaling aims at the step the run will take: the given one, or the particles'.
+    const bool given = s.def.time_step.dt_s.has_value();
+    dt = std::min(dt, choose_sheet_time_step(s, given ? *s.def.time_step.dt_s : dt, given ? 1.0 : safety, true));
+    if (!std::isfinite(dt)) dt = safety * 1e-5;  // nothing limits it: as default_time_step does
+  }
+  s.dt = dt;
   apply_given_time_step(s);
   s.dt_estimate.chosen_s = s.dt;
 }
@@ -322,7 +344,7 @@ void check_neighbor_grid(const SimulationState& s, const std::string& origin) {
 void check_restored_state(const SimulationState& s, const std::string& path) {
   const std::string f = "/restart_from: \"" + path + "\"";
   const std::size_t n = s.p.size();
-  if (n == 0) throw SceneError(f + " holds no particles; nothing to restart (add /sources or use another checkpoint)");
+  if (n == 0 && !s.sheets) throw SceneError(f + " holds no particles; nothing to restart (add /sources or use another checkpoint)");
   bool sizes_ok = s.cold.id.size() == n;
   const_cast<ParticleStore&>(s.p).for_each_array([&](auto& v) { sizes_ok = sizes_ok && v.size() == n; });
   for (std::size_t r = 0; r + 1 < s.ranges.begin.size(); ++r)
@@ -358,6 +380,7 @@ Simulation build_simulation(const SceneDef& def) {
     if (def.sources[k].clusters) shapes[k] = resolve_shape(def.sources[k].cluster_shape);
   fill_stores(s, generate_bodies(def, shapes), shapes);
   build_walls(s);
+  build_sheet_system(s, !def.restart_from);
   s.neighbors.sort_every_builds = def.neighbors.sort_every_rebuilds;
   Simulation sim(std::move(st));
 
@@ -369,8 +392,9 @@ Simulation build_simulation(const SceneDef& def) {
     // settled with a long step, then run with a short one).
     read_checkpoint(sim, *def.restart_from);  // restores the ledger too
     check_restored_state(s, *def.restart_from);
-    check_neighbor_grid(s, "/restart_from");
+    if (s.p.size() > 0) check_neighbor_grid(s, "/restart_from");
     s.dt_estimate = estimate_critical_time_step(s);
+    choose_sheet_time_step(s, s.dt, s.def.time_step.safety_factor, false);  // limits only: masses are restored
     apply_given_time_step(s);
     s.dt_estimate.chosen_s = s.dt;
     set_servo_speed_caps(s);
@@ -378,9 +402,15 @@ Simulation build_simulation(const SceneDef& def) {
     return sim;
   }
 
-  if (s.p.size() == 0)
-    throw SceneError("/sources: the scene produces no particles (empty or missing sources); add a source or set "
-                     "/restart_from");
+  if (s.p.size() == 0 && !s.sheets)
+    throw SceneError("/sources: the scene produces no particles (empty or missing sources) and has no sheet; add a "
+                     "source or a sheet, or set /restart_from");
+  if (s.p.size() == 0) {  // sheets alone: no neighbour lists, no domain
+    choose_time_step(s);
+    build_stages(s);
+    start_energy_ledger(s);
+    return sim;
+  }
   double rmin = 1e300;
   for (double r : s.p.radius) {
     s.neighbors.max_radius = std::max(s.neighbors.max_radius, r);

@@ -2,6 +2,7 @@
 #include "dem_fem/scene/simulation.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "dem_fem/integrate/time_step.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/core/simulation_state.h"
+#include "dem_fem/coupling/sheet_system.h"
 #include "dem_fem/core/sphere_pipeline.h"
 #include "dem_fem/walls/wall_forces.h"
 
@@ -58,6 +60,49 @@ const char* contact_kind_name(ContactKind k) {
   return "?";
 }
 
+SheetOutput sheets(const Simulation& sim) {
+  SheetOutput o;
+  const SimulationState& s = sim.state();
+  if (!s.sheets) return o;
+  const SheetSystem& S = *s.sheets;
+  const SheetStore& st = S.store;
+  for (const SheetInfo& info : st.sheets) {
+    o.names.push_back(info.name);
+    o.mass_scaling.push_back(info.mass_scaling);
+    o.families = std::max(o.families, static_cast<std::size_t>(info.family_count));
+  }
+  const std::size_t n = st.node_count(), ne = st.element_count(), K = o.families;
+  o.contact_force.assign(n, Vec3d{0, 0, 0});
+  for (std::size_t i = 0; i < n; ++i) {
+    o.position.push_back({st.x[i], st.y[i], st.z[i]});
+    o.displacement.push_back({st.x[i] - st.x_ref[i], st.y[i] - st.y_ref[i], st.z[i] - st.z_ref[i]});
+    o.velocity.push_back({st.vx[i], st.vy[i], st.vz[i]});
+    o.node_sheet.push_back(st.node_sheet[i]);
+  }
+  const SheetContactResult& r = S.result;
+  for (std::size_t k = 0; k < r.node.size(); ++k) o.contact_force[r.node[k]] = {r.nfx[k], r.nfy[k], r.nfz[k]};
+  o.strain.assign(ne * K, std::nan(""));
+  o.tension_N_per_m.assign(ne * K, std::nan(""));
+  o.broken.assign(ne * K, 0);
+  for (std::size_t e = 0; e < ne; ++e) {
+    o.triangles.push_back({st.n0[e], st.n1[e], st.n2[e]});
+    o.element_sheet.push_back(st.element_sheet[e]);
+    const SheetInfo& info = st.sheets[static_cast<std::size_t>(st.element_sheet[e])];
+    for (std::size_t k = 0; k < static_cast<std::size_t>(info.family_count); ++k) {
+      const std::size_t ef = element_family_index(info, e, k);
+      o.strain[e * K + k] = st.stretch[ef] - 1.0;
+      o.tension_N_per_m[e * K + k] = st.broken[ef] ? 0.0 : st.tension[ef];
+      o.broken[e * K + k] = st.broken[ef];
+    }
+  }
+  for (const SheetBreakEvent& b : st.breaks)
+    o.breaks.push_back({b.sheet, b.element, b.family, b.step, b.time_s, b.stretch - 1.0, b.tension_N_per_m});
+  o.sheet_dt_limit_s = S.limits.sheet_s;
+  o.contact_dt_limit_s = S.limits.contact_s;
+  o.contacts = S.slots.size();
+  return o;
+}
+
 std::vector<ContactRecord> contacts(const Simulation& sim) {
   const SimulationState& s = sim.state();
   const ParticleStore& p = s.p;
@@ -95,6 +140,23 @@ std::vector<ContactRecord> contacts(const Simulation& sim) {
     c.force = {-wc.fx[k], -wc.fy[k], -wc.fz[k]};  // on the wall
     c.sliding = wc.state[k] == 2;
     out.push_back(c);
+  }
+  if (s.sheets) {
+    const SheetSystem& S = *s.sheets;
+    const SheetContactStore& sc = S.slots;
+    for (std::size_t k = 0; k < sc.size(); ++k) {
+      const std::uint32_t i = sc.sphere[k];
+      ContactRecord c;
+      c.kind = ContactKind::particle_sheet;
+      c.id_a = s.cold.id[i];
+      c.body_b = sheet_feature_element(S.topo, sc.feature[k]);
+      c.overlap_m = sc.un[k];
+      c.normal = {-sc.nx[k], -sc.ny[k], -sc.nz[k]};  // stored sheet -> particle
+      c.point = {sc.qx[k], sc.qy[k], sc.qz[k]};
+      c.force = {-sc.fx[k], -sc.fy[k], -sc.fz[k]};  // stored on the particle
+      c.sliding = sc.sliding[k] != 0;
+      out.push_back(c);
+    }
   }
   return out;
 }

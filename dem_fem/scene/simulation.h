@@ -31,6 +31,7 @@
 // barriers otherwise lose most of the time to the other processes).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -126,6 +127,33 @@ struct ContactRecord {
   bool sliding = false;      ///< Coulomb limit reached this step
 };
 std::vector<ContactRecord> contacts(const Simulation& sim);
+
+/// The sheets (scenes with "sheets"; empty otherwise), copied out for outputs: call at
+/// output frequency. Node and element indices are the engine's (stable for a run).
+struct SheetBreakRecord {
+  std::int32_t sheet = 0, element = 0, family = 0;
+  std::int64_t step = 0;
+  double time_s = 0.0, strain = 0.0, tension_N_per_m = 0.0;
+};
+struct SheetOutput {
+  std::vector<std::string> names;                 ///< per sheet
+  std::vector<double> mass_scaling;               ///< per sheet, as used (1 = physical)
+  std::vector<Vec3d> position, displacement, velocity, contact_force;  ///< per node [m, m, m/s, N]
+  std::vector<std::int32_t> node_sheet;
+  std::vector<std::array<std::int32_t, 3>> triangles;  ///< per element: its nodes
+  std::vector<std::int32_t> element_sheet;
+  /// Per element and family slot k < families (element-major: e * families + k);
+  /// NaN / 0 for slots beyond the element's sheet's own family count.
+  std::size_t families = 0;
+  std::vector<double> strain, tension_N_per_m;
+  std::vector<std::uint8_t> broken;
+  std::vector<SheetBreakRecord> breaks;  ///< in the order they happened
+  double sheet_dt_limit_s = 0.0;         ///< the membrane's stable step (with the damping factor)
+  double contact_dt_limit_s = 0.0;       ///< one particle on the lightest node, stiffest interface
+  std::size_t contacts = 0;              ///< particle-sheet contacts now
+  std::size_t size() const { return names.size(); }
+};
+SheetOutput sheets(const Simulation& sim);
 
 /// Wall state; box walls appear as six planes named "<name>.xmin" ... "<name>.zmax".
 struct WallState {
