@@ -52,3 +52,6 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+# The sheets inside the engine and the CLI (dem_fem/coupling/, cli/scene_config_sheets.cpp).
+voidspan_add_test_exe(voidspan_tests_sheet_engine
+  DIRS validation/sheet_engine LIBS voidspan_cli)
