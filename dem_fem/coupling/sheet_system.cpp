@@ -177,6 +177,8 @@ void report_breaks(SimulationState& s, SheetSystem& S) {
 void sheet_stage(SimulationState& s) {
   SheetSystem& S = *s.sheets;
   SheetStore& st = S.store;
+  // f holds this step's reactions; without particles no contact stage cleared it.
+  if (!S.contacts) clear_sheet_forces(st);
   const SheetForceStep fs{s.step, s.time, {s.gx, s.gy, s.gz}};
   const std::size_t breaks = compute_sheet_forces(st, S.gather, fs);
   const SheetContactResult& r = S.result;

@@ -1,0 +1,72 @@
+// A scene of a sheet and no particle through the engine and the scene reader: the
+// fem-dem §4.2 strip over a gap under a follower pressure must give the closed form
+// (tests/validation/sheet/strip_case.h) as the sheet part alone does.
+#include <cmath>
+
+#include "validation/sheet/strip_case.h"
+#include "validation/sheet_engine/sheet_engine_helpers.h"
+
+namespace voidspan::test {
+namespace {
+
+// The sheet part's own test holds sag, tension and strain to 1 % of the closed form at
+// 40 elements (the discretisation error, docs/sheet.md); the engine must do as well.
+constexpr double kTolerance = 0.01;
+
+Json strip_scene(std::int64_t steps) {
+  using namespace dem::test;
+  Json sheet = {
+      {"name", "strip"},
+      {"mesh", {{"kind", "rectangle"}, {"size_m", {kStripSpan, kStripSpan / 40}}, {"counts", {40, 1}}}},
+      {"fibres", Json::array({{{"count", 1}, {"stiffness_N_per_m", kStripStiffness}}})},
+      {"areal_mass_kg_per_m2", kStripArealMass},
+      {"loads", {{"follower_pressure_Pa", -kStripPressure}}},
+      {"supports", Json::array({{{"nodes", "all"}, {"dofs", {"y"}}},
+                                {{"nodes", "edge"}, {"edge", "xmin"}},
+                                {{"nodes", "edge"}, {"edge", "xmax"}}})}};
+  return Json{{"kind", "scene"},
+              {"materials", Json::array({{{"name", "m"},
+                                          {"density_kg_per_m3", 2000},
+                                          {"normal_stiffness_N_per_m", 1e5},
+                                          {"tangential_stiffness_N_per_m", 5e4},
+                                          {"friction_coefficient", 0.5}}})},
+              {"sheets", Json::array({sheet})},
+              {"gravity_m_per_s2", {0, 0, 0}},
+              {"time_step", {{"safety_factor", kStripSafety}}},
+              {"damping", {{"local_alpha", kStripDamping}}},
+              {"run", {{"steps", steps}}}};
+}
+
+TEST(SheetEngine, SheetWithoutParticlesGivesTheStripClosedForm) {
+  using namespace dem::test;
+  const Json j = strip_scene(20000);
+  dem::Simulation sim = build(j);
+  EXPECT_EQ(sim.state().p.size(), 0u);
+  const dem::RunDef run = read_scene(j).def.run;
+  double sag = 0.0, previous = -1.0;
+  // Relax in chunks until the mid-span sag stops changing (the sheet part's own test
+  // stops on the unbalanced force; the engine's ratio counts particles only).
+  for (int chunk = 0; chunk < 100 && std::fabs(sag - previous) > 1e-9 * std::fabs(sag) + 1e-15; ++chunk) {
+    previous = sag;
+    dem::run(sim, run);
+    const dem::SheetOutput o = dem::sheets(sim);
+    double zsum = 0.0;
+    int nz = 0;
+    for (std::size_t i = 0; i < o.position.size(); ++i)
+      if (std::fabs(o.position[i][0] - o.displacement[i][0] - kStripSpan / 2) < 1e-9) zsum += o.position[i][2], ++nz;
+    sag = -zsum / nz;
+  }
+  const StripSolution cf = strip_closed_form(kStripSpan, kStripPressure, kStripStiffness);
+  const dem::SheetOutput o = dem::sheets(sim);
+  double t = 0.0;
+  for (std::size_t e = 0; e < o.triangles.size(); ++e) t += o.tension_N_per_m[e] / o.triangles.size();
+  std::printf("[ sheet engine ] strip: sag %.5f m (closed form %.5f), tension %.1f N/m (%.1f), %lld steps\n", sag,
+              cf.sag_m, t, cf.tension_N_per_m, static_cast<long long>(dem::step_count(sim)));
+  EXPECT_LT(std::fabs(sag / cf.sag_m - 1.0), kTolerance);
+  EXPECT_LT(std::fabs(t / cf.tension_N_per_m - 1.0), kTolerance);
+  // The sheet set the step: safety x its damped limit.
+  EXPECT_DOUBLE_EQ(dem::time_step_s(sim), kStripSafety * o.sheet_dt_limit_s);
+}
+
+}  // namespace
+}  // namespace voidspan::test
