@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cmath>
 
-#include "dem_fem/sheet/sheet_simd.h"
+#include "dem_fem/model/simd_clones.h"
 
 namespace voidspan::dem {
 
@@ -64,7 +64,7 @@ constexpr double kTinyStretch = 1e-300;
 /// element's result depends on nothing but its own data, in a fixed order of families,
 /// so it is the same bits whatever the block or thread that computes it.
 template <bool Pressure>
-VOIDSPAN_SHEET_SIMD_CLONES std::size_t element_range(const SheetArrays A, std::size_t q_first, std::size_t q_last) {
+VOIDSPAN_SIMD_CLONES std::size_t element_range(const SheetArrays A, std::size_t q_first, std::size_t q_last) {
   const std::int32_t* __restrict n0 = A.n0;
   const std::int32_t* __restrict n1 = A.n1;
   const std::int32_t* __restrict n2 = A.n2;

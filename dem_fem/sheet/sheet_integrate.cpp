@@ -3,20 +3,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem_fem/model/local_damping.h"
 #include "dem_fem/sheet/sheet_error.h"
 
 namespace voidspan::dem {
 
 namespace {
 
-/// Cundall local damping of one component (fem-dem §3.4): f - alpha |f| sign(v), sign(v)
-/// in {-1, 0, 1} as a product so the loop has no branch. The same law as the particles'
-/// (integrate/local_damping.h); repeated here only because dem_fem/sheet/ may not include
-/// other engine folders while they are being re-layered.
-inline double damp(double f, double v, double alpha) {
-  const double sign = (v > 0.0 ? 1.0 : 0.0) - (v < 0.0 ? 1.0 : 0.0);
-  return f - sign * alpha * std::fabs(f);
-}
+/// Cundall local damping of one component (fem-dem §3.4): the particles' law
+/// (model/local_damping.h), so both sides of the coupling damp alike.
+inline double damp(double f, double v, double alpha) { return local_damp(f, v, alpha); }
 
 /// A node's ledger terms, without their common factor dt/2.
 struct Terms {
