@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dem_fem/def/errors.h"
 #include "validation/sheet_engine/sheet_engine_helpers.h"
 
 namespace voidspan::test {
@@ -102,6 +103,35 @@ TEST(SheetEngineInput, AutoMassScalingLetsTheParticlesSetTheStep) {
   const dem::SheetOutput o = dem::sheets(sim);
   EXPECT_GT(o.mass_scaling[0], 1.0);
   EXPECT_GT(dem::time_step_s(sim), dt_physical);
+}
+
+}  // namespace
+}  // namespace voidspan::test
+
+namespace voidspan::test {
+namespace {
+
+// A fast sphere on a sheet whose interface is far too soft to stop it: it goes through
+// a face (inside a triangle: the held side of §2.8 makes the overlap exceed R + e/2),
+// and the run must stop naming the step, the particle and the element (issue 12 §6).
+TEST(SheetEngineFaults, ParticlePassingThroughStopsTheRun) {
+  Json j = gap_scene(0.01);
+  j["sources"] = Json::array({{{"kind", "list"},
+                               {"items", Json::array({{{"position_m", {0.3085, 0.0815, 0.013}},
+                                                       {"diameter_m", 0.02},
+                                                       {"velocity_m_per_s", {0, 0, -5}}}})}}});
+  j["sheets"][0]["interface"]["E_ni_N_per_m3"] = 1e3;
+  j["sheets"][0]["interface"]["E_ti_N_per_m3"] = 1e3;
+  dem::Simulation sim = build(j);
+  try {
+    dem::run(sim, read_scene(j).def.run);
+    FAIL() << "the sphere went through the sheet unnoticed";
+  } catch (const dem::SimulationFailure& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("particle id 0 passed through sheet /sheets/0"), std::string::npos) << m;
+    EXPECT_NE(m.find("at element"), std::string::npos) << m;
+    EXPECT_NE(m.find("at step"), std::string::npos) << m;
+  }
 }
 
 }  // namespace
