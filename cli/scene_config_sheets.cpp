@@ -168,6 +168,10 @@ void read_supports(ObjectReader& sheet, std::vector<dem::SupportDef>& out) {
           else r.errors().add(r.child_pointer("dofs"), "entries must be \"x\", \"y\" or \"z\", got " + e.dump());
         }
       else r.errors().add(r.child_pointer("dofs"), "must be a non-empty array of \"x\", \"y\", \"z\"");
+      Json used = Json::array();
+      for (std::size_t a = 0; a < 3; ++a)
+        if (s.dofs[a]) used.push_back(std::string(1, static_cast<char>('x' + a)));
+      r.resolved()["dofs"] = used;
     } else {
       r.resolved()["dofs"] = Json::array({"x", "y", "z"});
     }
