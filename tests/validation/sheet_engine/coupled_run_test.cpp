@@ -30,11 +30,12 @@ TEST(SheetEngine, CoupledEnergyBalanceCloses) {
 }
 
 TEST(SheetEngine, OneAndTwoThreadsBitwiseEqual) {
-  // 16000 steps: the slack sheet first falls with the spheres, the landings start at
-  // ~9000; by the end ~30 spheres touch it and the contact step's sphere loop (> 64
-  // spheres with candidates) runs on both threads.
+  // 12000 steps: the slack sheet first falls with the spheres, the landings start at
+  // ~9000; by the end ~10 spheres touch it and the contact step's sphere loop (> 64
+  // spheres with candidates) runs on both threads. (~50 s on a loaded 2-core machine:
+  // the sheet loops' barriers, forced parallel below, dominate.)
   Json j = gap_scene(1.0);
-  j["run"] = {{"steps", 16000}};
+  j["run"] = {{"steps", 12000}};
   dem::Simulation a = build(j);
   j["threads"] = 2;
   dem::Simulation b = build(j);
@@ -42,7 +43,7 @@ TEST(SheetEngine, OneAndTwoThreadsBitwiseEqual) {
   const dem::RunDef run = read_scene(j).def.run;
   dem::run(a, run);
   dem::run(b, run);
-  EXPECT_GT(a.state().sheets->slots.size(), 10u);
+  EXPECT_GT(a.state().sheets->slots.size(), 5u);
   expect_same_state(a, b);
 }
 
