@@ -17,6 +17,8 @@ set(VOIDSPAN_TEST_LIBS_dem voidspan_dem_fem)
 set(VOIDSPAN_TEST_LIBS_cli voidspan_cli)
 set(VOIDSPAN_TEST_LIBS_sheet voidspan_dem_fem)
 set(VOIDSPAN_TEST_LIBS_sheet_contact voidspan_dem_fem)
+# The sheets inside the engine and the CLI (dem_fem/coupling/, cli/scene_config_sheets.cpp).
+set(VOIDSPAN_TEST_LIBS_sheet_engine voidspan_cli)
 set(VOIDSPAN_TEST_LIBS_calibration voidspan_calibration)
 
 foreach(kind ${VOIDSPAN_TEST_KINDS})
