@@ -41,3 +41,13 @@ foreach(f ${calibration_examples})
 endforeach()
 voidspan_cli_test(calibrate_bad_target EXIT 2 ARGS calibrate ${VOIDSPAN_TRIAXIAL_CASES}/calibrate_bad_target.json
                   ERR "/targets/phi_peak_degs.*did you mean.*phi_peak_deg")
+
+# One consolidated sample sheared again with another mu from the quick run's checkpoint
+# (docs/triaxial.md "Shearing one sample again"): no preparation, a lower phi_peak.
+file(READ ${PROJECT_SOURCE_DIR}/data/examples/triaxial_quick.json quick_json)
+string(JSON quick_json SET "${quick_json}" material friction_coefficient "0.3")
+string(JSON quick_json SET "${quick_json}" from_checkpoint "\"${out}/consolidated.ckpt\"")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/triaxial_reshear.json "${quick_json}")
+voidspan_cli_test(triaxial_reshear EXIT 0 ARGS triaxial ${CMAKE_CURRENT_BINARY_DIR}/triaxial_reshear.json --json
+                  OUT "restored the consolidated sample" RANGE phi_peak_deg=20:48)
+set_tests_properties(triaxial_reshear PROPERTIES DEPENDS triaxial_run_quick)
