@@ -682,7 +682,8 @@ TEST(SceneConfig, ResolvedConfigOfEveryExampleResolvesToItself) {
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
     if (e.path().extension() == ".json" &&
-        (name.find("scene") != std::string::npos || name.rfind("bench_", 0) == 0))
+        (name.find("scene") != std::string::npos || name.rfind("bench_", 0) == 0) &&
+        name.find("triaxial") == std::string::npos)  // kind "triaxial": tests/cli/triaxial_cases.cmake
       scenes.push_back(e.path());
   }
   std::sort(scenes.begin(), scenes.end());
