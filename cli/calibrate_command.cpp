@@ -84,9 +84,13 @@ int run_calibrate(const CalibrateOptions& o) {
   } catch (const calib::CalibInputError& e) {
     throw InputError(o.config + ": /" + e.field() + ": " + e.what());
   }
+#ifdef VOIDSPAN_HAVE_MPI
+  // Declared before the evaluator, so destroyed after it: the evaluator releases the
+  // workers (also when the calibration throws) before MPI_Finalize.
+  std::unique_ptr<calib::MpiSession> mpi;
+#endif
   std::unique_ptr<calib::BatchEvaluator> evaluator;
 #ifdef VOIDSPAN_HAVE_MPI
-  std::unique_ptr<calib::MpiSession> mpi;
   if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE")) {
     int argc = 0;
     char** argv = nullptr;
