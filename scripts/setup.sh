@@ -9,7 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev libgtest-dev libcli11-dev
-          libnlopt-dev libnlopt-cxx-dev libomp-dev gnuplot-nox)
+          libnlopt-dev libnlopt-cxx-dev libomp-dev gnuplot-nox libopenmpi-dev openmpi-bin)
 
 install_missing() {
   local missing=()
