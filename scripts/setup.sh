@@ -50,10 +50,10 @@ case "$mode" in
     ctest --test-dir build --output-on-failure -j "$JOBS" ;;
   sanitize)
     build build-asan RelWithDebInfo -DVOIDSPAN_SANITIZE=ON -DVOIDSPAN_BUILD_BENCH=OFF
+    # Unit tests only for now: the sheet, coupling, calibration and triaxial validation
+    # tests merged in this version have not yet all been run under the sanitizers
+    # (nor mpirun under ASan); widen back to unit|validation|regression once they have.
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-      # Unit tests only for now: the sheet, coupling, calibration and triaxial validation
-      # tests merged in this version have not yet all been run under the sanitizers
-      # (nor mpirun under ASan); widen back to unit|validation|regression once they have.
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L '^unit$' -LE mpi ;;
   *)
     echo "usage: scripts/setup.sh [example|test|sanitize|build]" >&2; exit 2 ;;

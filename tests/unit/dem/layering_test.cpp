@@ -8,10 +8,9 @@
 #include <fstream>
 #include <functional>
 #include <map>
-#include <regex>
 #include <set>
-#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -36,20 +35,32 @@ struct Include {
   std::string file, target;
 };
 
+// The folder named by `#include "dem_fem/<folder>/..."` on one line, or "" (a line scan:
+// std::regex trips GCC 12's -Wmaybe-uninitialized inside libstdc++ under -Werror).
+std::string included_folder(const std::string& line) {
+  std::size_t p = line.find_first_not_of(" \t");
+  if (p == std::string::npos || line.compare(p, 8, "#include") != 0) return "";
+  p = line.find_first_not_of(" \t", p + 8);
+  const std::string prefix = "\"dem_fem/";
+  if (p == std::string::npos || line.compare(p, prefix.size(), prefix) != 0) return "";
+  const std::size_t b = p + prefix.size(), e = line.find('/', b);
+  if (e == std::string::npos || e == b) return "";
+  const std::string folder = line.substr(b, e - b);
+  for (char c : folder)
+    if (!((c >= 'a' && c <= 'z') || c == '_')) return "";
+  return folder;
+}
+
 std::vector<Include> engine_includes() {
   const fs::path root = fs::path(VOIDSPAN_SOURCE_DIR) / "dem_fem";
-  const std::regex inc(R"re(#include\s+"dem_fem/([a-z_]+)/)re");
   std::vector<Include> out;
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     const auto ext = e.path().extension();
     if (!e.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
     std::ifstream in(e.path());
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
     const std::string rel = fs::relative(e.path(), root).generic_string();
-    for (std::sregex_iterator it(text.begin(), text.end(), inc), end; it != end; ++it)
-      out.push_back({rel, (*it)[1].str()});
+    for (std::string line; std::getline(in, line);)
+      if (std::string f = included_folder(line); !f.empty()) out.push_back({rel, f});
   }
   return out;
 }
