@@ -30,6 +30,7 @@ void describe_clock(Archive& a, SimulationState& s) {
   a.value(s.step);
   a.value(s.time);
   a.value(s.dt);
+  a.value(s.dt_previous);
   a.value(s.left_domain);
 }
 

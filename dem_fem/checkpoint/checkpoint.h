@@ -24,7 +24,9 @@ namespace voidspan::dem {
 //    Verlet build, the epoch's first step, the whole-list flag); x0 is the epoch's start.
 // 9: the payload is a list of named sections, one per store (core/state_registry.h),
 //    read by name; a body type adds its own.
-inline constexpr unsigned kCheckpointVersion = 9;
+// 10: the clock carries the previous step (the kick of the next step, so a checkpoint
+//    taken before the first step restarts with the half kick from v(0)).
+inline constexpr unsigned kCheckpointVersion = 10;
 
 struct SimulationState;
 

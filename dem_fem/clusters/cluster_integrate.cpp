@@ -22,7 +22,7 @@ struct alignas(64) ClusterTerms {
 template <bool Damped, bool Ledger>
 void translate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
   ClusterStore& cs = s.clusters;
-  const double dt = s.dt, alpha = s.local_alpha;
+  const double dt = s.dt, kick = s.kick_dt(), alpha = s.local_alpha;
   const auto mob = static_cast<Mobility>(cs.mobility[c]);
   if (mob == Mobility::fixed) return;
   const double m = cs.mass[c], im = cs.inv_mass[c];
@@ -34,7 +34,7 @@ void translate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
     double f = F[a] + m * g[a];
     const double v_old = *v[a];
     if constexpr (Damped) f = local_damp(f, v_old, alpha);
-    *v[a] = v_old + dt * f * im;
+    *v[a] = v_old + kick * f * im;
     *x[a] += dt * *v[a];
     if constexpr (Ledger) {
       if constexpr (Damped) sums.damping += (F[a] + m * g[a] - f) * 0.5 * (v_old + *v[a]) * dt;
@@ -49,11 +49,15 @@ void translate_one(SimulationState& s, std::size_t c, BlockSums& sums) {
 /// access and no branch (the others keep their state through selects).
 ///   L^n = L^{n-1/2} + dt/2 T,  w_b^n = I^-1 R(q^n)^T L^n,  q^{n+1/2} = q^n + dt/2 * 1/2 q^n (x) w_b^n
 ///   L^{n+1/2} = L^{n-1/2} + dt T,  w_b^{n+1/2} = I^-1 R(q^{n+1/2})^T L^{n+1/2}
+/// with the step's kick k (SimulationState::kick_dt) for dt in the two L updates:
+/// L^n = L + (k - dt/2) T, L^{n+1/2} = L + k T; the first step (k = dt/2) starts from
+/// the given L(0) = L^0.
 ///   q^{n+1} = normalise(q^n + dt * 1/2 q^{n+1/2} (x) w_b^{n+1/2}),  w^{n+1/2} = R(q^{n+1}) w_b^{n+1/2}
 /// (fem-dem §3.2). Same operations in the same order as one cluster at a time.
 template <bool Damped, bool Ledger>
-VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::size_t c1, double dt, double alpha,
-                                       ClusterTerms& t) {
+VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::size_t c1, double dt, double kick,
+                                       double alpha, ClusterTerms& t) {
+  const double to_mid = kick - 0.5 * dt;  // exactly dt/2 when kick = dt
   double* __restrict Lx = cs.Lx.data();
   double* __restrict Ly = cs.Ly.data();
   double* __restrict Lz = cs.Lz.data();
@@ -83,7 +87,7 @@ VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::si
     if constexpr (Damped)
       for (int a = 0; a < 3; ++a) T[a] = local_damp(T[a], w_old[a], alpha);
     const Quat q{qw[c], qx[c], qy[c], qz[c]};
-    const double Lh[3] = {Lx[c] + 0.5 * dt * T[0], Ly[c] + 0.5 * dt * T[1], Lz[c] + 0.5 * dt * T[2]};
+    const double Lh[3] = {Lx[c] + to_mid * T[0], Ly[c] + to_mid * T[1], Lz[c] + to_mid * T[2]};
     double bx, by, bz;
     rotate_inverse(q, Lh[0], Lh[1], Lh[2], bx, by, bz);
     bx *= i1[c];
@@ -92,7 +96,7 @@ VOIDSPAN_SIMD_CLONES void rotate_block(ClusterStore& cs, std::size_t c0, std::si
     const Quat dq = mul_pure(q, bx, by, bz);
     const double hh = 0.25 * dt;
     const Quat qh{q.w + hh * dq.w, q.x + hh * dq.x, q.y + hh * dq.y, q.z + hh * dq.z};
-    const double L1[3] = {Lx[c] + dt * T[0], Ly[c] + dt * T[1], Lz[c] + dt * T[2]};
+    const double L1[3] = {Lx[c] + kick * T[0], Ly[c] + kick * T[1], Lz[c] + kick * T[2]};
     rotate_inverse(qh, L1[0], L1[1], L1[2], bx, by, bz);
     bx *= i1[c];
     by *= i2[c];
@@ -183,7 +187,7 @@ void integrate_block(SimulationState& s, std::size_t c0, std::size_t c1, BlockSu
   ClusterStore& cs = s.clusters;
   ClusterTerms t;
   for (std::size_t c = c0; c < c1; ++c) translate_one<Damped, Ledger>(s, c, sums);
-  rotate_block<Damped, Ledger>(cs, c0, c1, s.dt, s.local_alpha, t);
+  rotate_block<Damped, Ledger>(cs, c0, c1, s.dt, s.kick_dt(), s.local_alpha, t);
   if constexpr (Ledger) {
     for (std::size_t q = 0; q < c1 - c0; ++q) {
       sums.damping += t.damping[q];

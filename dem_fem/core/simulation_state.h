@@ -74,6 +74,12 @@ struct SimulationState {
   std::vector<double> wall_block_sums;  // wall stage: per scatter block, per-wall force sums and ledger terms
 
   double dt = 0.0;
+  /// The step before this one, 0 before the first: step n kicks the velocities by
+  /// (dt_{n-1} + dt_n) / 2, so the first step kicks by dt/2 from the given v(0) (the
+  /// velocity a user gives is the one at t = 0) and a change of dt is a variable-step
+  /// leapfrog. Every later step at one dt kicks by exactly dt. Checkpointed (clock).
+  double dt_previous = 0.0;
+  double kick_dt() const { return 0.5 * (dt_previous + dt); }
   std::int64_t step = 0;
   double time = 0.0;
   int threads = 1;

@@ -188,7 +188,7 @@ void sheet_stage(SimulationState& s) {
       const std::uint32_t i = r.node[k];
       S.v_before[3 * k] = st.vx[i], S.v_before[3 * k + 1] = st.vy[i], S.v_before[3 * k + 2] = st.vz[i];
     }
-  integrate_sheet(st, S.gather, SheetIntegrateDef{s.dt, s.local_alpha, s.ledger});
+  integrate_sheet(st, S.gather, SheetIntegrateDef{s.dt, s.local_alpha, s.ledger, s.kick_dt()});
   if (centre) {
     // The integrator books every force through vbar; the contact law booked its heat
     // with v^{n-1/2}. The node side of the second-order ledger, -f.(v^+ - v^-) dt/2,

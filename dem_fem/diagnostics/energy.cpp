@@ -1,6 +1,9 @@
 #include "dem_fem/diagnostics/energy.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <unordered_map>
 
 #include "dem_fem/model/cundall_strack.h"
 #include "dem_fem/contacts/spring_lag.h"
@@ -137,6 +140,132 @@ void start_energy_ledger(SimulationState& s) {
   s.energy.initial_kinetic = kinetic_translational(s) + kinetic_rotational(s);
   s.energy.initial_elastic = elastic_energy(s);
   s.energy.gravity_offset = -gravity_potential_term(s);
+}
+
+namespace {
+
+/// The arrays LedgerStart keeps: positions, then the velocities (2 v0 - v1 is taken of
+/// these only).
+constexpr int kSpherePos = 3, kSphereArrays = 9, kClusterPos = 3, kClusterArrays = 12;
+
+template <class State>  // SimulationState or const SimulationState
+auto sphere_arrays(State& s) {
+  auto& p = s.p;
+  return std::array<decltype(&p.x), kSphereArrays>{&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz};
+}
+template <class State>
+auto cluster_arrays(State& s) {
+  auto& c = s.clusters;
+  return std::array<decltype(&c.x), kClusterArrays>{&c.x,  &c.y,  &c.z,  &c.vx, &c.vy, &c.vz,
+                                                    &c.wx, &c.wy, &c.wz, &c.Lx, &c.Ly, &c.Lz};
+}
+
+template <class Ptr, std::size_t N>
+std::vector<double> copy_out(const std::array<Ptr, N>& arrays) {
+  std::vector<double> out;
+  for (const auto* v : arrays) out.insert(out.end(), v->begin(), v->end());
+  return out;
+}
+
+template <std::size_t N>
+void copy_in(const std::array<std::vector<double>*, N>& arrays, const std::vector<double>& in) {
+  std::size_t at = 0;
+  for (auto* v : arrays) {
+    std::copy(in.begin() + static_cast<std::ptrdiff_t>(at), in.begin() + static_cast<std::ptrdiff_t>(at + v->size()),
+              v->begin());
+    at += v->size();
+  }
+}
+
+/// Index of each id of `now` in `before` (-1 if gone): the first step may sort or
+/// remove bodies.
+std::vector<std::ptrdiff_t> match_ids(const std::vector<std::int64_t>& before, const std::vector<std::int64_t>& now) {
+  std::vector<std::ptrdiff_t> at(now.size(), -1);
+  if (before == now) {
+    for (std::size_t i = 0; i < now.size(); ++i) at[i] = static_cast<std::ptrdiff_t>(i);
+    return at;
+  }
+  std::unordered_map<std::int64_t, std::ptrdiff_t> where;
+  for (std::size_t i = 0; i < before.size(); ++i) where.emplace(before[i], static_cast<std::ptrdiff_t>(i));
+  for (std::size_t i = 0; i < now.size(); ++i)
+    if (auto it = where.find(now[i]); it != where.end()) at[i] = it->second;
+  return at;
+}
+
+/// Writes the start state into the arrays: positions x0 and velocities v0, or with
+/// `equivalent` 2 v0 - v1 (v1 = `now`, the state after the first step). `before` holds
+/// the captured arrays one after the other, `n_before` bodies each.
+template <std::size_t N>
+void put_start(const std::array<std::vector<double>*, N>& arrays, int positions, const std::vector<double>& before,
+               std::size_t n_before, const std::vector<std::ptrdiff_t>& at, const std::vector<double>& now,
+               bool equivalent) {
+  const std::size_t n = at.size();
+  for (std::size_t a = 0; a < N; ++a)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (at[i] < 0) continue;
+      const double v0 = before[a * n_before + static_cast<std::size_t>(at[i])];
+      (*arrays[a])[i] = equivalent && static_cast<int>(a) >= positions ? 2.0 * v0 - now[a * n + i] : v0;
+    }
+}
+
+struct StartLevel {
+  double kinetic, elastic, phi;
+};
+StartLevel start_level(const SimulationState& s) {
+  return {kinetic_translational(s) + kinetic_rotational(s), elastic_energy(s), gravity_potential_term(s)};
+}
+
+}  // namespace
+
+LedgerStart capture_ledger_start(const SimulationState& s) {
+  return {s.cold.id, s.clusters.id, copy_out(sphere_arrays(s)), copy_out(cluster_arrays(s))};
+}
+
+void correct_ledger_start(SimulationState& s, const LedgerStart& st) {
+  const auto sa = sphere_arrays(s);
+  const auto ca = cluster_arrays(s);
+  const std::vector<double> sphere_now = copy_out(sa), cluster_now = copy_out(ca);
+  const auto at = match_ids(st.sphere_id, s.cold.id);
+  const auto atc = match_ids(st.cluster_id, s.clusters.id);
+  const std::size_t ns = st.sphere_id.size(), nc = st.cluster_id.size();
+  put_start(sa, kSpherePos, st.sphere_v, ns, at, sphere_now, false);
+  put_start(ca, kClusterPos, st.cluster_v, nc, atc, cluster_now, false);
+  const StartLevel given = start_level(s);
+  put_start(sa, kSpherePos, st.sphere_v, ns, at, sphere_now, true);
+  put_start(ca, kClusterPos, st.cluster_v, nc, atc, cluster_now, true);
+  const StartLevel equivalent = start_level(s);
+  copy_in(sa, sphere_now);
+  copy_in(ca, cluster_now);
+  s.energy.initial_kinetic += equivalent.kinetic - given.kinetic;
+  s.energy.initial_elastic += equivalent.elastic - given.elastic;
+  s.energy.gravity_offset -= equivalent.phi - given.phi;
+}
+
+void bank_kick_change(SimulationState& s, const LedgerStart& st, double kick) {
+  const ParticleStore& p = s.p;
+  const ClusterStore& c = s.clusters;
+  const auto at = match_ids(st.sphere_id, s.cold.id);
+  const auto atc = match_ids(st.cluster_id, c.id);
+  const std::size_t ns = st.sphere_id.size(), nc = st.cluster_id.size();
+  const double g[3] = {s.gx, s.gy, s.gz};
+  double sum = 0.0;  // sum m g.(v^- + v^+) / 2
+  for (std::size_t i = 0; i < s.ranges.spheres_end(); ++i) {
+    if (at[i] < 0 || !(p.inv_mass[i] > 0)) continue;
+    const std::size_t j = static_cast<std::size_t>(at[i]);
+    const double v1[3] = {p.vx[i], p.vy[i], p.vz[i]};
+    double e = 0.0;
+    for (int a = 0; a < 3; ++a) e += g[a] * 0.5 * (st.sphere_v[(kSpherePos + a) * ns + j] + v1[a]);
+    sum += e / p.inv_mass[i];
+  }
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (atc[k] < 0 || !(c.inv_mass[k] > 0)) continue;
+    const std::size_t j = static_cast<std::size_t>(atc[k]);
+    const double v1[3] = {c.vx[k], c.vy[k], c.vz[k]};
+    double e = 0.0;
+    for (int a = 0; a < 3; ++a) e += g[a] * 0.5 * (st.cluster_v[(kClusterPos + a) * nc + j] + v1[a]);
+    sum += c.mass[k] * e;
+  }
+  s.energy.gravity_offset += (kick - s.dt) * sum;
 }
 
 double compute_unbalanced_force_ratio(const SimulationState& s) {

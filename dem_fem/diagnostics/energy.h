@@ -47,6 +47,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "dem_fem/def/values.h"
 
@@ -66,6 +67,25 @@ double gravity_term_of_cluster(const SimulationState& s, std::size_t c);
 EnergyLedger compute_ledger(const SimulationState& s);
 /// Records the initial kinetic and elastic energy (build time).
 void start_energy_ledger(SimulationState& s);
+
+/// The state before the first step (positions and the given velocities v(0)), by id.
+/// The first step kicks by dt/2 (SimulationState::dt_previous), so from then on the run
+/// is the leapfrog started from v^{-1/2} = 2 v(0) - v^{1/2}, a level the ledger's start
+/// (kinetic energy, the springs' N = -1 level, gravity's Phi = m g.(x - dt/2 v)) did not
+/// see: correct_ledger_start re-evaluates the three at x(0) with that velocity after the
+/// first step (and restores the state), so the ledger stays exact to second order for
+/// launched bodies and contacts touching at t = 0 (an O(dt) offset otherwise).
+struct LedgerStart {
+  std::vector<std::int64_t> sphere_id, cluster_id;
+  std::vector<double> sphere_v;   // x y z vx vy vz wx wy wz, array after array (every sphere)
+  std::vector<double> cluster_v;  // x y z vx vy vz wx wy wz Lx Ly Lz, array after array
+};
+LedgerStart capture_ledger_start(const SimulationState& s);
+void correct_ledger_start(SimulationState& s, const LedgerStart& start);
+/// After the first step at a changed dt: the kick was (dt_previous + dt) / 2 while Phi
+/// telescopes by dt (set_time_step banked Phi's jump at the change): banks the
+/// difference of gravity's work, (kick - dt) sum m g.(v^- + v^+) / 2.
+void bank_kick_change(SimulationState& s, const LedgerStart& before, double kick);
 double compute_unbalanced_force_ratio(const SimulationState& s);
 double compute_coordination_number(const SimulationState& s);
 std::int64_t count_touching_pairs(const SimulationState& s);

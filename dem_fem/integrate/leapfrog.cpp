@@ -20,7 +20,7 @@ enum class Dofs { all, translation, vertical };
 
 /// The step's scalars, passed by value into the vectorised loop.
 struct StepConstants {
-  double dt, alpha, gx, gy, gz;
+  double dt, kick, alpha, gx, gy, gz;  // kick: SimulationState::kick_dt()
   double lo[3], hi[3];  // domain box
 };
 
@@ -45,13 +45,13 @@ struct DofSums {
 /// a - alpha |a| sign(v) and the step needs no mass (no division per sphere unless the
 /// ledger books damping: m is read only then).
 template <bool Damped, bool Ledger>
-inline void advance(double f_contact, double im, [[maybe_unused]] double m, double g, double dt, double alpha,
-                    double& v, double& x, DofSums& ds) {
+inline void advance(double f_contact, double im, [[maybe_unused]] double m, double g, double dt, double kick,
+                    double alpha, double& v, double& x, DofSums& ds) {
   const double a_free = f_contact * im + g;
   double a = a_free;
   const double v_old = v;
   if constexpr (Damped) a = local_damp(a, v_old, alpha);
-  v = v_old + dt * a;
+  v = v_old + kick * a;
   x += dt * v;
   if constexpr (Ledger) {
     // Gravity's work needs no term here: it is a state function (energy.cpp).
@@ -61,11 +61,11 @@ inline void advance(double f_contact, double im, [[maybe_unused]] double m, doub
 }
 
 template <bool Damped, bool Ledger>
-inline void spin(double t_contact, double ii, double dt, double alpha, double& w, DofSums& ds) {
+inline void spin(double t_contact, double ii, double kick, double alpha, double& w, DofSums& ds) {
   double t = t_contact;
   const double w_old = w;
   if constexpr (Damped) t = local_damp(t, w_old, alpha);
-  w = w_old + dt * t * ii;
+  w = w_old + kick * t * ii;
   if constexpr (Ledger && Damped) ds.damping += (t_contact - t) * (w_old + w);
   if constexpr (Ledger) ds.contact += t_contact * (w - w_old);
 }
@@ -117,7 +117,7 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
   double* __restrict tc = t.centring;
   double* __restrict t2 = t.disp2;
   std::uint8_t* __restrict to = t.outside;
-  const double dt = c.dt, alpha = c.alpha;
+  const double dt = c.dt, kick = c.kick, alpha = c.alpha;
 #pragma GCC ivdep
   for (std::size_t i = i0; i < i1; ++i) {
     const std::size_t q = i - i0;
@@ -125,15 +125,15 @@ VOIDSPAN_SIMD_CLONES void update_block(const SphereArrays& a, const StepConstant
     const double m = Ledger && Damped ? 1.0 / im : 0.0;
     DofSums one;
     if constexpr (D != Dofs::vertical) {
-      advance<Damped, Ledger>(fx[i], im, m, c.gx, dt, alpha, vx[i], x[i], one);
-      advance<Damped, Ledger>(fy[i], im, m, c.gy, dt, alpha, vy[i], y[i], one);
+      advance<Damped, Ledger>(fx[i], im, m, c.gx, dt, kick, alpha, vx[i], x[i], one);
+      advance<Damped, Ledger>(fy[i], im, m, c.gy, dt, kick, alpha, vy[i], y[i], one);
     }
-    advance<Damped, Ledger>(fz[i], im, m, c.gz, dt, alpha, vz[i], z[i], one);
+    advance<Damped, Ledger>(fz[i], im, m, c.gz, dt, kick, alpha, vz[i], z[i], one);
     if constexpr (D == Dofs::all) {
       const double ii = ii_[i];
-      spin<Damped, Ledger>(tx[i], ii, dt, alpha, wx[i], one);
-      spin<Damped, Ledger>(ty[i], ii, dt, alpha, wy[i], one);
-      spin<Damped, Ledger>(tz[i], ii, dt, alpha, wz[i], one);
+      spin<Damped, Ledger>(tx[i], ii, kick, alpha, wx[i], one);
+      spin<Damped, Ledger>(ty[i], ii, kick, alpha, wy[i], one);
+      spin<Damped, Ledger>(tz[i], ii, kick, alpha, wz[i], one);
     }
     if constexpr (Ledger) {
       // Damping works through v-bar; the contact force's centring is -F.(v^+ - v^-) dt/2.
@@ -195,7 +195,7 @@ void integrate_part(SimulationState& s, std::size_t i0, std::size_t i1, BlockSum
                        p.wx.data(), p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(),
                        p.tx.data(), p.ty.data(), p.tz.data(), p.inv_mass.data(), p.inv_inertia.data(),
                        nb.x0.data(), nb.y0.data(), nb.z0.data()};
-  const StepConstants c{s.dt, s.local_alpha, s.gx, s.gy, s.gz,
+  const StepConstants c{s.dt, s.kick_dt(), s.local_alpha, s.gx, s.gy, s.gz,
                         {s.domain_min[0], s.domain_min[1], s.domain_min[2]},
                         {s.domain_max[0], s.domain_max[1], s.domain_max[2]}};
   BlockTerms terms;

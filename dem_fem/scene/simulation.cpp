@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "dem_fem/checkpoint/checkpoint.h"
@@ -27,6 +28,12 @@ Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 void step(Simulation& sim) {
   SimulationState& s = sim.state();
+  // The first step kicks by dt/2 from the given velocities, the first one after a
+  // change of dt by the mean of the two: the ledger follows (diagnostics/energy.h,
+  // LedgerStart). Both are one step of a run; the capture is not in the hot path.
+  std::optional<LedgerStart> start;
+  const double kick = s.kick_dt();
+  if (s.dt_previous != s.dt) start = capture_ledger_start(s);
   using Clock = std::chrono::steady_clock;
   auto t0 = Clock::now();
   for (Stage& st : s.stages.stages) {
@@ -36,6 +43,11 @@ void step(Simulation& sim) {
     ++st.calls;
     t0 = t1;
   }
+  if (start) {
+    if (s.dt_previous == 0.0) correct_ledger_start(s, *start);
+    else bank_kick_change(s, *start, kick);
+  }
+  s.dt_previous = s.dt;
   ++s.step;
   s.time += s.dt;
 }

@@ -17,6 +17,9 @@ struct SheetIntegrateDef {
   double dt_s = 0.0;           ///< > 0 (check it against sheet_critical_time_step)
   double local_damping = 0.0;  ///< Cundall alpha in [0, 1)
   bool ledger = true;          ///< book the energy terms in store.ledger
+  /// The velocity kick of this step; 0 = dt_s. The engine passes its kick_dt(): dt/2 at
+  /// the first step, so a given velocity is the one at t = 0 (SimulationState::dt_previous).
+  double kick_s = 0.0;
 };
 
 /// f = 0 on every node (start of a step, before contact forces are added).

@@ -5,25 +5,30 @@ set(VOIDSPAN_TRIAXIAL_CASES ${CMAKE_CURRENT_LIST_DIR}/triaxial)
 set(VOIDSPAN_TRIAXIAL_OUT ${CMAKE_CURRENT_BINARY_DIR}/triaxial_out)
 
 # The runners of "kind": "triaxial" and "calibration" examples (examples.cmake): each
-# validates with `check`; triaxial_quick also runs below. (No golden files yet: see
-# tests/cli/examples.cmake.)
+# validates with `check`; triaxial_quick also runs below (golden_triaxial_quick, with its
+# golden file). The other triaxial and calibration examples take minutes: they are
+# benchmarks (bench/), checked here only.
 function(voidspan_example_triaxial stem file)
   voidspan_cli_test(triaxial_check_${stem} EXIT 0 ARGS check ${file} OUT "\"kind\": \"triaxial\"")
+  if(stem STREQUAL "triaxial_quick")  # the only one short enough for the suite
+    set(out ${VOIDSPAN_TRIAXIAL_OUT}/quick)
+    voidspan_cli_test(golden_triaxial_quick EXIT 0 CLEAN ${out}
+                      ARGS triaxial ${PROJECT_SOURCE_DIR}/data/examples/triaxial_quick.json --out ${out} --json
+                      KEYS phi_peak_deg axial_strain_at_peak phi_residual_deg residual_window E50_Pa poisson_ratio
+                           dilatancy_angle_deg porosity_after_preparation porosity_after_consolidation coordination
+                           steps wall_time_s
+                      RANGE porosity_after_preparation=0.397:0.403 phi_peak_deg=20:70
+                      FILES ${out}/history.csv ${out}/summary.json ${out}/q_axial.gp ${out}/volumetric_axial.gp
+                            ${out}/consolidated.ckpt
+                      GOLDEN ${VOIDSPAN_GOLDEN_DIR}/triaxial_quick.json KIND triaxial EXAMPLE triaxial_quick
+                      FILE_REGEX "${out}/history.csv=axial_strain,volumetric_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,phi_mobilised_deg,porosity,coordination_raw,coordination_mechanical,inertial_number,unbalanced_force_ratio")
+  endif()
 endfunction()
 function(voidspan_example_calibration stem file)
   voidspan_cli_test(calibrate_check_${stem} EXIT 0 ARGS check ${file} OUT "\"kind\": \"calibration\"")
 endfunction()
 
 set(out ${VOIDSPAN_TRIAXIAL_OUT}/quick)
-voidspan_cli_test(triaxial_run_quick EXIT 0 CLEAN ${out}
-                  ARGS triaxial ${PROJECT_SOURCE_DIR}/data/examples/triaxial_quick.json --out ${out} --json
-                  KEYS phi_peak_deg axial_strain_at_peak phi_residual_deg residual_window E50_Pa poisson_ratio
-                       dilatancy_angle_deg porosity_after_preparation porosity_after_consolidation coordination
-                       steps wall_time_s
-                  RANGE porosity_after_preparation=0.397:0.403 phi_peak_deg=20:70
-                  FILES ${out}/history.csv ${out}/summary.json ${out}/q_axial.gp ${out}/volumetric_axial.gp
-                        ${out}/consolidated.ckpt
-                  FILE_REGEX "${out}/history.csv=axial_strain,volumetric_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,phi_mobilised_deg,porosity,coordination_raw,coordination_mechanical,inertial_number,unbalanced_force_ratio")
 
 # Bad input: exit 2 naming the field (file name = case name, the pointer is expected on stderr).
 set(triaxial_bad_sigma3_zero "/consolidation/sigma3_Pa")
@@ -48,4 +53,4 @@ string(JSON quick_json SET "${quick_json}" from_checkpoint "\"${out}/consolidate
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/triaxial_reshear.json "${quick_json}")
 voidspan_cli_test(triaxial_reshear EXIT 0 ARGS triaxial ${CMAKE_CURRENT_BINARY_DIR}/triaxial_reshear.json --json
                   OUT "restored the consolidated sample" RANGE phi_peak_deg=20:48)
-set_tests_properties(triaxial_reshear PROPERTIES DEPENDS triaxial_run_quick)
+set_tests_properties(triaxial_reshear PROPERTIES DEPENDS golden_triaxial_quick)

@@ -62,6 +62,17 @@ KindRules rules_for(const std::string& kind) {
                           "round-off of its terms by about 1/residual"}}},
              {"exact", exact}}};
   }
+  if (kind == "triaxial") {
+    return {{"wall_time_s", "config", "preparation_trials"},
+            "dem",
+            {{"dem",
+              {{"relative", 1e-10},
+               {"absolute", 0.0},
+               {"reason", "the triaxial is a DEM run, bitwise deterministic for a fixed thread count; its fitted "
+                          "quantities (E50, dilatancy, residual window) are sums over the history, so this leaves "
+                          "room for round-off in a compiler or libm change only"}}},
+             {"exact", exact}}};
+  }
   return {};
 }
 

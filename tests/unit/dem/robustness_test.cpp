@@ -150,8 +150,9 @@ TEST(Robustness, AnInboxForceMovesTheSphereAndANonFiniteOneIsCaught) {
   InboxScene::force() = {0, 0, 2.0};
   const double m = 1.0 / t.sim.state().p.inv_mass[0];
   for (int k = 0; k < 10; ++k) step(t.sim);
-  // v = F/m t exactly as the leapfrog kicks: 10 kicks of dt F/m (no gravity, no contact).
-  EXPECT_NEAR(particles(t.sim).vz[0], 10 * 1e-3 * 2.0 / m, 1e-12 * 2.0 / m);
+  // v = F/m (t - dt/2) exactly as the leapfrog kicks: half a kick, then 9 of dt F/m (no
+  // gravity, no contact).
+  EXPECT_NEAR(particles(t.sim).vz[0], 9.5 * 1e-3 * 2.0 / m, 1e-12 * 2.0 / m);
   EXPECT_EQ(particles(t.sim).vz[1], 0.0) << "the force goes to its sphere only";
   InboxScene::force() = {std::nan(""), 0, 0};
   EXPECT_THROW(step(t.sim), NonFiniteFailure);

@@ -3,6 +3,8 @@
 //   W_gravity + W_walls = dE_kin + dE_elastic + W_friction + W_viscous + W_local.
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cmath>
 
 #include "dem_fem/core/simulation_state.h"
@@ -135,21 +137,37 @@ TEST(EnergyBalance, FrictionalUndampedLedgerIsSecondOrder) {
 // A state read with overlaps (e.g. a packing file) stores elastic energy before any
 // force evaluation: the ledger must start from it. Two frictionless spheres overlapping
 // by 0.2 mm at rest, no gravity: the release turns k_n delta^2 / 2 into kinetic energy.
-TEST(EnergyBalance, InitialOverlapsStartTheLedger) {
+// The first step kicks by dt/2 from rest, so the trajectory is the exact leapfrog of a
+// release at t = 0; the ledger's start for a contact touching then carries a one-time
+// offset of order (omega dt)^2 (the kernels' by-parts normal-spring centring assumes a
+// v^{-1/2} the first step does not have), second order in dt: measured 0.98 % at the
+// default dt, 0.087 % at dt/2.
+double initial_overlap_residual(double dt_factor, double& kinetic_over_elastic) {
   const double d = 0.02, overlap = 2e-4, kn = 1e5;
   SceneDef s = scene(material(kn, 0.0, 0.0), {list_source({item({0, 0, 0}, d), item({d - overlap, 0, 0}, d)})});
+  Simulation probe = build_simulation(s);
+  s.time_step.dt_s = dt_factor * time_step_s(probe);
   Simulation sim = build_simulation(s);
   const EnergyLedger e0 = energies(sim);
   EXPECT_NEAR(e0.initial_elastic, 0.5 * kn * overlap * overlap, 1e-3 * 0.5 * kn * overlap * overlap);
   RunDef r;
-  r.steps = 2000;  // well past separation
+  r.steps = static_cast<std::int64_t>(2000 / dt_factor);  // well past separation
   run(sim, r);
   const EnergyLedger e = energies(sim);
   EXPECT_EQ(e.elastic_contact, 0.0);
-  // The given velocity is taken as v^{-1/2}, so the start is first order in dt: 0.14 %
-  // here at the default dt (before the fix the ledger missed all of it: 100 %).
-  EXPECT_NEAR(e.kinetic(), e0.initial_elastic, 5e-3 * e0.initial_elastic);
-  EXPECT_LT(e.relative_residual(), 5e-3);
+  kinetic_over_elastic = e.kinetic() / e0.initial_elastic;
+  return e.relative_residual();
+}
+
+TEST(EnergyBalance, InitialOverlapsStartTheLedger) {
+  double ratio1 = 0, ratio2 = 0;
+  const double r1 = initial_overlap_residual(1.0, ratio1), r2 = initial_overlap_residual(0.5, ratio2);
+  // The release gives back the stored energy (before the ledger counted the initial
+  // overlaps it missed all of it: 100 %).
+  EXPECT_NEAR(ratio1, 1.0, 2e-2);
+  EXPECT_NEAR(ratio2, 1.0, 5e-3);
+  EXPECT_LT(r1, 1.5e-2);
+  EXPECT_GT(r1 / r2, 3.0) << "second order: r(dt) = " << r1 << ", r(dt/2) = " << r2;
 }
 
 TEST(EnergyBalance, MovingWallWorkEntersTheLedger) {
@@ -192,8 +210,10 @@ TEST(EnergyBalance, GravityWorkIsExactAcrossATimeStepChange) {
     SceneDef d = free_fall(DomainDef::LeavePolicy::error);
     d.output.energy_ledger = ledger;
     Simulation sim = build_simulation(d);
-    const double k0 = energies(sim).kinetic();
     for (int k = 0; k < 1500; ++k) step(sim);
+    // The ledger's start: the kinetic energy at the level v^{-1/2} of the leapfrog the
+    // first half kick makes of the given v(0) (diagnostics/energy.h, LedgerStart).
+    const double k0 = energies(sim).initial_kinetic;
     set_time_step(sim, 0.37e-4, false);
     for (int k = 0; k < 1500; ++k) step(sim);
     const EnergyLedger e = energies(sim);
@@ -208,8 +228,18 @@ TEST(EnergyBalance, GravityWorkOfARemovedSphereStays) {
   const double m0 = 1.0 / st.p.inv_mass[0], m1 = 1.0 / st.p.inv_mass[1];
   const auto id_of = [&](std::size_t i) { return particles(sim).id[i]; };
   const std::size_t a = id_of(0) == 0 ? 0 : 1, b = 1 - a;
-  const double ka0 = sphere_kinetic(particles(sim), a, a == 0 ? m0 : m1);
-  const double kb0 = sphere_kinetic(particles(sim), b, b == 0 ? m0 : m1);
+  // The start level of each sphere's kinetic energy: at v^{-1/2} = 2 v(0) - v^{1/2}
+  // (the first step kicks by dt/2; diagnostics/energy.h, LedgerStart).
+  const ParticleView given = particles(sim);
+  const std::array<double, 6> v0 = {given.vx[0], given.vy[0], given.vz[0], given.vx[1], given.vy[1], given.vz[1]};
+  step(sim);
+  const auto start_kinetic = [&](std::size_t i, double m) {
+    const ParticleView v1 = particles(sim);
+    const double ex = 2 * v0[3 * i] - v1.vx[i], ey = 2 * v0[3 * i + 1] - v1.vy[i], ez = 2 * v0[3 * i + 2] - v1.vz[i];
+    return 0.5 * m * (ex * ex + ey * ey + ez * ez);
+  };
+  const double ka0 = start_kinetic(a, a == 0 ? m0 : m1);
+  const double kb0 = start_kinetic(b, b == 0 ? m0 : m1);
   const double mb = b == 0 ? m0 : m1;
   // Sphere id 0 falls below z = -0.1 after ~2470 steps and is removed; its kinetic energy when it left is
   // that of the step before plus the last kick (free fall).
