@@ -1,6 +1,9 @@
 # The FEM-DEM engine: every .cpp below dem_fem/ (one folder per concern, see
 # docs/architecture in README). OpenMP is used by the hot loops.
 file(GLOB_RECURSE VOIDSPAN_DEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Post-processing with its own dependencies has its own library (strain/: qhull), so
+# the engine links them only where they are used.
+list(FILTER VOIDSPAN_DEM_SOURCES EXCLUDE REGEX "/dem_fem/strain/")
 if(VOIDSPAN_DEM_SOURCES)
   add_library(voidspan_dem_fem STATIC ${VOIDSPAN_DEM_SOURCES})
   target_include_directories(voidspan_dem_fem PUBLIC ${PROJECT_SOURCE_DIR})
@@ -17,3 +20,5 @@ else()
   add_library(voidspan_dem_fem INTERFACE)
   target_include_directories(voidspan_dem_fem INTERFACE ${PROJECT_SOURCE_DIR})
 endif()
+
+add_subdirectory(strain)

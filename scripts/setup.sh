@@ -9,7 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 PACKAGES=(cmake g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev libgtest-dev libcli11-dev
-          libnlopt-dev libnlopt-cxx-dev libomp-dev gnuplot-nox libopenmpi-dev openmpi-bin)
+          libnlopt-dev libnlopt-cxx-dev libomp-dev gnuplot-nox libopenmpi-dev openmpi-bin
+          libqhull-dev)
 
 install_missing() {
   local missing=()

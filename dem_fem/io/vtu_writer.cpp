@@ -1,7 +1,6 @@
 #include "dem_fem/io/vtu_writer.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,88 +9,16 @@
 #include <stdexcept>
 
 #include "dem_fem/io/atomic_file.h"
+#include "dem_fem/io/vtu_grid.h"
 
 namespace voidspan::dem::io {
 
 namespace {
 
-// VTK cell type codes (vtkCellType.h).
-constexpr int kVtkVertex = 1;
-constexpr int kVtkLine = 3;
-constexpr int kVtkPolygon = 7;
-constexpr int kVtkTriangle = 5;
-
-void put(std::ostream& os, double v) {
-  char buf[32];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
-  os.write(buf, res.ptr - buf);
-}
-void put(std::ostream& os, std::int64_t v) { os << v; }
-
-/// One <DataArray>: `value(i, c)` gives component c of tuple i.
-struct Array {
-  std::string name;
-  std::string type;  // "Float64", "Int64" or "UInt8" (cell types, as VTK writes them)
-  int components = 1;
-  std::function<void(std::ostream&, std::size_t, int)> value;
-};
-
-void put_array(std::ostream& os, const Array& a, std::size_t tuples) {
-  os << "        <DataArray type=\"" << a.type << "\"";
-  if (!a.name.empty()) os << " Name=\"" << a.name << "\"";
-  os << " NumberOfComponents=\"" << a.components << "\" format=\"ascii\">\n";
-  for (std::size_t i = 0; i < tuples; ++i) {
-    for (int c = 0; c < a.components; ++c) {
-      os << (c ? " " : "");
-      a.value(os, i, c);
-    }
-    os << '\n';
-  }
-  os << "        </DataArray>\n";
-}
-
-/// An unstructured grid whose cells all have the same type; `cell_points(i)` lists cell i's
-/// point indices (cells are contiguous ranges when `cell_sizes` is uniform).
-struct Grid {
-  std::size_t points = 0;
-  std::function<Vec3d(std::size_t)> point;
-  std::vector<std::int64_t> cell_sizes;  // points per cell; cells use consecutive points ...
-  std::vector<std::int64_t> connectivity;  // ... unless this lists them (shared points: a mesh)
-  int cell_type = kVtkVertex;
-  std::vector<Array> point_data, cell_data;
-};
-
-void write_grid(const std::string& path, const Grid& g) {
-  write_file_atomically(path, [&](std::ostream& os) {
-    os << "<?xml version=\"1.0\"?>\n"
-          "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-          "header_type=\"UInt64\">\n  <UnstructuredGrid>\n"
-       << "    <Piece NumberOfPoints=\"" << g.points << "\" NumberOfCells=\"" << g.cell_sizes.size()
-       << "\">\n";
-    os << "      <PointData>\n";
-    for (const auto& a : g.point_data) put_array(os, a, g.points);
-    os << "      </PointData>\n      <CellData>\n";
-    for (const auto& a : g.cell_data) put_array(os, a, g.cell_sizes.size());
-    os << "      </CellData>\n      <Points>\n";
-    put_array(os, {"", "Float64", 3, [&](std::ostream& o, std::size_t i, int c) { put(o, g.point(i)[c]); }},
-              g.points);
-    os << "      </Points>\n      <Cells>\n";
-    std::vector<std::int64_t> offsets(g.cell_sizes.size());
-    std::int64_t end = 0;
-    for (std::size_t i = 0; i < offsets.size(); ++i) offsets[i] = end += g.cell_sizes[i];
-    put_array(os, {"connectivity", "Int64", 1,
-                   [&](std::ostream& o, std::size_t i, int) {
-                     put(o, g.connectivity.empty() ? static_cast<std::int64_t>(i) : g.connectivity[i]);
-                   }},
-              static_cast<std::size_t>(end));
-    put_array(os, {"offsets", "Int64", 1, [&](std::ostream& o, std::size_t i, int) { put(o, offsets[i]); }},
-              offsets.size());
-    put_array(os, {"types", "UInt8", 1,
-                   [&](std::ostream& o, std::size_t, int) { put(o, static_cast<std::int64_t>(g.cell_type)); }},
-              offsets.size());
-    os << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  });
-}
+using vtu::Array;
+using vtu::Grid;
+using vtu::put;
+using vtu::write_grid;
 
 double dot(const Vec3d& a, const Vec3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 Vec3d cross(const Vec3d& a, const Vec3d& b) {
@@ -114,7 +41,7 @@ void write_particles_vtu(const std::string& path, const ParticleView& p) {
   g.points = n;
   g.point = [&](std::size_t i) { return Vec3d{p.x[i], p.y[i], p.z[i]}; };
   g.cell_sizes.assign(n, 1);
-  g.cell_type = kVtkVertex;
+  g.cell_type = vtu::kVertex;
   g.point_data.push_back({"radius_m", "Float64", 1, [&](std::ostream& o, std::size_t i, int) { put(o, p.radius[i]); }});
   g.point_data.push_back({"velocity_m_per_s", "Float64", 3, [&](std::ostream& o, std::size_t i, int c) {
                             put(o, (c == 0 ? p.vx : c == 1 ? p.vy : p.vz)[i]);
@@ -142,7 +69,7 @@ void write_contacts_vtu(const std::string& path, const ContactLines& c) {
   g.points = 2 * n;
   g.point = [&](std::size_t i) { return i % 2 ? c.end_b_m[i / 2] : c.end_a_m[i / 2]; };
   g.cell_sizes.assign(n, 2);
-  g.cell_type = kVtkLine;
+  g.cell_type = vtu::kLine;
   g.cell_data.push_back({"normal_force_N", "Float64", 1,
                          [&](std::ostream& o, std::size_t i, int) { put(o, c.normal_force_N[i]); }});
   g.cell_data.push_back({"kind", "Int64", 1,
@@ -210,7 +137,7 @@ void write_walls_vtu(const std::string& path, std::span<const WallState> walls, 
   }
   g.points = pts.size();
   g.point = [&](std::size_t i) { return pts[i]; };
-  g.cell_type = kVtkPolygon;
+  g.cell_type = vtu::kPolygon;
   g.cell_data.push_back({"force_N", "Float64", 3,
                          [&](std::ostream& o, std::size_t i, int c) { put(o, drawn[i]->force[c]); }});
   g.cell_data.push_back({"wall_index", "Int64", 1, [&](std::ostream& o, std::size_t i, int) {
@@ -240,7 +167,7 @@ void write_sheets_vtu(const std::string& path, const SheetOutput& s) {
   g.cell_sizes.assign(s.triangles.size(), 3);
   for (const auto& t : s.triangles)
     for (std::int32_t v : t) g.connectivity.push_back(v);
-  g.cell_type = kVtkTriangle;
+  g.cell_type = vtu::kTriangle;
   auto vec = [&](const char* name, const std::vector<Vec3d>& v) {
     g.point_data.push_back({name, "Float64", 3, [&v](std::ostream& o, std::size_t i, int c) { put(o, v[i][c]); }});
   };

@@ -27,6 +27,7 @@ const std::map<std::string, int>& layers() {
       {"checkpoint", 5},                                                          // state <-> bytes
       {"scene", 6},                                                               // assembly and the public API
       {"io", 7},                                                                  // writers over the public API
+      {"strain", 8},                                                              // post-processing: Delaunay strain (qhull)
   };
   return kLayer;
 }
