@@ -168,20 +168,21 @@ DelaunayMesh tessellate(std::span<const Vec3d> points, const TessellationOptions
   m.reference.assign(points.begin(), points.end());
   const auto raw = qhull_delaunay(points);
 
-  for (auto t : raw) {
-    const Vec3d &x0 = points[t[0]], &x1 = points[t[1]], &x2 = points[t[2]], &x3 = points[t[3]];
+  auto edge_matrix = [&](const std::array<std::int32_t, 4>& t) {
     Eigen::Matrix3d e;
-    for (int c = 0; c < 3; ++c) {
-      e(c, 0) = x1[c] - x0[c];
-      e(c, 1) = x2[c] - x0[c];
-      e(c, 2) = x3[c] - x0[c];
-    }
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) e(c, a) = points[t[a + 1]][c] - points[t[0]][c];
+    return e;
+  };
+  for (auto t : raw) {
+    Eigen::Matrix3d e = edge_matrix(t);
     double det = e.determinant();
     if (det < 0) {  // orient positively: swap vertices 1 and 2
       std::swap(t[1], t[2]);
-      e.col(1).swap(e.col(2));
+      e = edge_matrix(t);
       det = -det;
     }
+    const Vec3d &x0 = points[t[0]], &x1 = points[t[1]], &x2 = points[t[2]], &x3 = points[t[3]];
     double l2 = 0.0;
     for (int a = 0; a < 4; ++a)
       for (int b = a + 1; b < 4; ++b) {
