@@ -35,6 +35,17 @@ BodyCentres body_centres(const Simulation& sim, std::optional<std::int32_t> mate
   return out;
 }
 
+BodyCentres inside(const BodyCentres& b, const Region& region) {
+  BodyCentres out;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (region.contains(b.position[i])) {
+      out.key.push_back(b.key[i]);
+      out.position.push_back(b.position[i]);
+      out.material.push_back(b.material[i]);
+    }
+  return out;
+}
+
 MatchedCentres match(const BodyCentres& ref, const BodyCentres& now) {
   MatchedCentres m;
   std::size_t j = 0;

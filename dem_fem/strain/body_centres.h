@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem_fem/scene/simulation.h"
+#include "dem_fem/strain/strain_field.h"
 
 namespace voidspan::dem::strain {
 
@@ -26,6 +27,9 @@ struct BodyCentres {
 
 /// Every body of `sim`, or those of one material (index into SceneDef::materials).
 BodyCentres body_centres(const Simulation& sim, std::optional<std::int32_t> material = std::nullopt);
+
+/// The bodies whose centre lies in `region` (e.g. the fill, at the reference state).
+BodyCentres inside(const BodyCentres& bodies, const Region& region);
 
 /// The bodies present in both frames, in `reference`'s order.
 struct MatchedCentres {

@@ -142,6 +142,24 @@ TEST(PackingStrain, TheTetrahedraChangeVolumeAsTheBoxDoes) {
   EXPECT_DOUBLE_EQ(sum.in_zone.expansion_coefficient, 1 + in.mean_dv_over_v);
   EXPECT_EQ(sum.tets, mesh.size());
   EXPECT_EQ(sum.vtu_path, "");
+
+  // Bodies are matched by id: those removed since the reference drop out of both frames,
+  // and a region filter at the reference keeps only the bodies in it.
+  BodyCentres now = body_centres(sim);
+  now.key.erase(now.key.begin() + 5);
+  now.position.erase(now.position.begin() + 5);
+  now.material.erase(now.material.begin() + 5);
+  const MatchedCentres fewer = match(ref, now);
+  EXPECT_EQ(fewer.reference.size(), 299u);
+  EXPECT_EQ(fewer.only_in_reference, 1u);
+  EXPECT_EQ(fewer.only_in_current, 0u);
+  EXPECT_EQ(fewer.reference[5], m.reference[6]);
+  const BodyCentres core = inside(ref, interior);
+  EXPECT_GT(core.size(), 10u);
+  EXPECT_LT(core.size(), 200u);
+  std::size_t clusters = 0;
+  for (const auto& k : ref.key) clusters += k.cluster;
+  EXPECT_EQ(clusters, 100u);
 }
 
 }  // namespace
