@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <random>
 #include <vector>
@@ -44,8 +45,10 @@ void bench(const char* kind, const std::vector<Vec3d>& ref) {
   std::vector<Vec3d> now = ref;
   for (auto& x : now) x[2] *= 1.01;
   auto t = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   const DelaunayMesh mesh = tessellate(ref);
   const double t_tess = seconds_since(t);
+  const double cpu_tess = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;  // less hit by a loaded machine
   t = std::chrono::steady_clock::now();
   const StrainField f = volumetric_strain(mesh, now);
   const double t_strain = seconds_since(t);
@@ -58,10 +61,10 @@ void bench(const char* kind, const std::vector<Vec3d>& ref) {
   const double t_vtu = seconds_since(t);
   const auto bytes = std::filesystem::file_size(path);
   std::filesystem::remove(path);
-  std::printf("%-8s %7zu points %8zu tets (%5.2f per point, %5zu slivers, %5zu oversized)  tessellate %.3f s  "
+  std::printf("%-8s %7zu points %8zu tets (%5.2f per point, %5zu slivers, %5zu oversized)  tessellate %.3f s (cpu %.3f s)  "
               "strain %.4f s  region %.4f s  vtu %.2f s (%.0f MB)  C_e %.5f\n",
               kind, ref.size(), mesh.size(), static_cast<double>(mesh.size()) / static_cast<double>(ref.size()),
-              mesh.count(kSliver), mesh.count(kOversized), t_tess, t_strain, t_region, t_vtu, bytes / 1e6,
+              mesh.count(kSliver), mesh.count(kOversized), t_tess, cpu_tess, t_strain, t_region, t_vtu, bytes / 1e6,
               e.expansion_coefficient);
 }
 

@@ -127,31 +127,44 @@ double distance(const Vec3d& a, const Vec3d& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-/// Face-adjacency by sorting the faces (vertex triple, opposite vertex slot).
-std::vector<std::array<std::int32_t, 4>> face_neighbours(const std::vector<std::array<std::int32_t, 4>>& tets) {
+/// Face-adjacency: the faces are bucketed by their smallest vertex (a counting sort, a
+/// few dozen faces per bucket), and matched by sorting within each bucket.
+std::vector<std::array<std::int32_t, 4>> face_neighbours(const std::vector<std::array<std::int32_t, 4>>& tets,
+                                                        std::size_t points) {
   struct Face {
-    std::array<std::int32_t, 3> v;
-    std::int64_t slot;  // tet * 4 + k
+    std::array<std::int32_t, 3> v;  // sorted
+    std::int64_t slot;              // tet * 4 + k, k the opposite vertex
   };
-  std::vector<Face> faces;
-  faces.reserve(4 * tets.size());
+  auto face = [&](std::size_t t, int k) {
+    std::array<std::int32_t, 3> f{};
+    for (int j = 0, m = 0; j < 4; ++j)
+      if (j != k) f[m++] = tets[t][j];
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  std::vector<std::int64_t> start(points + 1, 0);
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) ++start[face(t, k)[0] + 1];
+  for (std::size_t i = 0; i < points; ++i) start[i + 1] += start[i];
+  std::vector<Face> faces(4 * tets.size());
+  std::vector<std::int64_t> fill(start.begin(), start.end() - 1);
   for (std::size_t t = 0; t < tets.size(); ++t)
     for (int k = 0; k < 4; ++k) {
-      std::array<std::int32_t, 3> f{};
-      for (int j = 0, m = 0; j < 4; ++j)
-        if (j != k) f[m++] = tets[t][j];
-      std::sort(f.begin(), f.end());
-      faces.push_back({f, static_cast<std::int64_t>(4 * t + k)});
+      const auto f = face(t, k);
+      faces[fill[f[0]]++] = {f, static_cast<std::int64_t>(4 * t + k)};
     }
-  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.v < b.v || (a.v == b.v && a.slot < b.slot); });
   std::vector<std::array<std::int32_t, 4>> nb(tets.size(), {-1, -1, -1, -1});
-  for (std::size_t i = 0; i + 1 < faces.size(); ++i)
-    if (faces[i].v == faces[i + 1].v) {
-      const auto a = faces[i].slot, b = faces[i + 1].slot;
-      nb[a / 4][a % 4] = static_cast<std::int32_t>(b / 4);
-      nb[b / 4][b % 4] = static_cast<std::int32_t>(a / 4);
-      ++i;
-    }
+  for (std::size_t p = 0; p < points; ++p) {
+    const auto first = faces.begin() + start[p], last = faces.begin() + start[p + 1];
+    std::sort(first, last, [](const Face& a, const Face& b) { return a.v < b.v || (a.v == b.v && a.slot < b.slot); });
+    for (auto i = first; i != last && i + 1 != last; ++i)
+      if (i->v == (i + 1)->v) {
+        const auto a = i->slot, b = (i + 1)->slot;
+        nb[a / 4][a % 4] = static_cast<std::int32_t>(b / 4);
+        nb[b / 4][b % 4] = static_cast<std::int32_t>(a / 4);
+        ++i;
+      }
+  }
   return nb;
 }
 
@@ -221,7 +234,7 @@ DelaunayMesh tessellate(std::span<const Vec3d> points, const TessellationOptions
   std::nth_element(edges.begin(), edges.begin() + static_cast<std::ptrdiff_t>(edges.size() / 2), edges.end());
   m.median_edge_m = edges[edges.size() / 2];
 
-  m.neighbours = face_neighbours(m.tets);
+  m.neighbours = face_neighbours(m.tets, points.size());
   m.flags.assign(m.tets.size(), 0);
   std::vector<std::uint8_t> used(points.size(), 0);
   for (std::size_t i = 0; i < m.tets.size(); ++i) {
