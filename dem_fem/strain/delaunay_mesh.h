@@ -24,7 +24,7 @@ class TessellationError : public std::invalid_argument {
 enum TetFlag : std::uint8_t {
   kSliver = 1,     ///< quality < quality_min: nearly flat (four almost coplanar vertices)
   kOversized = 2,  ///< longest edge > edge_factor x the median edge of the mesh (hull skin)
-  kOnHull = 4,     ///< has a face on the convex hull (for information; not excluded by itself)
+  kOnHull = 4,     ///< has a face without neighbour: on the hull (information; not excluded by itself)
 };
 inline constexpr std::uint8_t kExcluded = kSliver | kOversized;  ///< left out of region sums
 
@@ -40,7 +40,8 @@ struct TessellationOptions {
 struct DelaunayMesh {
   std::vector<Vec3d> reference;                  ///< the input points [m]
   std::vector<std::array<std::int32_t, 4>> tets; ///< vertex indices, positively oriented
-  std::vector<std::array<std::int32_t, 4>> neighbours;  ///< across the face opposite vertex k; -1 on the hull
+  /// Across the face opposite vertex k; -1 on the hull (or next to a dropped flat tetrahedron).
+  std::vector<std::array<std::int32_t, 4>> neighbours;
   std::vector<double> volume_m3;                 ///< reference volume (> 0)
   std::vector<std::array<double, 9>> inverse_edges;  ///< [x1-x0|x2-x0|x3-x0]^-1, row-major [1/m]
   std::vector<Vec3d> centroid;                   ///< reference centroid [m]
