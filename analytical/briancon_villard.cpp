@@ -75,6 +75,16 @@ BVResult solve_briancon_villard(const BVInput& in) {
     r.reason = "no load on the sheet over the cavity";
     return r;
   }
+  if ((!pl.length_m && !(pl.tau_max_Pa > 0.0)) || (!pr.length_m && !(pr.tau_max_Pa > 0.0))) {
+    // Without interface friction an infinite anchorage pulls in without bound (U = inf):
+    // nothing holds the sheet, whatever the sag.
+    r.status = Status::anchorage_failure;
+    r.reason = "no interface friction (tau_max = 0) on an infinite anchorage: nothing holds the sheet";
+    r.T_A = r.min_edge_tension;
+    r.left = anchorage_response(pl, r.T_A);
+    r.right = anchorage_response(pr, r.T_A);
+    return r;
+  }
   auto g = [&](double f) { return evaluate(in, pl, pr, f).g; };
   auto finish = [&](double f) {
     const State s = evaluate(in, pl, pr, f);
@@ -150,7 +160,9 @@ BVResult solve_briancon_villard(const BVInput& in) {
   }
   double f_hi = std::max(0.5 * L, 2.0 * f_lo);
   if (f_lo == 0.0 || !expand_upper(g, f_hi, true, 2.0, kMaxBracketSteps)) {
-    r.status = Status::anchorage_failure;
+    // With friction on both sides g runs from -inf (f -> 0) to +inf (f -> inf): only
+    // inputs beyond the range of doubles get here, and that is no anchorage failure.
+    r.status = Status::no_solution;
     r.reason = "no bracket for the compatibility equation S0(f) = L + U_l + U_r";
     return r;
   }

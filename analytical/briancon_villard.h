@@ -38,7 +38,8 @@ struct BVResult {
 /// T_A(f) = T_edge(f) exp(-mu_e theta(f)) (§6.3 items 2-3) without the quadrature.
 double bv_anchor_tension(double span_m, double load_Pa, double mu_e, double sag_m);
 
-/// Solves the coupled problem; a physical failure is a status, never an exception.
+/// Solves the coupled problem; a physical failure is a status (anchorage_failure, or
+/// no_solution when the compatibility root cannot be bracketed), never an exception.
 BVResult solve_briancon_villard(const BVInput& in);
 
 }  // namespace voidspan::analytical

@@ -45,7 +45,9 @@ void validate(const DesignInput& in) {
   require(in.interfaces.mobilisation_displacement_m > 0.0, "interfaces.U0 must be > 0");
   require(!in.anchorage.left_length_m || *in.anchorage.left_length_m > 0.0, "left anchorage length must be > 0");
   require(!in.anchorage.right_length_m || *in.anchorage.right_length_m > 0.0, "right anchorage length must be > 0");
-  require(in.options.quadrature_points >= 1, "options.quadrature_points must be >= 1");
+  // A bound on the points keeps the quadrature table (allocated once per n) small.
+  require(in.options.quadrature_points >= 1 && in.options.quadrature_points <= 1024,
+          "options.quadrature_points must be in [1, 1024]");
   require(in.options.profile_step_m > 0.0, "options.profile_step_m must be > 0");
   require(in.options.edge_friction != EdgeFriction::value || in.options.edge_friction_value >= 0.0,
           "options.edge_friction_value must be >= 0");
@@ -120,7 +122,7 @@ void fill_load(const DesignInput& in, bool arching_allowed, DesignResult& r) {
                   in.fill.cohesion_Pa, qs, arching_allowed ? in.arching.model : ArchingModel::none,
                   in.arching.k_rule, in.arching.k_value};
   const TerzaghiResult tr = terzaghi_load(t);
-  r.K = tr.K;
+  r.K = t.model == ArchingModel::none ? kNotApplicable : tr.K;  // no arching: no K is used
   r.q_Pa = tr.q_Pa;
   r.overburden_Pa = tr.overburden_Pa;
   r.q0_Pa = tr.overburden_Pa;
@@ -139,7 +141,13 @@ void fill_load(const DesignInput& in, bool arching_allowed, DesignResult& r) {
                 ", K rule " + name(in.arching.k_rule) + ", K = " + num(tr.K) + ", K tan(phi) = " + num(tr.K_tan_phi));
     if (tr.clamped) a.push_back("cohesion makes the Terzaghi stress negative; q = 0 used");
   }
-  a.push_back("anchorage stress q0 = gamma H + q_s on both faces; tau_max = q0 (tan delta_u + tan delta_l)");
+}
+
+// The Briançon-Villard path states it, and fixed ends take the same convention.
+void circular_as_strip(const DesignInput& in, DesignResult& r) {
+  if (in.cavity.shape == CavityShape::circular)
+    r.assumptions.push_back("circular cavity: axisymmetric Terzaghi load, membrane solved with the plane-strain strip "
+                            "parabola over the diameter D");
 }
 
 AnchorSideResult side_result(const AnchorageResult& a, std::optional<double> length, double slip) {
@@ -188,9 +196,8 @@ void run_briancon_villard(const DesignInput& in, DesignResult& r) {
   r.converged = s.converged || s.status == Status::anchorage_failure;
   r.compatibility_residual_m = s.residual_m;
   auto& a = r.assumptions;
-  if (in.cavity.shape == CavityShape::circular)
-    a.push_back("circular cavity: axisymmetric Terzaghi load, membrane solved with the plane-strain strip "
-                "method over the diameter D");
+  circular_as_strip(in, r);
+  a.push_back("anchorage stress q0 = gamma H + q_s on both faces; tau_max = q0 (tan delta_u + tan delta_l)");
   a.push_back(std::string("edge friction ") + name(in.options.edge_friction) + ": T_A = T_edge exp(-mu_e theta), mu_e = " +
               num(b.edge_friction));
   a.push_back(std::string("cavity strain ") + name(in.options.cavity_strain) + "; S0 by " +
@@ -198,14 +205,16 @@ void run_briancon_villard(const DesignInput& in, DesignResult& r) {
   a.push_back("anchorage: tau(u) = tau_max min(u/U0, 1), U0 = " + num(in.interfaces.mobilisation_displacement_m) +
               " m, Lagrangian coordinates (small displacement); no friction over the cavity");
   a.push_back("compatibility S0(f) = L + U_left + U_right, Brent x-tolerance 1e-15 max(1, f)");
+  if (s.status == Status::no_solution) return;
   if (s.status == Status::anchorage_failure) {
     // The pull-out demand is the edge tension the anchorages would have to carry: that
-    // of the same design with unlimited anchorage lengths (always solvable).
+    // of the same design with unlimited anchorage lengths (solvable when there is friction).
     b.left.length_m.reset();
     b.right.length_m.reset();
     r.T_anchor_N_per_m = solve_briancon_villard(b).T_A;
     for (AnchorSideResult* side : {&r.left, &r.right})
-      side->pullout_safety_factor = side->capacity_N_per_m / r.T_anchor_N_per_m;
+      side->pullout_safety_factor =
+          r.T_anchor_N_per_m > 0.0 ? side->capacity_N_per_m / r.T_anchor_N_per_m : kNotApplicable;
     a.push_back("anchorage failure: no equilibrium, membrane quantities left at 0; pull-out demand T_A = " +
                 num(r.T_anchor_N_per_m) + " N/m from the same design with unlimited anchorages");
     return;
@@ -213,8 +222,14 @@ void run_briancon_villard(const DesignInput& in, DesignResult& r) {
   fill_membrane(s.membrane, J, r);
   r.sag_m = s.sag_m;
   r.strain_anchor = s.T_A / J;
-  r.profile = bv_profile(b, s, in.options.profile_step_m);
-  a.push_back("profiles every " + num(in.options.profile_step_m) + " m; infinite sides drawn to their 1 % decay distance");
+  if (in.options.profiles) r.profile = bv_profile(b, s, in.options.profile_step_m);
+  const double step = in.options.profile_step_m;
+  std::string drawn = "profiles every " + num(step) + " m; infinite sides drawn to their 1 % decay distance";
+  for (const auto& [side, length] : {std::pair{"left", in.anchorage.left_length_m}, {"right", in.anchorage.right_length_m}})
+    if (length && anchorage_drawn_to_decay(*length, step))
+      drawn += std::string("; the ") + side + " anchorage, longer than " + std::to_string(kMaxProfileIntervals) +
+               " steps, to its 1 % decay distance and its free end";
+  a.push_back(drawn);
 }
 
 void run_fixed_ends(const DesignInput& in, DesignResult& r) {
@@ -229,7 +244,9 @@ void run_fixed_ends(const DesignInput& in, DesignResult& r) {
   r.converged = s.converged;
   ParabolaInput ps = p;
   ps.sag_m = s.sag_m;
-  append_cavity_profile(ps, s.membrane, 0.0, in.options.profile_step_m, r.profile);
+  if (s.converged && in.options.profiles)
+    append_cavity_profile(ps, s.membrane, 0.0, in.options.profile_step_m, r.profile);
+  circular_as_strip(in, r);
   r.assumptions.push_back(std::string("fixed ends: rigid anchorages, no edge drop, S0(f) = L; cavity strain ") +
                           name(in.options.cavity_strain));
 }
@@ -244,16 +261,13 @@ void run_giroud(const DesignInput& in, DesignResult& r) {
   r.unstretched_length_m = in.cavity.width_m;
   r.root_iterations = g.iterations;
   r.converged = g.solved;
-  if (g.solved && g.sag_m > 0.0)
+  if (g.solved && g.sag_m > 0.0 && in.options.profiles)
     r.profile = uniform_strain_profile(in.cavity.width_m, g.sag_m, g.strain, g.tension_N_per_m, true,
                                        in.options.profile_step_m);
   r.assumptions.push_back(std::string("Giroud et al. (1990) circular arc, uniform normal pressure p = q, ") +
                           (in.cavity.shape == CavityShape::strip ? "long void T = p b Omega" : "circular void T = p r Omega(y/2r)") +
                           ", fixed ends, uniform strain, T = J eps");
-  if (!g.solved) {
-    r.status_reason = "no self-consistent arc up to a semicircle (p too large for J)";
-    r.assumptions.push_back(r.status_reason);
-  }
+  if (!g.solved) r.status_reason = "no self-consistent arc up to a semicircle (p too large for J)";
 }
 
 void run_bs8006(const DesignInput& in, DesignResult& r) {
@@ -264,8 +278,12 @@ void run_bs8006(const DesignInput& in, DesignResult& r) {
   r.strain_max = r.strain_centre = r.strain_anchor = b.strain;
   r.root_iterations = b.iterations;
   r.converged = b.converged;
-  r.profile = uniform_strain_profile(in.cavity.width_m, b.sag_m, b.strain, b.tension_N_per_m, false,
-                                     in.options.profile_step_m);
+  r.edge_angle_rad = std::atan(4.0 * b.sag_m / in.cavity.width_m);  // of the parabola y = D sqrt(3 eps/8)
+  // BS 8006 gives the tension only: no horizontal component or lengths of the sheet.
+  r.T_H_N_per_m = r.arc_length_m = r.unstretched_length_m = kNotApplicable;
+  if (b.converged && in.options.profiles)
+    r.profile = uniform_strain_profile(in.cavity.width_m, b.sag_m, b.strain, b.tension_N_per_m, false,
+                                       in.options.profile_step_m);
   r.bond_length_m = bs8006_bond_length(in.checks.bond_factor_fn, in.checks.bond_factor_fp, b.tension_N_per_m, r.q0_Pa,
                                        in.checks.bond_alpha_upper, std::tan(in.interfaces.upper_friction_angle_rad),
                                        in.checks.bond_alpha_lower, std::tan(in.interfaces.lower_friction_angle_rad));
@@ -282,10 +300,64 @@ void run_rafael(const DesignInput& in, DesignResult& r) {
   r.strain_max = r.strain_centre = r.strain_anchor = s.strain;
   r.edge_angle_rad = std::atan(4.0 * s.sag_m / in.cavity.width_m);
   r.required_stiffness_N_per_m = s.required_stiffness_N_per_m;
-  r.profile = uniform_strain_profile(in.cavity.width_m, s.sag_m, s.strain, s.tension_N_per_m, false,
-                                     in.options.profile_step_m);
+  // The inverse gives the edge tension and strain from the sag only.
+  r.T_H_N_per_m = r.arc_length_m = r.unstretched_length_m = kNotApplicable;
+  if (in.options.profiles)
+    r.profile = uniform_strain_profile(in.cavity.width_m, s.sag_m, s.strain, s.tension_N_per_m, false,
+                                       in.options.profile_step_m);
   r.assumptions.push_back(std::string("RAFAEL-style inverse (reconstructed): anchorages do not move, f from d_s,allow by ") +
                           name(s.rule) + ", eps = (8/3)(f/D)^2, T = (qD/2) sqrt(1 + D^2/(16 f^2)), J_req = T/eps");
+}
+
+// A method that found no state of the sheet (no bracket, no convergence, or a result
+// that is not finite) says so with no_solution: zeros would pass every check.
+void settle_status(DesignResult& r) {
+  const bool finite = std::isfinite(r.sag_m) && std::isfinite(r.T_max_N_per_m) && std::isfinite(r.strain_max);
+  if (has_equilibrium(r.status) && !(r.converged && finite)) {
+    r.status = Status::no_solution;
+    if (r.status_reason.empty())
+      r.status_reason = r.converged ? "the solution is not finite (inputs beyond the method's range)"
+                                    : "main root not bracketed or not converged";
+  }
+  if (r.status == Status::no_solution) {
+    r.profile = {};  // a profile of no solution would only mislead
+    r.assumptions.push_back("no solution (" + r.status_reason +
+                            "): no state of the sheet is reported and no check passes");
+  }
+}
+
+void settlement(const DesignInput& in, DesignResult& r) {
+  const double H = in.fill.height_m, D = in.cavity.width_m;
+  r.surface_trough_width_m = surface_trough_width(D, H, in.checks.draw_angle_rad);
+  if (!has_equilibrium(r.status)) {
+    // no state of the sheet: no settlement either (reported as missing)
+  } else if (in.method == Method::bs8006) {
+    // §3 (reconstructed): equal-volume parabolic troughs, no bulking; the Ce rules do not apply.
+    const double ratio = D / r.surface_trough_width_m;
+    r.surface_settlement_m = r.surface_settlement_raw_m =
+        r.sag_m * (in.cavity.shape == CavityShape::strip ? ratio : ratio * ratio);
+    r.settlement_plane_parabolic_m = r.settlement_axisym_parabolic_m = r.settlement_plane_uniform_m = kNotApplicable;
+    r.assumptions.push_back("BS 8006 settlement: equal-volume parabolic troughs, d_s = y (D/D_s)" +
+                            std::string(in.cavity.shape == CavityShape::strip ? "" : "^2") + ", no bulking");
+  } else {
+    const SettlementRule rule = in.method == Method::rafael_inverse
+                                    ? (in.cavity.shape == CavityShape::circular ? SettlementRule::axisym_parabolic
+                                                                                : SettlementRule::plane_parabolic)
+                                    : in.options.settlement_rule;
+    const SettlementResult st = surface_settlement(rule, r.sag_m, H, in.fill.expansion_coefficient);
+    r.settlement_plane_parabolic_m = st.plane_parabolic;
+    r.settlement_axisym_parabolic_m = st.axisym_parabolic;
+    r.settlement_plane_uniform_m = st.plane_uniform;
+    r.surface_settlement_m = st.selected;
+    r.surface_settlement_raw_m = st.selected_raw;
+    r.assumptions.push_back(std::string("settlement rule ") + name(rule) + ", Ce = " + num(in.fill.expansion_coefficient));
+    if (st.selected_raw < 0.0) {
+      r.surface_settlement_note = "the expansion of the collapsed soil fills the sag: d_s = 0 (raw volume balance " +
+                                  num(st.selected_raw) + " m)";
+      r.assumptions.push_back(r.surface_settlement_note + "; every rule's d_s is clamped at 0");
+    }
+  }
+  r.assumptions.push_back("surface trough D_s = D + 2 H tan(theta_d), theta_d = " + num(in.checks.draw_angle_rad * kDeg) + " deg");
 }
 
 }  // namespace
@@ -305,28 +377,18 @@ DesignResult run_design(const DesignInput& in) {
     case Method::bs8006: run_bs8006(in, r); break;
     case Method::rafael_inverse: run_rafael(in, r); break;
   }
-  if (!r.converged && r.status_reason.empty()) r.status_reason = "main root not bracketed or not converged";
-  const double H = in.fill.height_m, D = in.cavity.width_m;
-  const SettlementRule rule = in.method == Method::rafael_inverse
-                                  ? (in.cavity.shape == CavityShape::circular ? SettlementRule::axisym_parabolic
-                                                                              : SettlementRule::plane_parabolic)
-                                  : in.options.settlement_rule;
-  r.surface_trough_width_m = surface_trough_width(D, H, in.checks.draw_angle_rad);
-  if (in.method == Method::bs8006) {
-    // §3 (reconstructed): equal-volume parabolic troughs, no bulking.
-    const double ratio = D / r.surface_trough_width_m;
-    r.surface_settlement_m = r.sag_m * (in.cavity.shape == CavityShape::strip ? ratio : ratio * ratio);
-    r.assumptions.push_back("BS 8006 settlement: equal-volume parabolic troughs, d_s = y (D/D_s)" +
-                            std::string(in.cavity.shape == CavityShape::strip ? "" : "^2") + ", no bulking");
-  } else if (r.status != Status::anchorage_failure) {
-    const SettlementResult st = surface_settlement(rule, r.sag_m, H, in.fill.expansion_coefficient);
-    r.settlement_plane_parabolic_m = st.plane_parabolic;
-    r.settlement_axisym_parabolic_m = st.axisym_parabolic;
-    r.settlement_plane_uniform_m = st.plane_uniform;
-    r.surface_settlement_m = st.selected;
-    r.assumptions.push_back(std::string("settlement rule ") + name(rule) + ", Ce = " + num(in.fill.expansion_coefficient));
+  if (in.method != Method::briancon_villard) {
+    // Only Briançon-Villard models the mobilisation of the anchorages (T_p) and the
+    // capstan drop at the edge; tau_max stays, BS 8006's bond length rests on it.
+    r.T_p_N_per_m = r.edge_friction_coefficient = kNotApplicable;
   }
-  r.assumptions.push_back("surface trough D_s = D + 2 H tan(theta_d), theta_d = " + num(in.checks.draw_angle_rad * kDeg) + " deg");
+  settle_status(r);
+  const double cavity_spacing = profile_spacing(in.cavity.width_m, in.options.profile_step_m);
+  if (!r.profile.x_m.empty() && cavity_spacing > in.options.profile_step_m)
+    r.assumptions.push_back("cavity profile every " + num(cavity_spacing) + " m instead of " +
+                            num(in.options.profile_step_m) + " m: at most " + std::to_string(kMaxProfileIntervals) +
+                            " intervals per segment");
+  settlement(in, r);
   if (in.sheet.tensile_strength_N_per_m)
     r.design_strength_N_per_m = design_strength(in.checks, *in.sheet.tensile_strength_N_per_m);
   ChecksInput ci{r.T_max_N_per_m, r.strain_max, r.surface_settlement_m, r.surface_trough_width_m, {}};
@@ -339,6 +401,13 @@ DesignResult run_design(const DesignInput& in) {
     // Without equilibrium only the pull-out checks mean anything.
     std::erase_if(r.checks, [](const CheckResult& c) { return c.name.rfind("pullout_", 0) != 0; });
     r.assumptions.push_back("anchorage failure: only the pull-out checks are reported");
+  } else if (r.status == Status::no_solution) {
+    // No state to compare: every check is kept, with no value, and fails, so that a
+    // design without a solution can never read as one that passes.
+    for (CheckResult& c : r.checks) {
+      c.value = c.margin = kNotApplicable;
+      c.passed = false;
+    }
   }
   r.assumptions.push_back(std::string("strength scheme ") +
                           (in.checks.strength_scheme == StrengthScheme::ebgeo ? "EBGEO" : "ISO/TR 20432") +

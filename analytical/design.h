@@ -6,11 +6,17 @@
 // an auditor needs is kept in the result.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace voidspan::analytical {
+
+/// A scalar output that does not apply to the method (e.g. BS 8006 has no T_H, a
+/// design without arching no K) is NaN, never 0: the writers turn it into null with a
+/// "not applicable" note, and any arithmetic on it stays visibly undefined.
+inline constexpr double kNotApplicable = std::numeric_limits<double>::quiet_NaN();
 
 enum class CavityShape { strip, circular };  // plane strain | axisymmetric
 enum class ArchingModel { terzaghi, none };   // none = full overburden
@@ -67,6 +73,7 @@ struct OptionsDef {
   SettlementRule settlement_rule = SettlementRule::plane_parabolic;
   int quadrature_points = 64;  ///< Gauss-Legendre points for the unstretched length
   double profile_step_m = 0.1; ///< spacing of the output profiles
+  bool profiles = true;        ///< false: no output profiles (a sweep writes none; saves their cost)
 };
 
 /// Partial factors, reduction factors and limits. An absent limit is not checked.
@@ -106,7 +113,14 @@ struct DesignInput {
 };
 
 enum class Regime { elastic, elasto_plastic, sliding, none };  // none: not applicable
-enum class Status { ok, ok_with_sliding, anchorage_failure };
+/// ok and ok_with_sliding have a state of the sheet; anchorage_failure (the anchorages
+/// cannot hold it) and no_solution (the method finds no state, e.g. no Giroud arc up to
+/// a semicircle, or a root that cannot be bracketed) have none: their state outputs are
+/// reported as missing and their sheet checks do not pass.
+enum class Status { ok, ok_with_sliding, anchorage_failure, no_solution };
+
+/// True when the status carries a state of the sheet (ok, ok_with_sliding).
+inline bool has_equilibrium(Status s) { return s == Status::ok || s == Status::ok_with_sliding; }
 
 /// One anchorage side.
 struct AnchorSideResult {
@@ -142,10 +156,10 @@ struct CheckResult {
 struct DesignResult {
   Method method = Method::briancon_villard;
   Status status = Status::ok;
-  std::string status_reason;  ///< why anchorage_failure, or which side slides
+  std::string status_reason;  ///< why anchorage_failure or no_solution, or which side slides
 
   // Load
-  double K = 1.0;           ///< earth pressure coefficient used
+  double K = kNotApplicable;  ///< earth pressure coefficient used (not applicable without arching)
   double q_Pa = 0.0;        ///< vertical load on the sheet over the cavity
   double q0_Pa = 0.0;       ///< vertical stress on the anchorages
   double overburden_Pa = 0.0;  ///< gamma H + q_s (factored)
@@ -164,7 +178,12 @@ struct DesignResult {
   double strain_max = 0.0, strain_centre = 0.0, strain_anchor = 0.0;
 
   AnchorSideResult left, right;
-  double surface_settlement_m = 0.0;  ///< d_s under the selected rule
+  double surface_settlement_m = 0.0;  ///< d_s under the selected rule, >= 0
+  /// The selected rule's volume balance before the clamp at 0: negative when the
+  /// expansion of the collapsed soil more than fills the sag (the surface cannot heave).
+  double surface_settlement_raw_m = 0.0;
+  std::string surface_settlement_note;  ///< why d_s was clamped at 0 (empty when it was not)
+  // Every rule's d_s, each clamped at 0 (not applicable to BS 8006's equal-volume troughs).
   double settlement_plane_parabolic_m = 0.0;
   double settlement_axisym_parabolic_m = 0.0;
   double settlement_plane_uniform_m = 0.0;

@@ -28,6 +28,7 @@ const char* to_string(Status s) {
     case Status::ok: return "ok";
     case Status::ok_with_sliding: return "ok_with_sliding";
     case Status::anchorage_failure: return "anchorage_failure";
+    case Status::no_solution: return "no_solution";
   }
   return "?";
 }

@@ -16,9 +16,19 @@ void push(Profile& p, double x, double T, double strain, double u, double y) {
 // `sign` = -1 for the left side (x = -L/2 - X, displacement towards the cavity is +x).
 void append_anchorage(const AnchorageParams& a, const AnchorageResult& r, double slip, double L,
                       double step, bool left, Profile& out) {
-  const double extent = a.length_m ? *a.length_m : std::ceil(r.decay_length / step) * step;
+  // Beyond the distance where T has decayed to 1 % of T_A, T and u barely change: an
+  // infinite side is drawn to that distance (rounded up to a whole step, at least one),
+  // and so is a finite side too long to be drawn at every step, which then ends on its
+  // free end. A finite side is never drawn beyond its length.
+  const double decay = std::ceil(r.decay_length / step) * step;
   std::vector<double> X;
-  grid_points(std::fmax(extent, step), step, X);
+  if (!a.length_m) {
+    grid_points(std::fmax(decay, step), step, X);
+  } else {
+    const double LG = *a.length_m;
+    grid_points(anchorage_drawn_to_decay(LG, step) ? std::fmin(decay, LG) : LG, step, X);
+    if (X.back() < LG) X.push_back(LG);
+  }
   const double J = a.stiffness_N_per_m;
   const double dir = left ? -1.0 : 1.0;
   const std::size_t n = X.size();
@@ -31,11 +41,26 @@ void append_anchorage(const AnchorageParams& a, const AnchorageResult& r, double
 
 }  // namespace
 
+double profile_spacing(double length, double step) {
+  return std::fmax(step, length / static_cast<double>(kMaxProfileIntervals));
+}
+
+bool anchorage_drawn_to_decay(double length, double step) {
+  return !(length <= static_cast<double>(kMaxProfileIntervals) * step);
+}
+
 void grid_points(double length, double step, std::vector<double>& out) {
   out.clear();
-  const double tiny = 1e-9 * step;
-  for (int k = 0;; ++k) {
-    const double x = k * step;
+  if (!(length > 0.0 && std::isfinite(length))) {
+    out.push_back(0.0);
+    return;
+  }
+  const double h = profile_spacing(length, step);
+  const double tiny = 1e-9 * h;
+  // h >= length / kMaxProfileIntervals, so the loop ends by itself within the bound;
+  // the bound only guards against rounding.
+  for (std::size_t k = 0; k <= kMaxProfileIntervals; ++k) {
+    const double x = static_cast<double>(k) * h;
     if (x >= length - tiny) break;
     out.push_back(x);
   }

@@ -82,8 +82,8 @@ int run_single(const DesignOptions& o, const DesignConfig& cfg) {
   std::vector<std::string> warnings;
   if (!o.out.empty()) warnings = write_design_files(o, cfg, results, doc);
   for (const auto& r : results) {
-    if (r.status == an::Status::anchorage_failure)
-      warnings.push_back(std::string(an::to_string(r.method)) + ": anchorage_failure: " + r.status_reason);
+    if (!an::has_equilibrium(r.status))
+      warnings.push_back(std::string(an::to_string(r.method)) + ": " + an::to_string(r.status) + ": " + r.status_reason);
   }
   if (o.json) {
     std::cout << dump(doc);
@@ -167,8 +167,8 @@ Outputs of --out DIR (written only when the run succeeded; each file atomically)
   with --sweep: resolved_config.json, sweep.csv, chart_<key>[_<method>].gp/.svg/.png
 Plots need gnuplot (gnuplot-nox); without it they are skipped with a warning.
 
-Exit codes: 0 success (also when the design itself fails, e.g. status
-anchorage_failure: that is a result, reported in the output and on stderr),
+Exit codes: 0 success (also when the design itself fails, status
+anchorage_failure or no_solution: that is a result, reported in the output and on stderr),
 1 runtime failure, 2 invalid input (config, options, sweep parameters).
 
 Examples:

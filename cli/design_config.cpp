@@ -84,20 +84,27 @@ const NumberRule kInterfaceAngle = NumberRule::right_open(0, 90);
 const NumberRule kStrain = NumberRule::left_open(0, 1);  // fraction: 0.12 = 12 %
 const NumberRule kReduction = NumberRule::closed(1, 100);  // reduction/partial factors >= 1
 const NumberRule kLoadFactor = NumberRule::left_open(0, 10);
+// Upper bounds beyond any physical sense (docs/config-design.md): a typo of a few zeros
+// (a 1e7 m anchorage, a 9.2e18 m cavity) is refused with its field instead of being
+// designed. The methods themselves stay bounded in time and memory beyond these.
+const NumberRule kSpan = NumberRule::left_open(0, 1000);            // cavity, fill height, m
+const NumberRule kAnchorLength = NumberRule::left_open(0, 10000);   // m
+const NumberRule kSoilStress = NumberRule::closed(0, 1e5);          // cohesion, surcharge, kPa
+const NumberRule kSheetForce = NumberRule::left_open(0, 1e7);       // J, T_char, kN/m
 
 void read_cavity(ObjectReader r, an::CavityDef& c) {
-  c.width_m = r.number("width_m", "m", NumberRule::positive());
+  c.width_m = r.number("width_m", "m", kSpan);
   c.shape = lookup(kShapes, r.choice("shape", names_of(kShapes)), c.shape);
   r.finish();
 }
 
 void read_fill(ObjectReader r, an::FillDef& f) {
-  f.height_m = r.number("height_m", "m", NumberRule::positive());
+  f.height_m = r.number("height_m", "m", kSpan);
   f.unit_weight_N_per_m3 =
       kKilo * r.number("unit_weight_kN_per_m3", "kN/m3", NumberRule::left_open(0, 100));
   f.friction_angle_rad = kRadPerDeg * r.number("friction_angle_deg", "deg", kSoilAngle);
-  f.cohesion_Pa = kKilo * r.number("cohesion_kPa", "kPa", NumberRule::non_negative(), 0.0);
-  f.surcharge_Pa = kKilo * r.number("surcharge_kPa", "kPa", NumberRule::non_negative(), 0.0);
+  f.cohesion_Pa = kKilo * r.number("cohesion_kPa", "kPa", kSoilStress, 0.0);
+  f.surcharge_Pa = kKilo * r.number("surcharge_kPa", "kPa", kSoilStress, 0.0);
   f.expansion_coefficient =
       r.number("expansion_coefficient", "", NumberRule::right_open(1, 2));
   r.finish();
@@ -118,9 +125,9 @@ void read_arching(ObjectReader r, an::ArchingDef& a) {
 }
 
 void read_sheet(ObjectReader r, an::SheetDef& s) {
-  s.stiffness_N_per_m = kKilo * r.number("stiffness_kN_per_m", "kN/m", NumberRule::positive());
+  s.stiffness_N_per_m = kKilo * r.number("stiffness_kN_per_m", "kN/m", kSheetForce);
   s.tensile_strength_N_per_m =
-      scaled(r.optional_number("tensile_strength_kN_per_m", "kN/m", NumberRule::positive()), kKilo);
+      scaled(r.optional_number("tensile_strength_kN_per_m", "kN/m", kSheetForce), kKilo);
   s.strain_at_break = r.optional_number("strain_at_break", "", kStrain);
   r.finish();
 }
@@ -134,8 +141,8 @@ void read_interfaces(ObjectReader r, an::InterfaceDef& i) {
 }
 
 void read_anchorage(ObjectReader r, an::AnchorageDef& a) {
-  a.left_length_m = r.nullable_number("left_length_m", "m", NumberRule::positive(), "an infinite anchorage");
-  a.right_length_m = r.nullable_number("right_length_m", "m", NumberRule::positive(), "an infinite anchorage");
+  a.left_length_m = r.nullable_number("left_length_m", "m", kAnchorLength, "an infinite anchorage");
+  a.right_length_m = r.nullable_number("right_length_m", "m", kAnchorLength, "an infinite anchorage");
   r.finish();
 }
 
@@ -178,7 +185,7 @@ void read_checks(ObjectReader r, an::ChecksDef& c) {
   c.pullout_factor_required =
       r.number("pullout_factor_required", "", kReduction, c.pullout_factor_required);
   c.bs8006_lambda = r.number("bs8006_lambda", "", NumberRule::left_open(0, 2), c.bs8006_lambda);
-  c.allowed_settlement_m = r.optional_number("allowed_settlement_m", "m", NumberRule::positive());
+  c.allowed_settlement_m = r.optional_number("allowed_settlement_m", "m", kSpan);
   r.finish();
 }
 

@@ -38,14 +38,14 @@ Json side_json(const an::AnchorSideResult& s) {
   return o;
 }
 
-Json check_json(const an::CheckResult& c) {
+Json check_json(const an::CheckResult& c, const char* missing) {
   Json o = Json::object();
   o["name"] = c.name;
   o["formula"] = c.formula;
   o["unit"] = c.unit;
-  put_number(o, "value", c.value);
+  put_number(o, "value", c.value, missing);
   put_number(o, "limit", c.limit);
-  put_number(o, "margin", c.margin);
+  put_number(o, "margin", c.margin, missing);
   o["passed"] = c.passed;
   return o;
 }
@@ -75,6 +75,7 @@ const std::vector<ScalarField>& design_scalar_fields() {
       {"edge_displacement_left_m", [](const R& r) { return r.left.edge_displacement_m; }, FieldKind::equilibrium},
       {"edge_displacement_right_m", [](const R& r) { return r.right.edge_displacement_m; }, FieldKind::equilibrium},
       {"surface_settlement_m", [](const R& r) { return r.surface_settlement_m; }, FieldKind::equilibrium},
+      {"surface_settlement_raw_m", [](const R& r) { return r.surface_settlement_raw_m; }, FieldKind::equilibrium},
       {"settlement_plane_parabolic_m", [](const R& r) { return r.settlement_plane_parabolic_m; }, FieldKind::equilibrium},
       {"settlement_axisym_parabolic_m", [](const R& r) { return r.settlement_axisym_parabolic_m; }, FieldKind::equilibrium},
       {"settlement_plane_uniform_m", [](const R& r) { return r.settlement_plane_uniform_m; }, FieldKind::equilibrium},
@@ -106,21 +107,25 @@ const std::vector<SideField>& side_scalar_fields() {
 }
 
 double field_value(const ScalarField& f, const an::DesignResult& r) {
-  const bool no_state = f.kind == FieldKind::equilibrium && r.status == an::Status::anchorage_failure;
+  const bool no_state = f.kind == FieldKind::equilibrium && !an::has_equilibrium(r.status);
   return no_state ? kNotApplicable : f.get(r);
+}
+
+const char* missing_note(const an::DesignResult& r) {
+  return r.status == an::Status::no_solution ? "no solution" : "not applicable";
 }
 
 double side_value(const SideField& f, const an::AnchorSideResult& s) {
   return s.regime == an::Regime::none ? kNotApplicable : f.get(s);
 }
 
-void put_number(Json& obj, const std::string& key, double v) {
+void put_number(Json& obj, const std::string& key, double v, const char* nan_note) {
   if (std::isfinite(v)) {
     obj[key] = v;
     return;
   }
   obj[key] = nullptr;
-  obj[key + "_note"] = std::isnan(v) ? "not applicable" : (v > 0 ? "infinite" : "minus infinity");
+  obj[key + "_note"] = std::isnan(v) ? nan_note : (v > 0 ? "infinite" : "minus infinity");
 }
 
 Json design_result_json(const an::DesignResult& r) {
@@ -130,12 +135,15 @@ Json design_result_json(const an::DesignResult& r) {
   o["status_reason"] = r.status_reason;
   for (const auto& f : design_scalar_fields()) {
     if (f.kind == FieldKind::count) o[f.key] = static_cast<long long>(f.get(r));
-    else put_number(o, f.key, field_value(f, r));
+    else put_number(o, f.key, field_value(f, r), f.kind == FieldKind::equilibrium ? missing_note(r) : kNotApplicableNote);
   }
+  // A d_s clamped at 0 says why next to it (the raw balance is surface_settlement_raw_m).
+  if (an::has_equilibrium(r.status) && !r.surface_settlement_note.empty())
+    o["surface_settlement_m_note"] = r.surface_settlement_note;
   o["left"] = side_json(r.left);
   o["right"] = side_json(r.right);
   o["checks"] = Json::array();
-  for (const auto& c : r.checks) o["checks"].push_back(check_json(c));
+  for (const auto& c : r.checks) o["checks"].push_back(check_json(c, missing_note(r)));
   o["checks_note"] = "value and limit are in SI units (see each check's unit; empty = dimensionless); margin = 1 - value/limit";
   o["assumptions"] = r.assumptions;
   return o;
@@ -198,6 +206,8 @@ std::string design_summary_text(const DesignConfig& cfg, const std::vector<an::D
           << (c.passed ? "pass" : "FAIL") << ", margin " << cell(c.margin) << "\n";
     }
     if (!r.status_reason.empty()) out << "note " << an::to_string(r.method) << ": " << r.status_reason << "\n";
+    if (an::has_equilibrium(r.status) && !r.surface_settlement_note.empty())
+      out << "note " << an::to_string(r.method) << ": " << r.surface_settlement_note << "\n";
   }
   for (const auto& s : cfg.skipped) out << "skipped " << s << "\n";
   return out.str();

@@ -32,15 +32,22 @@ struct SideField {
 };
 const std::vector<ScalarField>& design_scalar_fields();
 const std::vector<SideField>& side_scalar_fields();
-/// A field's value; NaN (not applicable) for a state of the sheet when the status is
-/// anchorage_failure (there is no sheet state to report).
+/// A field's value; NaN (not applicable) for a state of the sheet when the status has
+/// none (anchorage_failure, no_solution).
 double field_value(const ScalarField& f, const analytical::DesignResult& r);
 /// A side field's value; NaN (not applicable) when the method has no anchorage model.
 double side_value(const SideField& f, const analytical::AnchorSideResult& s);
 
+inline constexpr const char* kNotApplicableNote = "not applicable";
+
 /// Stores a number; a non-finite one becomes null plus "<key>_note" saying why
-/// (JSON has no infinity, and "inf" text would break consumers).
-void put_number(Json& obj, const std::string& key, double v);
+/// (JSON has no infinity, and "inf" text would break consumers): "infinite", or
+/// `nan_note` for NaN ("not applicable", or "no solution" for a state of the sheet
+/// that the method could not find).
+void put_number(Json& obj, const std::string& key, double v, const char* nan_note = kNotApplicableNote);
+
+/// The note of a missing state output of `r`: "no solution" or "not applicable".
+const char* missing_note(const analytical::DesignResult& r);
 
 /// One method's result (no inputs).
 Json design_result_json(const analytical::DesignResult& r);

@@ -157,7 +157,8 @@ SweepResult run_sweep(const Json& resolved, const std::vector<SweepAxis>& axes) 
     }
     try {
       const DesignConfig cfg = read_design_config(doc, "design");
-      for (const auto& in : cfg.runs) {
+      for (an::DesignInput in : cfg.runs) {
+        in.options.profiles = false;  // sweep.csv holds no profile: do not pay for one per design
         const an::DesignResult r = an::run_design(in);
         s.rows.push_back({index, r.method, r.status, r.left.regime, r.right.regime,
                           std::all_of(r.checks.begin(), r.checks.end(), [](const auto& c) { return c.passed; }),

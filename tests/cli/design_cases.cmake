@@ -103,7 +103,7 @@ voidspan_bad_design(unknown_key "/colour: unknown key")
 voidspan_bad_design(typo_did_you_mean "/fill/heigth_m: unknown key \\(did you mean \"height_m\"\\?\\)"
                     "/fill/height_m: is required")
 voidspan_bad_design(wrong_type "/cavity/width_m: must be a number in m, got a string \"2\"")
-voidspan_bad_design(negative_stiffness "/sheet/stiffness_kN_per_m: must be a finite number > 0 kN/m, got -1100")
+voidspan_bad_design(negative_stiffness "/sheet/stiffness_kN_per_m: must be in \\(0, 1e\\+07\\] kN/m, got -1100")
 voidspan_bad_design(angle_out_of_range "/fill/friction_angle_deg: must be in \\(0, 90\\) deg, got 95")
 voidspan_bad_design(missing_required "4 errors" "/sheet: is required" "/interfaces/mobilisation_displacement_m: is required"
                     "/anchorage/right_length_m: is required .*null for an infinite anchorage")
@@ -118,3 +118,47 @@ voidspan_bad_design(huge_number "/fill/height_m: number 1e999 is out of range")
 voidspan_bad_design(nan_literal "malformed JSON.*/fill/unit_weight_kN_per_m3")
 voidspan_bad_design(not_an_object "a config must be a JSON object, got an array")
 voidspan_bad_design(deep_nesting "nesting deeper than 32 levels")
+
+# Issue 15 finding 1: a few zeros too many in a length took one design from milliseconds
+# to minutes and gigabytes (its profiles had a point every 0.1 m). Such values are refused
+# at once, naming the field, in every design example; each run is timed, process start
+# included. The configs are the examples with one value changed, written at configure time.
+set(GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
+function(voidspan_extreme_design name example field value)
+  string(REPLACE "/" ";" path "${field}")
+  file(READ ${PROJECT_SOURCE_DIR}/data/examples/${example}.json j)
+  string(JSON j SET "${j}" ${path} "${value}")
+  set(f ${GEN}/extreme_${name}.json)
+  file(WRITE ${f} "${j}")
+  voidspan_cli_test(design_extreme_${name} EXIT 2 MAX_SECONDS 1 ARGS design ${f} ERR "/${field}: must be in \\(0, ")
+endfunction()
+foreach(v 1e7 1e8 1e12)
+  voidspan_extreme_design(right_anchorage_${v} short_anchorage_sliding_design anchorage/right_length_m ${v})
+endforeach()
+foreach(f ${design_examples})
+  get_filename_component(stem ${f} NAME_WE)
+  voidspan_extreme_design(${stem}_cavity_9.2e18 ${stem} cavity/width_m 9.2e18)
+  voidspan_extreme_design(${stem}_left_anchorage_1e9 ${stem} anchorage/left_length_m 1e9)
+endforeach()
+# At the largest values allowed, with the finest profile step, every method still
+# designs within the limit: the profiles are bounded (analytical/profile.h).
+file(READ ${PROJECT_SOURCE_DIR}/data/examples/all_methods_design.json j)
+foreach(kv "cavity;width_m;1000" "anchorage;left_length_m;10000" "anchorage;right_length_m;10000"
+           "options;profile_step_m;0.001")
+  list(POP_BACK kv value)
+  string(JSON j SET "${j}" ${kv} "${value}")
+endforeach()
+file(WRITE ${GEN}/extreme_largest_allowed.json "${j}")
+voidspan_cli_test(design_extreme_largest_allowed EXIT 0 MAX_SECONDS 1 ARGS design ${GEN}/extreme_largest_allowed.json --json
+                  KEYS fixed_ends/sag_m giroud/sag_m bs8006/sag_m rafael_inverse/sag_m briancon_villard/status)
+# A sweep into such values stops at the first one, naming the grid point; one over the
+# whole allowed range stays bounded (no profile is drawn for a sweep).
+voidspan_cli_test(sweep_extreme_value EXIT 2 MAX_SECONDS 1 CLEAN ${D}/sweep_extreme
+                  ARGS design ${PROJECT_SOURCE_DIR}/data/examples/short_anchorage_sliding_design.json
+                       --out ${D}/sweep_extreme --sweep anchorage.right_length_m=1:1e12:5
+                  ERR "--sweep at anchorage.right_length_m=250000000000.75" "/anchorage/right_length_m: must be in"
+                  ABSENT ${D}/sweep_extreme)
+voidspan_cli_test(sweep_largest_allowed EXIT 0 MAX_SECONDS 5 CLEAN ${D}/sweep_largest ENV VOIDSPAN_GNUPLOT=/nonexistent/gnuplot
+                  ARGS design ${GEN}/extreme_largest_allowed.json --out ${D}/sweep_largest --json
+                       --sweep cavity.width_m=1:1000:40 --sweep anchorage.left_length_m=1:10000:5
+                  EQUAL points=200 designs=1000)

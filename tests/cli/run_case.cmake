@@ -13,6 +13,7 @@
 #   JSON_RANGE     path=lo:hi pairs: stdout JSON number in [lo, hi]
 #   ABSENT_FILES   files that must not exist afterwards
 #   FILE_REGEX     file=regex pairs: the file's content must match regex
+#   MAX_SECONDS    the run (process start to end) must take less than this wall time
 cmake_minimum_required(VERSION 3.20)
 foreach(v EXE EXPECT_EXIT)
   if(NOT DEFINED ${v})
@@ -28,11 +29,20 @@ if(DEFINED RUN_ENV)
   string(REPLACE "|" ";" env_pairs "${RUN_ENV}")
   set(launcher ${CMAKE_COMMAND} -E env ${env_pairs})
 endif()
+string(TIMESTAMP t0 "%s%f")  # microseconds
 execute_process(COMMAND ${launcher} "${EXE}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
                 TIMEOUT 120)
-set(report "command: ${EXE} ${args}\nexit: ${rc}\n--- stdout ---\n${out}\n--- stderr ---\n${err}")
+string(TIMESTAMP t1 "%s%f")
+math(EXPR elapsed_us "${t1} - ${t0}")
+set(report "command: ${EXE} ${args}\nexit: ${rc}\nwall time: ${elapsed_us} us\n--- stdout ---\n${out}\n--- stderr ---\n${err}")
 if(NOT rc STREQUAL EXPECT_EXIT)
   message(FATAL_ERROR "expected exit ${EXPECT_EXIT}\n${report}")
+endif()
+if(DEFINED MAX_SECONDS)
+  math(EXPR limit_us "${MAX_SECONDS} * 1000000")
+  if(elapsed_us GREATER limit_us)
+    message(FATAL_ERROR "took ${elapsed_us} us, above the ${MAX_SECONDS} s limit\n${report}")
+  endif()
 endif()
 # A function, not a macro: macro arguments are re-parsed, which would eat the
 # backslashes of escaped regex characters such as "\\(".

@@ -138,6 +138,7 @@ TEST(RunDesign, GiroudTooSoftIsReportedNotThrown) {
   in.sheet.stiffness_N_per_m = 1e3;  // J (pi/2 - 1) < p b / 2: not even a semicircle holds
   const DesignResult r = run_design(in);
   EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.status, Status::no_solution);
   EXPECT_FALSE(r.status_reason.empty());
 }
 

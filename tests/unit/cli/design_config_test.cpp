@@ -125,7 +125,7 @@ TEST(DesignConfig, EveryErrorIsReportedTogether) {
   const std::string e = errors_of(doc);
   EXPECT_NE(e.find("5 errors"), std::string::npos) << e;
   EXPECT_NE(e.find("/fill/friction_angle_deg: must be in (0, 90) deg, got 95"), std::string::npos) << e;
-  EXPECT_NE(e.find("/sheet/stiffness_kN_per_m: must be a finite number > 0 kN/m, got -1"), std::string::npos) << e;
+  EXPECT_NE(e.find("/sheet/stiffness_kN_per_m: must be in (0, 1e+07] kN/m, got -1"), std::string::npos) << e;
   EXPECT_NE(e.find("/cavity/width_m: must be a number in m, got a string \"2\""), std::string::npos) << e;
   EXPECT_NE(e.find("/fill/heigth_m: unknown key (did you mean \"height_m\"?)"), std::string::npos) << e;
   EXPECT_NE(e.find("/interfaces/upper_friction_angle_deg: is required"), std::string::npos) << e;
