@@ -30,6 +30,9 @@ void method_section(std::ostringstream& out, const an::DesignResult& r) {
   out << "## Method `" << an::to_string(r.method) << "`\n\n"
       << "Status: **" << an::to_string(r.status) << "**";
   if (!r.status_reason.empty()) out << " (" << r.status_reason << ")";
+  if (an::has_equilibrium(r.status) && !r.surface_settlement_note.empty())
+    out << "\n\nSurface settlement: " << r.surface_settlement_note
+        << "; `surface_settlement_raw_m` keeps the raw balance.";
   out << "\n\n### Assumptions and switches used\n\n";
   if (r.assumptions.empty()) out << "- (the method reported none)\n";
   for (const auto& a : r.assumptions) out << "- " << a << "\n";

@@ -5,6 +5,24 @@ set(D ${CMAKE_CURRENT_BINARY_DIR}/design_out)
 set(BAD ${CMAKE_CURRENT_SOURCE_DIR}/bad)
 set(paper ${PROJECT_SOURCE_DIR}/data/examples/paper_sinkhole_design.json)
 
+# voidspan_patched_example(VAR name example field=value ...): writes the example
+# data/examples/<example>.json with each slash-separated field set to its value as
+# build/.../generated/<name>.json (at configure time) and sets VAR to its path.
+function(voidspan_patched_example var name example)
+  file(READ ${PROJECT_SOURCE_DIR}/data/examples/${example}.json j)
+  foreach(kv ${ARGN})
+    string(FIND "${kv}" "=" eq)
+    string(SUBSTRING "${kv}" 0 ${eq} field)
+    math(EXPR eq "${eq} + 1")
+    string(SUBSTRING "${kv}" ${eq} -1 value)
+    string(REPLACE "/" ";" path "${field}")
+    string(JSON j SET "${j}" ${path} "${value}")
+  endforeach()
+  set(f ${CMAKE_CURRENT_BINARY_DIR}/generated/${name}.json)
+  file(WRITE ${f} "${j}")
+  set(${var} ${f} PARENT_SCOPE)
+endfunction()
+
 # Keys the --json document of one method must hold (issue 2 section 2).
 set(result_keys q_kPa q0_kPa sag_m T_H_kN_per_m edge_angle_deg T_max_kN_per_m T_anchor_kN_per_m
     strain_max strain_centre strain_anchor edge_displacement_left_m edge_displacement_right_m
@@ -57,6 +75,42 @@ voidspan_cli_test(design_out_not_writable EXIT 1 ARGS design ${paper} --out /dev
 # Anchorage failure is a result, not an input error: exit 0, status in the output, a warning.
 voidspan_cli_test(design_anchorage_failure EXIT 0 ARGS design ${BAD}/anchorage_too_short.json --json
                   EQUAL status=anchorage_failure left/regime=sliding sag_m= sag_m_note=not\ applicable ERR "warning: briancon_villard: anchorage_failure")
+
+# Issue 15 finding 6: a design without a solution fails visibly: status no_solution (exit 0,
+# it is a result, with a warning), null state outputs noted "no solution", and checks
+# kept with no value that do not pass. J = 200 kN/m, L = 6 m, H = 3 m, q = 88 kPa.
+voidspan_cli_test(design_giroud_no_solution EXIT 0 CLEAN ${D}/no_solution
+                  ARGS design ${BAD}/giroud_no_solution.json --json --out ${D}/no_solution
+                  ERR "warning: giroud: no_solution: no self-consistent arc"
+                  EQUAL status=no_solution q_kPa=88.0 T_max_kN_per_m= "T_max_kN_per_m_note=no solution" sag_m=
+                        "strain_max_note=no solution" checks/0/name=rupture_uls checks/0/passed=OFF checks/0/value=
+                        "checks/0/value_note=no solution" checks/2/name=strain_sls checks/2/passed=OFF
+                        checks/3/name=settlement_sls checks/3/passed=OFF
+                  FILES ${D}/no_solution/report.md ABSENT ${D}/no_solution/profile_giroud.csv
+                  FILE_REGEX "${D}/no_solution/report.md=Status: \\*\\*no_solution\\*\\*.*rupture_uls.*FAIL")
+voidspan_cli_test(design_giroud_no_solution_summary EXIT 0 ARGS design ${BAD}/giroud_no_solution.json
+                  OUT "status +no_solution" "T_max_kN_per_m +-" "check giroud/rupture_uls: FAIL")
+# Finding 2: H = 2.6 m, Ce = 1.087, L = 1.04 m: the bulked soil fills the sag. d_s is 0 with
+# a note, the raw balance stays negative, and the settlement checks use the 0.
+voidspan_cli_test(design_settlement_heave EXIT 0 CLEAN ${D}/heave ARGS design ${BAD}/settlement_heave.json --json --out ${D}/heave
+                  EQUAL status=ok surface_settlement_m=0.0 settlement_plane_parabolic_m=0.0 checks/2/name=settlement_sls
+                        checks/2/value=0.0 checks/2/passed=ON checks/3/name=settlement_ratio_sls checks/3/value=0.0
+                  RANGE surface_settlement_raw_m=-0.2485:-0.2483
+                  OUT "\"surface_settlement_m_note\": \"the expansion of the collapsed soil fills the sag"
+                  FILE_REGEX "${D}/heave/report.md=Surface settlement: the expansion of the collapsed soil fills the sag")
+# Finding 7: outputs a method does not compute are null with a note, not 0: BS 8006's
+# T_H, lengths and Ce settlement rules; K without arching; T_p and the capstan friction
+# outside Briançon-Villard. A circular cavity under fixed ends states the strip convention.
+voidspan_cli_test(design_bs8006_not_applicable EXIT 0 ARGS design ${PROJECT_SOURCE_DIR}/data/examples/bs8006_uls_design.json --json
+                  EQUAL K= "K_note=not applicable" T_H_kN_per_m= "T_H_kN_per_m_note=not applicable" arc_length_m=
+                        "arc_length_m_note=not applicable" "unstretched_length_m_note=not applicable"
+                        "settlement_plane_parabolic_m_note=not applicable" "settlement_axisym_parabolic_m_note=not applicable"
+                        "settlement_plane_uniform_m_note=not applicable" "T_p_kN_per_m_note=not applicable"
+                        "edge_friction_coefficient_note=not applicable"
+                  RANGE surface_settlement_m=0.0001:10 edge_angle_deg=1:89)
+voidspan_patched_example(circular_fe circular_fixed_ends circular_cavity_design "method=\"fixed_ends\"")
+voidspan_cli_test(design_circular_fixed_ends EXIT 0 ARGS design ${circular_fe} --json EQUAL method=fixed_ends
+                  OUT "circular cavity: axisymmetric Terzaghi load, membrane solved with the plane-strain strip parabola over the diameter D")
 
 # Design charts.
 set(o ${D}/sweep)
@@ -123,13 +177,8 @@ voidspan_bad_design(deep_nesting "nesting deeper than 32 levels")
 # to minutes and gigabytes (its profiles had a point every 0.1 m). Such values are refused
 # at once, naming the field, in every design example; each run is timed, process start
 # included. The configs are the examples with one value changed, written at configure time.
-set(GEN ${CMAKE_CURRENT_BINARY_DIR}/generated)
 function(voidspan_extreme_design name example field value)
-  string(REPLACE "/" ";" path "${field}")
-  file(READ ${PROJECT_SOURCE_DIR}/data/examples/${example}.json j)
-  string(JSON j SET "${j}" ${path} "${value}")
-  set(f ${GEN}/extreme_${name}.json)
-  file(WRITE ${f} "${j}")
+  voidspan_patched_example(f extreme_${name} ${example} ${field}=${value})
   voidspan_cli_test(design_extreme_${name} EXIT 2 MAX_SECONDS 1 ARGS design ${f} ERR "/${field}: must be in \\(0, ")
 endfunction()
 foreach(v 1e7 1e8 1e12)
@@ -142,14 +191,9 @@ foreach(f ${design_examples})
 endforeach()
 # At the largest values allowed, with the finest profile step, every method still
 # designs within the limit: the profiles are bounded (analytical/profile.h).
-file(READ ${PROJECT_SOURCE_DIR}/data/examples/all_methods_design.json j)
-foreach(kv "cavity;width_m;1000" "anchorage;left_length_m;10000" "anchorage;right_length_m;10000"
-           "options;profile_step_m;0.001")
-  list(POP_BACK kv value)
-  string(JSON j SET "${j}" ${kv} "${value}")
-endforeach()
-file(WRITE ${GEN}/extreme_largest_allowed.json "${j}")
-voidspan_cli_test(design_extreme_largest_allowed EXIT 0 MAX_SECONDS 1 ARGS design ${GEN}/extreme_largest_allowed.json --json
+voidspan_patched_example(largest extreme_largest_allowed all_methods_design cavity/width_m=1000
+                         anchorage/left_length_m=10000 anchorage/right_length_m=10000 options/profile_step_m=0.001)
+voidspan_cli_test(design_extreme_largest_allowed EXIT 0 MAX_SECONDS 1 ARGS design ${largest} --json
                   KEYS fixed_ends/sag_m giroud/sag_m bs8006/sag_m rafael_inverse/sag_m briancon_villard/status)
 # A sweep into such values stops at the first one, naming the grid point; one over the
 # whole allowed range stays bounded (no profile is drawn for a sweep).
@@ -159,6 +203,6 @@ voidspan_cli_test(sweep_extreme_value EXIT 2 MAX_SECONDS 1 CLEAN ${D}/sweep_extr
                   ERR "--sweep at anchorage.right_length_m=250000000000.75" "/anchorage/right_length_m: must be in"
                   ABSENT ${D}/sweep_extreme)
 voidspan_cli_test(sweep_largest_allowed EXIT 0 MAX_SECONDS 5 CLEAN ${D}/sweep_largest ENV VOIDSPAN_GNUPLOT=/nonexistent/gnuplot
-                  ARGS design ${GEN}/extreme_largest_allowed.json --out ${D}/sweep_largest --json
+                  ARGS design ${largest} --out ${D}/sweep_largest --json
                        --sweep cavity.width_m=1:1000:40 --sweep anchorage.left_length_m=1:10000:5
                   EQUAL points=200 designs=1000)
