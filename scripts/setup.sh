@@ -4,25 +4,73 @@
 #   scripts/setup.sh test      same set-up, then the whole test suite
 #   scripts/setup.sh sanitize  ASan + UBSan build (build-asan/) and the unit tests
 #   scripts/setup.sh build     set-up and build only
+#   scripts/setup.sh packages  install the missing Debian packages only (never removes any)
 # Fast when nothing changed: packages are only installed when missing and the build is incremental.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-PACKAGES=(cmake g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev libgtest-dev libcli11-dev
-          libnlopt-dev libnlopt-cxx-dev libomp-dev gnuplot-nox)
+# What the build needs. Each entry is a list of alternatives separated by "|": the entry
+# is satisfied when any alternative is present, and only then is nothing installed; else
+# the first alternative is installed. The set-up must never remove anything, and apt
+# removes a package to install one that conflicts with it:
+#   - gnuplot-nox conflicts with gnuplot-qt and gnuplot-x11 (the "gnuplot" metapackage
+#     pulls in gnuplot-qt): any gnuplot is enough for the plots;
+#   - libomp-dev depends on libomp-14-dev, which conflicts with every other
+#     libomp-X-dev (apt.llvm.org's): any of them is enough;
+#   - cmake: a cmake >= 3.20 on the PATH (Kitware's installer, pip) is enough, Debian's
+#     is not added beside it.
+# The others have no conflicting alternative in Debian 12. Whatever is installed, apt
+# first simulates the installation and the set-up refuses if anything would be removed;
+# the installation itself runs with --no-remove as well.
+REQUIREMENTS=("cmake|command:cmake>=3.20" g++ make libeigen3-dev libgsl-dev nlohmann-json3-dev libgtest-dev
+              libcli11-dev libnlopt-dev libnlopt-cxx-dev "libomp-dev|libomp-*-dev"
+              "gnuplot-nox|gnuplot|gnuplot-qt|gnuplot-x11")
+
+installed() {  # installed PACKAGE-OR-GLOB: true when some matching package is installed
+  dpkg-query -W -f='${Status}\n' "$1" 2>/dev/null | grep -q "install ok installed"
+}
+
+version_at_least() {  # version_at_least HAVE NEED
+  [[ "$(printf '%s\n%s\n' "$2" "$1" | sort -V | head -n 1)" == "$2" ]]
+}
+
+satisfied() {  # satisfied "alt1|alt2|...": true when any alternative is present
+  local alt tool need have alts
+  IFS='|' read -r -a alts <<< "$1"
+  for alt in "${alts[@]}"; do
+    if [[ $alt == command:* ]]; then
+      tool=${alt#command:}; need=${tool#*>=}; tool=${tool%%>=*}
+      have=$("$tool" --version 2>/dev/null | head -n 1 | grep -o '[0-9][0-9.]*' | head -n 1) || true
+      [[ -n $have ]] && version_at_least "$have" "$need" && return 0
+    elif installed "$alt"; then
+      return 0
+    fi
+  done
+  return 1
+}
 
 install_missing() {
-  local missing=()
-  for p in "${PACKAGES[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  local missing=() req removals
+  for req in "${REQUIREMENTS[@]}"; do
+    satisfied "$req" || missing+=("${req%%|*}")
   done
-  if ((${#missing[@]})); then
-    echo "setup: installing ${missing[*]}"
-    local SUDO=""
-    [[ $(id -u) -ne 0 ]] && SUDO="sudo"
-    $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  ((${#missing[@]})) || return 0
+  echo "setup: installing ${missing[*]}"
+  local SUDO=""
+  [[ $(id -u) -ne 0 ]] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  # A conflict nobody foresaw would make apt remove a package: find out first, change nothing.
+  if ! removals=$(DEBIAN_FRONTEND=noninteractive apt-get install -s --no-install-recommends "${missing[@]}"); then
+    echo "setup: apt cannot install ${missing[*]} (see above); nothing was changed" >&2
+    exit 1
   fi
+  removals=$(sed -n 's/^Remv \([^ ]*\).*/\1/p' <<< "$removals" | tr '\n' ' ')
+  if [[ -n $removals ]]; then
+    echo "setup: installing ${missing[*]} would remove ${removals% }; nothing was changed." >&2
+    echo "setup: install what is missing by hand, keeping your packages (the set-up never removes any)." >&2
+    exit 1
+  fi
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends --no-remove "${missing[@]}"
 }
 
 JOBS=$(nproc 2>/dev/null || echo 2)
@@ -40,6 +88,8 @@ build() {  # build DIR TYPE [extra cmake args...]
 mode=${1:-example}
 install_missing
 case "$mode" in
+  packages)
+    ;;
   build)
     build build Release ;;
   example)
@@ -53,5 +103,5 @@ case "$mode" in
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit ;;
   *)
-    echo "usage: scripts/setup.sh [example|test|sanitize|build]" >&2; exit 2 ;;
+    echo "usage: scripts/setup.sh [example|test|sanitize|build|packages]" >&2; exit 2 ;;
 esac

@@ -30,3 +30,9 @@ voidspan_add_test_exe(voidspan_tests_cli
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
+
+# scripts/setup.sh's package logic, against a fake dpkg-query and apt-get: it never
+# installs or removes anything on the machine that runs it.
+add_test(NAME setup_packages
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_packages_test.sh ${PROJECT_SOURCE_DIR}/scripts/setup.sh)
+set_tests_properties(setup_packages PROPERTIES LABELS "unit" TIMEOUT 60)
