@@ -26,8 +26,26 @@ REQUIREMENTS=("cmake|command:cmake>=3.20" g++ make libeigen3-dev libgsl-dev nloh
               libcli11-dev libnlopt-dev libnlopt-cxx-dev "libomp-dev|libomp-*-dev"
               "gnuplot-nox|gnuplot|gnuplot-qt|gnuplot-x11")
 
+INSTALLED=()  # every installed package that could satisfy a requirement (see installed_packages)
+
+installed_packages() {  # one dpkg-query for every alternative of every requirement
+  local pats=() req alt alts
+  for req in "${REQUIREMENTS[@]}"; do
+    IFS='|' read -r -a alts <<< "$req"
+    for alt in "${alts[@]}"; do [[ $alt == command:* ]] || pats+=("$alt"); done
+  done
+  # dpkg-query fails when a pattern matches no package; the others are still listed.
+  mapfile -t INSTALLED < <(dpkg-query -W -f='${Status} ${Package}\n' "${pats[@]}" 2>/dev/null |
+                           sed -n 's/^install ok installed //p' || true)
+}
+
 installed() {  # installed PACKAGE-OR-GLOB: true when some matching package is installed
-  dpkg-query -W -f='${Status}\n' "$1" 2>/dev/null | grep -q "install ok installed"
+  local p
+  for p in "${INSTALLED[@]}"; do
+    # shellcheck disable=SC2053  # $1 is a glob on purpose (libomp-*-dev)
+    [[ $p == $1 ]] && return 0
+  done
+  return 1
 }
 
 version_at_least() {  # version_at_least HAVE NEED
@@ -51,6 +69,7 @@ satisfied() {  # satisfied "alt1|alt2|...": true when any alternative is present
 
 install_missing() {
   local missing=() req removals
+  installed_packages
   for req in "${REQUIREMENTS[@]}"; do
     satisfied "$req" || missing+=("${req%%|*}")
   done

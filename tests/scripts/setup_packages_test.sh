@@ -11,15 +11,21 @@ SETUP=$1
 FAKE=$(mktemp -d)
 trap 'rm -rf "$FAKE"' EXIT
 
-# dpkg-query -W -f=FORMAT PATTERN: "install ok installed" for each installed package
-# (FAKE_INSTALLED, space-separated) matching the glob; exit 1 when none matches, as dpkg does.
+# dpkg-query -W -f='${Status} ${Package}\n' PATTERN...: one line per installed package
+# (FAKE_INSTALLED, space-separated) matching a pattern; exit 1 when a pattern matches
+# none, as dpkg-query does.
 cat > "$FAKE/dpkg-query" <<'SH'
 #!/usr/bin/env bash
-pattern=${!#}; found=1
-for p in $FAKE_INSTALLED; do
-  [[ $p == $pattern ]] && { echo "install ok installed"; found=0; }
+rc=0
+for pattern in "$@"; do
+  [[ $pattern == -* ]] && continue
+  found=0
+  for p in $FAKE_INSTALLED; do
+    [[ $p == $pattern ]] && { echo "install ok installed $p"; found=1; }
+  done
+  ((found)) || rc=1
 done
-exit $found
+exit $rc
 SH
 # apt-get: logs every call; a simulation (-s) lists what it would install and the
 # removals of FAKE_REMOVES.
