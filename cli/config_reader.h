@@ -63,12 +63,18 @@ struct NumberRule {
   static NumberRule closed(double a, double b) { return {a, b, false, false}; }
   static NumberRule left_open(double a, double b) { return {a, b, true, false}; }
   static NumberRule right_open(double a, double b) { return {a, b, false, true}; }
-  static NumberRule count(double min_value = 0.0) { return {min_value, kInf, false, false, true}; }
+  /// Whole numbers in [min_value, max_value]. The default maximum is 2^53: up to there a
+  /// JSON number (a double) holds every whole number exactly, and it always converts to
+  /// a 64-bit integer (1e300 would not: the conversion is undefined behaviour).
+  static NumberRule count(double min_value = 0.0, double max_value = kMaxExactInteger) {
+    return {min_value, max_value, false, false, true};
+  }
 
   bool accepts(double v) const;
   std::string describe() const;  ///< e.g. "must be in (0, 90)" or "must be > 0"
 
   static constexpr double kInf = std::numeric_limits<double>::infinity();
+  static constexpr double kMaxExactInteger = 9007199254740992.0;  // 2^53
 };
 
 /// Formats a number the way a user wrote it (shortest round-trip form).

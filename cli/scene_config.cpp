@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "commands.h"
 #include "dem_fem/scene/errors.h"
@@ -305,13 +306,13 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
     r.finish();
   }
   read_run(root.object("run", true), def.run);
-  def.threads = static_cast<int>(root.integer("threads", NumberRule::count(1), 1));
+  def.threads = static_cast<int>(root.integer("threads", NumberRule::count(1, kMaxThreads), 1));
   read_domain(root.object("domain", false), def.domain);
   {
     ObjectReader r = root.object("neighbors", false);
     def.neighbors.skin_m = r.number("skin_m", "m", NumberRule::non_negative(), 0.0);
     def.neighbors.sort_every_rebuilds =
-        static_cast<int>(r.integer("sort_every_rebuilds", NumberRule::count(0), 50));
+        static_cast<int>(r.integer("sort_every_rebuilds", NumberRule::count(0, std::numeric_limits<int>::max()), 50));
     def.neighbors.inner_skin_fraction = r.number("inner_skin_fraction", "", NumberRule::closed(0, 1), 0.1);
     r.finish();
   }

@@ -36,6 +36,11 @@
 
 namespace voidspan::cli {
 
+/// Most threads a scene may ask for (`threads`, `simulate --threads`): far above any
+/// machine's cores, and below the counts at which OpenMP itself fails (libgomp crashes
+/// in GOMP_parallel at 1e5 threads).
+inline constexpr int kMaxThreads = 1024;
+
 struct SceneConfig {
   dem::SceneDef def;
   Json resolved;  ///< the config with every default filled in and paths resolved

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -17,6 +18,9 @@ namespace {
 // particles can reach a higher solid fraction, so above it the request is impossible
 // rather than merely slow (the engine reports the slower failures after its attempts).
 constexpr double kMaxRandomSolidFraction = 0.64;
+
+// "# N lx ly lz" fits in far fewer bytes.
+constexpr std::size_t kMaxHeaderBytes = 256;
 
 /// Geometry of one item in units of its nominal diameter D.
 struct ShapeExtent {
@@ -82,9 +86,16 @@ void read_file_source(ObjectReader& r, const std::string& base_dir, dem::Particl
   if (given.empty()) return;
   s.path = scene_path(r.errors(), r.child_pointer("path"), base_dir, given, true);
   r.resolved()["path"] = s.path;
-  std::ifstream in(s.path);
-  std::string header;
-  if (!in || !std::getline(in, header)) return;  // a missing file is already reported
+  // Only a regular file is read (anything else is already reported): /dev/zero or a
+  // FIFO would never end a line. Of that file, only the first line's first few hundred
+  // bytes: a header is short, and a file without newlines must not be read whole.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(s.path, ec)) return;
+  std::ifstream in(s.path, std::ios::binary);
+  std::string header(kMaxHeaderBytes, '\0');
+  in.read(header.data(), static_cast<std::streamsize>(header.size()));
+  header.resize(static_cast<std::size_t>(in.gcount()));
+  header = header.substr(0, header.find('\n'));
   std::istringstream h(header);
   std::string hash;
   long long n = -1;
@@ -104,7 +115,7 @@ void read_random_cloud(ObjectReader& r, const ShapeExtent& shape, dem::ParticleS
   s.diameter_min_m = r.number("diameter_min_m", "m", NumberRule::positive());
   s.diameter_max_m = r.number("diameter_max_m", "m", NumberRule::positive(), s.diameter_min_m);
   s.max_attempts_per_particle =
-      static_cast<int>(r.integer("max_attempts_per_particle", NumberRule::count(1), 1000));
+      static_cast<int>(r.integer("max_attempts_per_particle", kMaxAttemptsRule, 1000));
   const bool box_ok = lo && hi && check_box(r.errors(), r.child_pointer("box_max_m"), *lo, *hi);
   if (s.diameter_max_m < s.diameter_min_m) {
     r.errors().add(r.child_pointer("diameter_max_m"), "must be >= diameter_min_m = " +
@@ -136,7 +147,7 @@ void read_lattice(ObjectReader& r, const ShapeExtent& shape, dem::ParticleSource
   if (s.clusters) {
     s.random_orientation = r.choice("orientation", {"aligned", "random"}, "aligned") == "random";
     s.seed = static_cast<std::uint64_t>(r.integer("seed", NumberRule::count(0), 1));
-    s.max_attempts_per_particle = static_cast<int>(r.integer("max_attempts_per_particle", NumberRule::count(1), 1000));
+    s.max_attempts_per_particle = static_cast<int>(r.integer("max_attempts_per_particle", kMaxAttemptsRule, 1000));
   } else if (r.present("orientation")) {
     r.mark_known("orientation");
     if (r.given("orientation")) r.errors().add(r.child_pointer("orientation"), "only applies with \"shape\": \"cluster\"");

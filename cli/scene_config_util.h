@@ -12,6 +12,10 @@
 
 namespace voidspan::cli::scene_detail {
 
+/// max_attempts_per_particle: a guard against a cloud that does not fit, so it must stay
+/// a guard: 1e5 attempts per particle already take seconds on a jammed cloud.
+inline const NumberRule kMaxAttemptsRule = NumberRule::count(1, 100000);
+
 /// Reads `key` as an array of three numbers obeying `rule` (unit shown in messages).
 /// Absent or null: `fallback`, or a "required" error when there is none.
 std::optional<dem::Vec3d> vec3(ObjectReader& r, const std::string& key, const std::string& unit,

@@ -148,7 +148,7 @@ void add_simulate_command(CLI::App& app, Action& action) {
   static SimulateOptions opt;
   cmd->add_option("SCENE", opt.scene, "JSON scene file")->required();
   cmd->add_option("--out", opt.out, "output directory (default: the scene's output.directory, else ./<scene>_out)");
-  cmd->add_option("--threads", opt.threads, "threads (overrides the scene's \"threads\")")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", opt.threads, "threads (overrides the scene's \"threads\")")->check(CLI::Range(1, kMaxThreads));
   cmd->add_option("--steps", opt.steps, "run exactly N steps (overrides the scene's \"run\")")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", opt.json, "print one JSON summary object on stdout at the end");
   cmd->callback([&action] { action = [] { return simulate(opt); }; });

@@ -36,3 +36,20 @@ endif()
 add_test(NAME setup_packages
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/setup_packages_test.sh ${PROJECT_SOURCE_DIR}/scripts/setup.sh)
 set_tests_properties(setup_packages PROPERTIES LABELS "unit" TIMEOUT 60)
+
+# The malformed-config test (docs/robustness.md): seeded mutants of every bundled example
+# through the real executable under a time and a memory limit. Labelled "cli" like the
+# other tests through the executable; scripts/setup.sh sanitize also runs it against the
+# sanitized build.
+set(VOIDSPAN_MALFORMED_TOTAL 1000 CACHE STRING "Configs the malformed-config test derives from the examples")
+add_executable(voidspan_malformed_configs robustness/malformed_configs.cpp)
+target_link_libraries(voidspan_malformed_configs PRIVATE nlohmann_json::nlohmann_json voidspan_warnings)
+set(malformed_args --exe $<TARGET_FILE:voidspan> --examples ${PROJECT_SOURCE_DIR}/data/examples
+    --work ${CMAKE_CURRENT_BINARY_DIR}/malformed --seed 15 --total ${VOIDSPAN_MALFORMED_TOTAL} --jobs 2)
+if(VOIDSPAN_SANITIZE)
+  # ASan reserves terabytes of address space: its RSS limit replaces the address-space
+  # limit, and the slower runs get more time.
+  list(APPEND malformed_args --sanitized --timeout 60)
+endif()
+add_test(NAME malformed_configs COMMAND voidspan_malformed_configs ${malformed_args})
+set_tests_properties(malformed_configs PROPERTIES LABELS "cli;malformed" TIMEOUT 600)
