@@ -45,7 +45,8 @@ set(VOIDSPAN_MALFORMED_TOTAL 1000 CACHE STRING "Configs the malformed-config tes
 add_executable(voidspan_malformed_configs robustness/malformed_configs.cpp)
 target_link_libraries(voidspan_malformed_configs PRIVATE nlohmann_json::nlohmann_json voidspan_warnings)
 set(malformed_args --exe $<TARGET_FILE:voidspan> --examples ${PROJECT_SOURCE_DIR}/data/examples
-    --work ${CMAKE_CURRENT_BINARY_DIR}/malformed --seed 15 --total ${VOIDSPAN_MALFORMED_TOTAL} --jobs 2)
+    --work ${CMAKE_CURRENT_BINARY_DIR}/malformed --seed 15 --total ${VOIDSPAN_MALFORMED_TOTAL} --jobs 2
+    --known ${CMAKE_CURRENT_SOURCE_DIR}/robustness/known_failures.txt)
 if(VOIDSPAN_SANITIZE)
   # ASan reserves terabytes of address space: its RSS limit replaces the address-space
   # limit, and the slower runs get more time.

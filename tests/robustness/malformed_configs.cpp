@@ -14,10 +14,11 @@
 //
 // Usage: voidspan_malformed_configs --exe PATH --examples DIR --work DIR
 //          [--seed N] [--total N | --per-example N] [--jobs N] [--timeout S]
-//          [--memory-mb M] [--sanitized]
+//          [--memory-mb M] [--sanitized] [--known FILE]
 // It is a separate program rather than a GoogleTest because it only spawns processes
 // and reads their exit status; it links nothing of voidspan but nlohmann_json.
 #include <fcntl.h>
+#include <fnmatch.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -31,16 +32,19 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <list>
 #include <map>
+#include <optional>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace {
@@ -58,12 +62,14 @@ struct Options {
   double timeout_s = 10.0;
   long memory_mb = 1024;
   bool sanitized = false;  // ASan build: no address-space limit (ASan reserves terabytes), an RSS limit
+  std::string known;       // known-failures file (see read_known)
 };
 
 [[noreturn]] void usage(const std::string& why) {
   std::cerr << "voidspan_malformed_configs: " << why << "\n"
             << "usage: voidspan_malformed_configs --exe PATH --examples DIR --work DIR [--seed N]\n"
-            << "         [--total N | --per-example N] [--jobs N] [--timeout S] [--memory-mb M] [--sanitized]\n";
+            << "         [--total N | --per-example N] [--jobs N] [--timeout S] [--memory-mb M] [--sanitized]\n"
+            << "         [--known FILE]\n";
   std::exit(2);
 }
 
@@ -85,6 +91,7 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--timeout") o.timeout_s = std::stod(value());
     else if (a == "--memory-mb") o.memory_mb = std::stol(value());
     else if (a == "--sanitized") o.sanitized = true;
+    else if (a == "--known") o.known = value();
     else usage("unknown option " + a);
   }
   if (o.exe.empty() || o.examples.empty() || o.work.empty()) usage("--exe, --examples and --work are required");
@@ -102,8 +109,10 @@ class Mutator {
   /// Returns the mutant's text; `what` lists the changes made.
   std::string mutate(Json doc, std::vector<std::string>& what) {
     const int structural = pick(1, 3);
+    big_ = false;
     for (int k = 0; k < structural; ++k) structural_change(doc, what);
-    std::string text = doc.dump(chance(0.5) ? 2 : -1);
+    // Indented, a 5000-level nest would take 25 MB of spaces.
+    std::string text = doc.dump(!big_ && chance(0.5) ? 2 : -1);
     if (chance(0.3)) text_change(text, what);
     return text;
   }
@@ -248,6 +257,7 @@ class Mutator {
         const Json element = s.value->is_array() && !s.value->empty() && n <= 1000 ? (*s.value)[0] : Json(1.0);
         for (std::size_t i = 0; i < n; ++i) a.push_back(element);
         *s.value = std::move(a);
+        big_ = true;
         what.push_back("huge array (" + std::to_string(n) + ") at " + s.key);
         return;
       }
@@ -262,6 +272,7 @@ class Mutator {
           v = std::move(outer);
         }
         *s.value = std::move(v);
+        big_ = true;
         what.push_back("nest " + std::to_string(depth) + " at " + s.key);
         return;
       }
@@ -336,6 +347,7 @@ class Mutator {
 
   std::mt19937_64 rng_;
   std::string example_path_;
+  bool big_ = false;  // a huge array or a deep nest: written without indentation
 };
 
 // Paths written in an example are relative to its folder: make them absolute so that a
@@ -386,27 +398,34 @@ pid_t spawn(const Options& o, Run& r) {
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const pid_t pid = fork();
+  const char* out_path = r.stdout_path.c_str();
+  const char* err_path = r.stderr_path.c_str();
+  const rlim_t mem = static_cast<rlim_t>(o.memory_mb) << 20;
+  const rlimit as{mem, mem};
+  const rlim_t cpu = static_cast<rlim_t>(std::ceil(o.timeout_s)) * 4 + 1;  // threads add up: wall time decides
+  const rlimit c{cpu, cpu};
+  const rlimit f{rlim_t(256) << 20, rlim_t(256) << 20};
+  const bool limit_as = !o.sanitized;
+  // vfork, not fork: fork copies the page tables of this process for every one of the
+  // thousands of runs, which on a loaded machine cost more than the runs themselves.
+  // The child only makes system calls on data prepared above, then execs.
+  const pid_t pid = vfork();
   if (pid != 0) return pid;
   // Child: its own process group (the time limit kills it with every thread and child),
-  // stdin closed, outputs to files, limits on memory, CPU time and file size.
+  // stdin from /dev/null, outputs to files, limits on memory, CPU time and file size.
   setpgid(0, 0);
+  sigset_t none;
+  sigemptyset(&none);
+  sigprocmask(SIG_SETMASK, &none, nullptr);  // the parent blocks SIGCHLD to wait for it
   const int in = open("/dev/null", O_RDONLY);
-  const int out = open(r.stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int err = open(r.stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int out = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int err = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (in < 0 || out < 0 || err < 0) _exit(125);
   dup2(in, 0);
   dup2(out, 1);
   dup2(err, 2);
-  const rlim_t mem = static_cast<rlim_t>(o.memory_mb) << 20;
-  if (!o.sanitized) {
-    const rlimit as{mem, mem};
-    setrlimit(RLIMIT_AS, &as);
-  }
-  const rlim_t cpu = static_cast<rlim_t>(std::ceil(o.timeout_s)) * 4 + 1;  // threads add up: wall time decides
-  const rlimit c{cpu, cpu};
+  if (limit_as) setrlimit(RLIMIT_AS, &as);
   setrlimit(RLIMIT_CPU, &c);
-  const rlimit f{rlim_t(256) << 20, rlim_t(256) << 20};
   setrlimit(RLIMIT_FSIZE, &f);
   execv(argv[0], argv.data());
   _exit(127);
@@ -445,7 +464,7 @@ Outcome judge(const Run& r, int status, bool timed_out, double timeout_s) {
 }
 
 struct Tally {
-  long configs = 0, runs = 0, failures = 0;
+  long configs = 0, runs = 0, failures = 0, known = 0;
   double cpu_s = 0;  // user + system time of the runs
   std::map<int, long> exits;
 };
@@ -455,151 +474,255 @@ double cpu_seconds(const rusage& ru) {
          1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
 }
 
+
+/// A failure that comes from code this test cannot change yet, listed in the known-
+/// failures file with the issue that tracks it: reported, not failing the test.
+struct Known {
+  std::string example_glob;
+  std::regex mutation;
+  std::string why;
+};
+
+std::vector<Known> read_known(const std::string& path) {
+  std::vector<Known> out;
+  if (path.empty()) return out;
+  std::ifstream in(path);
+  if (!in) usage("cannot read " + path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, '\t');) f.push_back(x);
+    if (f.size() != 3) usage(path + ": each line is EXAMPLE-GLOB<TAB>MUTATION-REGEX<TAB>WHY, got: " + line);
+    out.push_back({f[0], std::regex(f[1]), f[2]});
+  }
+  return out;
+}
+
+const Known* known_failure(const std::vector<Known>& known, const Run& r) {
+  for (const Known& k : known)
+    if (fnmatch(k.example_glob.c_str(), r.example.c_str(), 0) == 0 && std::regex_search(r.label, k.mutation))
+      return &k;
+  return nullptr;
+}
+
+/// The first line of a run's stderr after "voidspan: ", with the work folder's paths cut.
+std::string first_message(const Run& r) {
+  std::string err = read_head(r.stderr_path, 2000);
+  std::string line;
+  for (std::stringstream ss(err); std::getline(ss, line);)
+    if (line.find("invalid input") == std::string::npos && !line.empty()) break;
+  if (line.rfind("voidspan: ", 0) == 0) line = line.substr(10);
+  if (const auto slash = line.find('/'); slash != std::string::npos) line = line.substr(0, slash) + "...";
+  return line.substr(0, 100);
+}
+
+/// Lazily: the mutants of every example, one after the other (their runs are queued as
+/// slots free up, so that writing the next mutant overlaps the runs of the last).
+class Generator {
+ public:
+  Generator(const Options& o, std::vector<fs::path> examples, long per_example)
+      : o_(o), examples_(std::move(examples)), per_example_(per_example) {}
+
+  bool done() const { return example_ >= examples_.size(); }
+
+  /// The two runs of the next mutant: `voidspan check` and the example's command.
+  std::vector<Run> next() {
+    if (index_ == 0) start_example();
+    std::vector<std::string> what;
+    const std::string text = mutator_->mutate(doc_, what);
+    const std::string base = (fs::path(o_.work) / (stem_ + "_" + std::to_string(index_))).string();
+    std::ofstream(base + ".json", std::ios::binary) << text;
+    std::string label;
+    for (const auto& w : what) label += (label.empty() ? "" : "; ") + w;
+    Run check{stem_, base + ".json", label, {"check", base + ".json"}, "", -1, {}, base + ".check.out", base + ".check.err"};
+    Run cmd{stem_, base + ".json", label, {}, "", -1, {}, base + ".cmd.out", base + ".cmd.err"};
+    if (scene_) {
+      cmd.out_dir = base + "_out";
+      cmd.args = {"simulate", base + ".json", "--steps", "5", "--out", cmd.out_dir};
+    } else {
+      cmd.args = {"design", base + ".json", "--json"};
+    }
+    if (++index_ == per_example_) {
+      index_ = 0;
+      ++example_;
+    }
+    return {std::move(check), std::move(cmd)};
+  }
+
+ private:
+  void start_example() {
+    const fs::path& ex = examples_[example_];
+    std::ifstream in(ex);
+    doc_ = Json::parse(in);
+    absolutise_paths(doc_, fs::absolute(ex).parent_path());
+    scene_ = doc_.value("kind", "") == "scene";
+    stem_ = ex.stem().string();
+    // One stream per example, so that adding an example changes no other's mutants.
+    mutator_.emplace(o_.seed * 0x9E3779B97F4A7C15ull + std::hash<std::string>{}(stem_), fs::absolute(ex).string());
+  }
+
+  const Options& o_;
+  std::vector<fs::path> examples_;
+  long per_example_;
+  std::size_t example_ = 0;
+  long index_ = 0;
+  Json doc_;
+  bool scene_ = false;
+  std::string stem_;
+  std::optional<Mutator> mutator_;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options o = parse_options(argc, argv);
+  Options opt = parse_options(argc, argv);
   const auto t0 = Clock::now();
   std::vector<fs::path> examples;
-  for (const auto& e : fs::directory_iterator(o.examples))
+  for (const auto& e : fs::directory_iterator(opt.examples))
     if (e.path().extension() == ".json") examples.push_back(e.path());
   std::sort(examples.begin(), examples.end());
-  if (examples.empty()) usage("no *.json in " + o.examples);
-  const long per_example =
-      o.per_example > 0 ? o.per_example : (o.total + static_cast<long>(examples.size()) - 1) / static_cast<long>(examples.size());
+  if (examples.empty()) usage("no *.json in " + opt.examples);
+  const long n_examples = static_cast<long>(examples.size());
+  const long per_example = opt.per_example > 0 ? opt.per_example : (opt.total + n_examples - 1) / n_examples;
+  const std::vector<Known> known = read_known(opt.known);
 
-  fs::remove_all(o.work);
-  fs::create_directories(fs::path(o.work) / "failures");
-  const std::string exe = fs::absolute(o.exe).string();
-  Options opt = o;
-  opt.exe = exe;
+  fs::remove_all(opt.work);
+  const fs::path failures_dir = fs::path(opt.work) / "failures";
+  fs::create_directories(failures_dir);
+  opt.exe = fs::absolute(opt.exe).string();
   // Sanitizer reports must not be lost or turned into exit codes that look documented;
   // leaks are not what this test looks for. No plots: gnuplot is not under test.
-  setenv("ASAN_OPTIONS", ("detect_leaks=0:exitcode=86:hard_rss_limit_mb=" + std::to_string(o.memory_mb)).c_str(), 1);
+  setenv("ASAN_OPTIONS", ("detect_leaks=0:exitcode=86:hard_rss_limit_mb=" + std::to_string(opt.memory_mb)).c_str(), 1);
   setenv("UBSAN_OPTIONS", "print_stacktrace=1:exitcode=87:halt_on_error=1", 1);
   setenv("VOIDSPAN_GNUPLOT", "/nonexistent/gnuplot", 1);
 
-  const auto t_generate = Clock::now();
-  std::vector<Run> queue;
+  // SIGCHLD is blocked and waited for (sigtimedwait): the loop sleeps until a run ends
+  // or a time limit is due, instead of polling.
+  sigset_t sigchld;
+  sigemptyset(&sigchld);
+  sigaddset(&sigchld, SIGCHLD);
+  sigprocmask(SIG_BLOCK, &sigchld, nullptr);
+  Generator gen(opt, examples, per_example);
   std::map<std::string, Tally> tally;
-  for (std::size_t ei = 0; ei < examples.size(); ++ei) {
-    const fs::path& ex = examples[ei];
-    std::ifstream in(ex);
-    Json doc = Json::parse(in);
-    absolutise_paths(doc, fs::absolute(ex).parent_path());
-    const bool scene = doc.value("kind", "") == "scene";
-    const std::string stem = ex.stem().string();
-    // One stream per example, so that adding an example changes no other's mutants.
-    Mutator m(o.seed * 0x9E3779B97F4A7C15ull + std::hash<std::string>{}(stem), fs::absolute(ex).string());
-    for (long i = 0; i < per_example; ++i) {
-      std::vector<std::string> what;
-      const std::string text = m.mutate(doc, what);
-      const std::string base = (fs::path(o.work) / (stem + "_" + std::to_string(i))).string();
-      std::ofstream(base + ".json", std::ios::binary) << text;
-      std::string label;
-      for (const auto& w : what) label += (label.empty() ? "" : "; ") + w;
-      ++tally[stem].configs;
-      Run check{stem, base + ".json", label, {"check", base + ".json"}, "", -1, {}, base + ".check.out", base + ".check.err"};
-      Run cmd{stem, base + ".json", label, {}, "", -1, {}, base + ".cmd.out", base + ".cmd.err"};
-      if (scene) {
-        cmd.out_dir = base + "_out";
-        cmd.args = {"simulate", base + ".json", "--steps", "5", "--out", cmd.out_dir};
-      } else {
-        cmd.args = {"design", base + ".json", "--json"};
-      }
-      queue.push_back(std::move(check));
-      queue.push_back(std::move(cmd));
-    }
-  }
+  std::map<std::string, long> runtime_messages;  // exit 1: what the program said, how often
+  std::deque<Run> ready;
+  std::list<Run> running;
+  std::map<std::string, int> pending;  // config file -> its runs not finished
+  long failures = 0, known_count = 0;
+  std::ofstream report((failures_dir / "report.txt").string());
 
-  std::cout << "generated in " << std::chrono::duration<double>(Clock::now() - t_generate).count() << " s\n";
-  // Run the queue, opt.jobs at a time. A config file is removed when both its runs
-  // passed; a failing one is copied to WORK/failures with what happened.
-  std::map<std::string, int> pending;  // config -> runs not finished
-  std::map<std::string, bool> config_failed;
-  for (const Run& r : queue) ++pending[r.config];
-  std::vector<Run*> running;
-  std::size_t next = 0;
-  long failures = 0;
-  std::ofstream report((fs::path(o.work) / "failures" / "report.txt").string());
+  // A config file is removed when both its runs are judged; a failing one is kept in
+  // WORK/failures with the stderr of the run and a line in report.txt.
   auto finish = [&](Run& r, int status, bool timed_out, const rusage& ru) {
     const Outcome out = judge(r, status, timed_out, opt.timeout_s);
     Tally& t = tally[r.example];
     ++t.runs;
     t.cpu_s += cpu_seconds(ru);
-    if (!out.failed) ++t.exits[out.exit_code];
-    if (out.failed) {
-      ++t.failures;
-      ++failures;
-      config_failed[r.config] = true;
+    if (!out.failed) {
+      ++t.exits[out.exit_code];
+      if (out.exit_code == 1) ++runtime_messages[first_message(r)];
+    } else {
       std::string cmdline = "voidspan";
       for (const auto& a : r.args) cmdline += " " + a;
-      const std::string err = read_head(r.stderr_path, 4000);
+      const Known* k = known_failure(known, r);
       std::ostringstream msg;
-      msg << "FAIL " << r.example << ": " << out.why << "\n  mutations: " << r.label << "\n  command: " << cmdline
-          << "\n  stderr: " << err.substr(0, 600) << "\n";
+      msg << (k ? "KNOWN " : "FAIL ") << r.example << ": " << out.why << "\n  mutations: " << r.label
+          << "\n  command: " << cmdline << "\n";
+      if (k) {
+        ++known_count;
+        ++t.known;
+        msg << "  known: " << k->why << "\n";
+      } else {
+        ++failures;
+        ++t.failures;
+        msg << "  stderr: " << read_head(r.stderr_path, 600) << "\n";
+      }
       std::cerr << msg.str();
       report << msg.str() << "\n";
-      fs::copy_file(r.config, fs::path(o.work) / "failures" / fs::path(r.config).filename(),
-                    fs::copy_options::overwrite_existing);
-      fs::copy_file(r.stderr_path, fs::path(o.work) / "failures" / fs::path(r.stderr_path).filename(),
+      fs::copy_file(r.config, failures_dir / fs::path(r.config).filename(), fs::copy_options::overwrite_existing);
+      fs::copy_file(r.stderr_path, failures_dir / fs::path(r.stderr_path).filename(),
                     fs::copy_options::overwrite_existing);
     }
     std::error_code ec;
     fs::remove(r.stdout_path, ec);
     fs::remove(r.stderr_path, ec);
     if (!r.out_dir.empty()) fs::remove_all(r.out_dir, ec);
-    if (--pending[r.config] == 0) fs::remove(r.config, ec);
+    if (--pending[r.config] == 0) {
+      fs::remove(r.config, ec);
+      pending.erase(r.config);
+    }
   };
-  while (next < queue.size() || !running.empty()) {
-    while (next < queue.size() && running.size() < static_cast<std::size_t>(opt.jobs)) {
-      Run& r = queue[next++];
+
+  while (!gen.done() || !ready.empty() || !running.empty()) {
+    while (running.size() < static_cast<std::size_t>(opt.jobs) && (!ready.empty() || !gen.done())) {
+      if (ready.empty()) {
+        for (Run& r : gen.next()) {
+          ++pending[r.config];
+          ready.push_back(std::move(r));
+        }
+        tally[ready.back().example].configs++;
+      }
+      running.push_back(std::move(ready.front()));
+      ready.pop_front();
+      Run& r = running.back();
       r.start = Clock::now();
       r.pid = spawn(opt, r);
       if (r.pid < 0) {
-        std::perror("fork");
+        std::perror("vfork");
         return 1;
       }
-      running.push_back(&r);
     }
     int status = 0;
     rusage ru{};
     const pid_t done = wait4(-1, &status, WNOHANG, &ru);
     if (done > 0) {
-      auto it = std::find_if(running.begin(), running.end(), [&](Run* r) { return r->pid == done; });
+      const auto it = std::find_if(running.begin(), running.end(), [&](const Run& r) { return r.pid == done; });
       if (it != running.end()) {
         killpg(done, SIGKILL);  // threads or children it may have left
-        finish(**it, status, false, ru);
+        finish(*it, status, false, ru);
         running.erase(it);
       }
       continue;
     }
+    double wait_s = opt.timeout_s;
     for (auto it = running.begin(); it != running.end();) {
-      if (std::chrono::duration<double>(Clock::now() - (*it)->start).count() > opt.timeout_s) {
-        killpg((*it)->pid, SIGKILL);
-        wait4((*it)->pid, &status, 0, &ru);
-        finish(**it, status, true, ru);
+      const double left = opt.timeout_s - std::chrono::duration<double>(Clock::now() - it->start).count();
+      if (left < 0) {
+        killpg(it->pid, SIGKILL);
+        wait4(it->pid, &status, 0, &ru);
+        finish(*it, status, true, ru);
         it = running.erase(it);
       } else {
+        wait_s = std::min(wait_s, left);
         ++it;
       }
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (running.empty()) continue;
+    const timespec ts{static_cast<time_t>(wait_s), static_cast<long>((wait_s - std::floor(wait_s)) * 1e9) + 1000000};
+    sigtimedwait(&sigchld, nullptr, &ts);
   }
 
   long configs = 0, runs = 0;
-  std::cout << "malformed configs: seed " << o.seed << ", " << per_example << " per example, limits "
-            << o.timeout_s << " s and " << o.memory_mb << " MiB per run" << (o.sanitized ? " (RSS, sanitized build)" : "")
-            << "\n";
+  double cpu = 0;
+  std::cout << "malformed configs: seed " << opt.seed << ", " << per_example << " per example, limits "
+            << opt.timeout_s << " s and " << opt.memory_mb << " MiB per run"
+            << (opt.sanitized ? " (RSS, sanitized build)" : "") << "\n";
   for (const auto& [stem, t] : tally) {
     configs += t.configs;
     runs += t.runs;
+    cpu += t.cpu_s;
     std::cout << "  " << stem << ": " << t.configs << " configs, " << t.runs << " runs, exits";
     for (const auto& [code, n] : t.exits) std::cout << " " << code << ":" << n;
-    std::cout << ", failures " << t.failures << ", " << t.cpu_s << " s CPU\n";
+    std::cout << ", failures " << t.failures << ", known " << t.known << ", " << t.cpu_s << " s CPU\n";
+  }
+  if (!runtime_messages.empty()) {
+    std::cout << "exit 1 (runtime failures) said:\n";
+    for (const auto& [m, n] : runtime_messages) std::cout << "  " << n << " x " << m << "\n";
   }
   const double secs = std::chrono::duration<double>(Clock::now() - t0).count();
-  std::cout << configs << " configs, " << runs << " runs, " << failures << " failures in " << secs << " s\n";
-  if (failures) std::cout << "failing configs and their stderr: " << (fs::path(o.work) / "failures").string() << "\n";
+  std::cout << configs << " configs, " << runs << " runs (" << cpu << " s CPU), " << failures << " failures, "
+            << known_count << " known, in " << secs << " s\n";
+  if (failures || known_count) std::cout << "the configs and their stderr: " << failures_dir.string() << "\n";
   return failures ? 1 : 0;
 }
