@@ -13,6 +13,7 @@ option(VOIDSPAN_WERROR "Treat warnings as errors (CI)" OFF)
 option(VOIDSPAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(VOIDSPAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VOIDSPAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VOIDSPAN_FUZZ "Build the libFuzzer targets of the config readers (clang; docs/robustness.md)" OFF)
 
 # Project-wide warning and sanitizer flags, applied through one interface target so
 # that third-party headers are not affected.
@@ -21,6 +22,16 @@ target_compile_options(voidspan_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${VOIDSPAN_WERROR}>:-Werror>)
 if(VOIDSPAN_SANITIZE)
   target_compile_options(voidspan_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(voidspan_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(VOIDSPAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VOIDSPAN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every library the readers use, with ASan and UBSan; the
+  # fuzz targets themselves link -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+  target_compile_options(voidspan_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(voidspan_warnings INTERFACE -fsanitize=address,undefined)
 endif()
@@ -43,4 +54,7 @@ if(VOIDSPAN_BUILD_TESTS)
 endif()
 if(VOIDSPAN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(VOIDSPAN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -2,7 +2,10 @@
 # One entry point for a fresh Debian 12 machine (run as root, or with sudo available):
 #   scripts/setup.sh example   install what is missing, build (Release), run the bundled design
 #   scripts/setup.sh test      same set-up, then the whole test suite
-#   scripts/setup.sh sanitize  ASan + UBSan build (build-asan/) and the unit tests
+#   scripts/setup.sh sanitize  ASan + UBSan build (build-asan/): the unit tests, then the
+#                              malformed-config test against the sanitized executable
+#   scripts/setup.sh fuzz      clang libFuzzer build (build-fuzz/): each config reader's target
+#                              for FUZZ_RUNS executions (default 1000000); docs/robustness.md
 #   scripts/setup.sh build     set-up and build only
 #   scripts/setup.sh packages  install the missing Debian packages only (never removes any)
 # Fast when nothing changed: packages are only installed when missing and the build is incremental.
@@ -105,6 +108,7 @@ build() {  # build DIR TYPE [extra cmake args...]
 }
 
 mode=${1:-example}
+[[ $mode == fuzz ]] && REQUIREMENTS+=(clang)  # libFuzzer comes with Debian's clang
 install_missing
 case "$mode" in
   packages)
@@ -120,7 +124,21 @@ case "$mode" in
   sanitize)
     build build-asan RelWithDebInfo -DVOIDSPAN_SANITIZE=ON -DVOIDSPAN_BUILD_BENCH=OFF
     ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1 \
-      ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit ;;
+      ctest --test-dir build-asan --output-on-failure -j "$JOBS" -L unit
+    # Sets its own sanitizer options for the runs it spawns (reports are failures).
+    ctest --test-dir build-asan --output-on-failure -R '^malformed_configs$' ;;
+  fuzz)
+    build build-fuzz RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DVOIDSPAN_FUZZ=ON \
+      -DVOIDSPAN_BUILD_TESTS=OFF -DVOIDSPAN_BUILD_BENCH=OFF
+    mkdir -p build-fuzz/artifacts
+    for target in build-fuzz/tests/fuzz/fuzz_*; do
+      [[ -x $target && ! -d $target ]] || continue
+      name=$(basename "$target")
+      echo "setup: $name, ${FUZZ_RUNS:-1000000} executions"
+      "$target" -runs="${FUZZ_RUNS:-1000000}" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+        -dict=tests/fuzz/config.dict -print_final_stats=1 -artifact_prefix="build-fuzz/artifacts/$name-" \
+        "build-fuzz/tests/fuzz/corpus_${name#fuzz_}"
+    done ;;
   *)
-    echo "usage: scripts/setup.sh [example|test|sanitize|build|packages]" >&2; exit 2 ;;
+    echo "usage: scripts/setup.sh [example|test|sanitize|fuzz|build|packages]" >&2; exit 2 ;;
 esac

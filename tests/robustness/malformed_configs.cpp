@@ -517,6 +517,14 @@ std::string first_message(const Run& r) {
   return line.substr(0, 100);
 }
 
+/// The command each kind of config is run through besides `voidspan check`, with
+/// {config} and {out} (an output folder, removed afterwards). A new command's example
+/// kind joins here (docs/robustness.md); an example of an unlisted kind stops the test.
+const std::map<std::string, std::vector<std::string>> kCommands = {
+    {"design", {"design", "{config}", "--json"}},
+    {"scene", {"simulate", "{config}", "--steps", "5", "--out", "{out}"}},
+};
+
 /// Lazily: the mutants of every example, one after the other (their runs are queued as
 /// slots free up, so that writing the next mutant overlaps the runs of the last).
 class Generator {
@@ -536,13 +544,8 @@ class Generator {
     std::string label;
     for (const auto& w : what) label += (label.empty() ? "" : "; ") + w;
     Run check{stem_, base + ".json", label, {"check", base + ".json"}, "", -1, {}, base + ".check.out", base + ".check.err"};
-    Run cmd{stem_, base + ".json", label, {}, "", -1, {}, base + ".cmd.out", base + ".cmd.err"};
-    if (scene_) {
-      cmd.out_dir = base + "_out";
-      cmd.args = {"simulate", base + ".json", "--steps", "5", "--out", cmd.out_dir};
-    } else {
-      cmd.args = {"design", base + ".json", "--json"};
-    }
+    Run cmd{stem_, base + ".json", label, {}, base + "_out", -1, {}, base + ".cmd.out", base + ".cmd.err"};
+    for (const std::string& a : command_) cmd.args.push_back(a == "{config}" ? cmd.config : a == "{out}" ? cmd.out_dir : a);
     if (++index_ == per_example_) {
       index_ = 0;
       ++example_;
@@ -556,8 +559,10 @@ class Generator {
     std::ifstream in(ex);
     doc_ = Json::parse(in);
     absolutise_paths(doc_, fs::absolute(ex).parent_path());
-    scene_ = doc_.value("kind", "") == "scene";
     stem_ = ex.stem().string();
+    const auto c = kCommands.find(doc_.value("kind", ""));
+    if (c == kCommands.end()) usage(ex.string() + ": no command for its kind; add one to kCommands");
+    command_ = c->second;
     // One stream per example, so that adding an example changes no other's mutants.
     mutator_.emplace(o_.seed * 0x9E3779B97F4A7C15ull + std::hash<std::string>{}(stem_), fs::absolute(ex).string());
   }
@@ -568,7 +573,7 @@ class Generator {
   std::size_t example_ = 0;
   long index_ = 0;
   Json doc_;
-  bool scene_ = false;
+  std::vector<std::string> command_;
   std::string stem_;
   std::optional<Mutator> mutator_;
 };
