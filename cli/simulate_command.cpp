@@ -49,8 +49,11 @@ void apply_overrides(const SimulateOptions& o, SceneConfig& cfg) {
 
 std::int64_t planned_steps(const dem::RunDef& run, double dt) {
   if (run.steps) return *run.steps;
-  if (run.time_s && dt > 0) return static_cast<std::int64_t>(std::ceil(*run.time_s / dt - 1e-9));
-  return 0;
+  if (!run.time_s || !(dt > 0)) return 0;
+  // Only shown as progress: a time far beyond what the steps can count (time_s / dt past
+  // int64, converting which would be undefined behaviour) shows as "unknown" (0).
+  const double steps = std::ceil(*run.time_s / dt - 1e-9);
+  return steps < 9.2e18 ? static_cast<std::int64_t>(steps) : 0;
 }
 
 const char* reason_name(dem::StopReason r) {
