@@ -47,17 +47,20 @@ add_executable(voidspan_malformed_configs robustness/malformed_configs.cpp)
 # larger frames overflow its stack while it writes a 5000-level nest.
 target_link_libraries(voidspan_malformed_configs PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(voidspan_malformed_configs PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${VOIDSPAN_WERROR}>:-Werror>)
-set(malformed_args --exe $<TARGET_FILE:voidspan> --examples ${PROJECT_SOURCE_DIR}/data/examples
-    --work ${CMAKE_CURRENT_BINARY_DIR}/malformed --seed 15 --total ${VOIDSPAN_MALFORMED_TOTAL} --jobs 2
-    --known ${CMAKE_CURRENT_SOURCE_DIR}/robustness/known_failures.txt)
+set(malformed_seed 15)
+set(malformed_total ${VOIDSPAN_MALFORMED_TOTAL})
+set(malformed_sanitized)
 if(VOIDSPAN_SANITIZE)
   # ASan reserves terabytes of address space: its RSS limit replaces the address-space
   # limit, and the slower runs get more time. A sanitized run starts in ~0.15 s instead
   # of ~0.01 s, so this stage runs 300 configs (1.5 min instead of 4.5 on 2 cores), from
   # another seed: with the normal build's, the two stages cover 1300 different mutants.
-  list(APPEND malformed_args --sanitized --timeout 60)
-  list(TRANSFORM malformed_args REPLACE "^15$" "16")
-  list(TRANSFORM malformed_args REPLACE "^${VOIDSPAN_MALFORMED_TOTAL}$" "300")
+  set(malformed_seed 16)
+  set(malformed_total 300)
+  set(malformed_sanitized --sanitized --timeout 60)
 endif()
+set(malformed_args --exe $<TARGET_FILE:voidspan> --examples ${PROJECT_SOURCE_DIR}/data/examples
+    --work ${CMAKE_CURRENT_BINARY_DIR}/malformed --seed ${malformed_seed} --total ${malformed_total} --jobs 2
+    --known ${CMAKE_CURRENT_SOURCE_DIR}/robustness/known_failures.txt ${malformed_sanitized})
 add_test(NAME malformed_configs COMMAND voidspan_malformed_configs ${malformed_args})
 set_tests_properties(malformed_configs PROPERTIES LABELS "cli;malformed" TIMEOUT 600)
