@@ -182,7 +182,7 @@ std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::
     if (auto v = vec3(r, "velocity_m_per_s", "m/s", any, dem::Vec3d{0, 0, 0})) w.velocity_m_per_s = *v;
     if (kind == "plane") {
       w.kind = dem::WallDef::Kind::plane;
-      if (auto p = vec3(r, "point_m", "m", any, std::nullopt)) w.point = *p;
+      if (auto p = vec3(r, "point_m", "m", kCoordinate, std::nullopt)) w.point = *p;
       if (auto n = vec3(r, "normal", "", any, std::nullopt)) {
         const double len = std::sqrt((*n)[0] * (*n)[0] + (*n)[1] * (*n)[1] + (*n)[2] * (*n)[2]);
         if (!(len > 0)) {
@@ -194,8 +194,8 @@ std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::
       }
     } else if (kind == "box") {
       w.kind = dem::WallDef::Kind::box;
-      auto lo = vec3(r, "min_m", "m", any, std::nullopt);
-      auto hi = vec3(r, "max_m", "m", any, std::nullopt);
+      auto lo = vec3(r, "min_m", "m", kCoordinate, std::nullopt);
+      auto hi = vec3(r, "max_m", "m", kCoordinate, std::nullopt);
       if (lo && hi && check_box(r.errors(), r.child_pointer("max_m"), *lo, *hi)) {
         w.box_min = *lo;
         w.box_max = *hi;
@@ -235,13 +235,12 @@ void read_outputs(ObjectReader r, const std::string& base_dir, dem::OutputDef& o
 }
 
 void read_domain(ObjectReader r, dem::DomainDef& d) {
-  const auto any = NumberRule::any();
   // null = absent (automatic domain), as a resolved config writes it.
   const bool has_min = r.given("min_m"), has_max = r.given("max_m");
   r.mark_known("min_m");
   r.mark_known("max_m");
-  d.min = has_min ? vec3(r, "min_m", "m", any, std::nullopt) : std::nullopt;
-  d.max = has_max ? vec3(r, "max_m", "m", any, std::nullopt) : std::nullopt;
+  d.min = has_min ? vec3(r, "min_m", "m", kCoordinate, std::nullopt) : std::nullopt;
+  d.max = has_max ? vec3(r, "max_m", "m", kCoordinate, std::nullopt) : std::nullopt;
   if (has_min != has_max)
     r.errors().add(r.pointer(), "give both \"min_m\" and \"max_m\" or neither (automatic domain)");
   if (d.min && d.max) check_box(r.errors(), r.child_pointer("max_m"), *d.min, *d.max);

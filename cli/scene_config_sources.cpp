@@ -110,8 +110,8 @@ void read_random_cloud(ObjectReader& r, const ShapeExtent& shape, dem::ParticleS
   s.seed = static_cast<std::uint64_t>(r.integer("seed", NumberRule::count(0), 1));
   s.count = r.integer("count", NumberRule::count(1), 0);
   if (!r.given("count")) r.errors().add(r.child_pointer("count"), "is required (a whole number >= 1)");
-  auto lo = vec3(r, "box_min_m", "m", NumberRule::any(), std::nullopt);
-  auto hi = vec3(r, "box_max_m", "m", NumberRule::any(), std::nullopt);
+  auto lo = vec3(r, "box_min_m", "m", kCoordinate, std::nullopt);
+  auto hi = vec3(r, "box_max_m", "m", kCoordinate, std::nullopt);
   s.diameter_min_m = r.number("diameter_min_m", "m", NumberRule::positive());
   s.diameter_max_m = r.number("diameter_max_m", "m", NumberRule::positive(), s.diameter_min_m);
   s.max_attempts_per_particle =
@@ -152,7 +152,8 @@ void read_lattice(ObjectReader& r, const ShapeExtent& shape, dem::ParticleSource
     r.mark_known("orientation");
     if (r.given("orientation")) r.errors().add(r.child_pointer("orientation"), "only applies with \"shape\": \"cluster\"");
   }
-  if (auto o = vec3(r, "origin_m", "m", NumberRule::any(), std::nullopt)) s.origin = *o;
+  const auto origin = vec3(r, "origin_m", "m", kCoordinate, std::nullopt);
+  if (origin) s.origin = *origin;
   const Json* c = r.raw("counts");
   const std::string pc = r.child_pointer("counts");
   const bool counts_ok = c && c->is_array() && c->size() == 3 &&
@@ -167,6 +168,17 @@ void read_lattice(ObjectReader& r, const ShapeExtent& shape, dem::ParticleSource
   }
   s.spacing_m = r.number("spacing_m", "m", NumberRule::positive());
   s.diameter_m = r.number("diameter_m", "m", NumberRule::positive());
+  // The last site must be a position too (kCoordinate), whatever the counts and spacing.
+  if (origin && counts_ok && s.spacing_m > 0) {
+    for (int i = 0; i < 3; ++i) {
+      const double last = s.origin[i] + (s.counts[i] - 1) * s.spacing_m;
+      if (kCoordinate.accepts(last)) continue;
+      r.errors().add(r.child_pointer("spacing_m"), "puts the last lattice site at " + format_number(last) +
+                                                       " m, beyond the positions allowed (" + kCoordinate.describe() +
+                                                       " m); lower the spacing or the counts");
+      break;
+    }
+  }
   // Aligned: neighbours must not overlap whatever the shape. Random: the generator
   // turns each cluster until it fits, which needs at least one member diameter.
   const double min_spacing = (s.random_orientation ? shape.member : shape.length) * s.diameter_m;
@@ -182,7 +194,7 @@ void read_list(ObjectReader& r, dem::ParticleSourceDef& s) {
   const auto any = NumberRule::any();
   for_each_object(r, "items", true, "must list at least one particle", [&](ObjectReader& ir, std::size_t) {
     dem::ParticleSourceDef::Item item;
-    if (auto p = vec3(ir, "position_m", "m", any, std::nullopt)) item.position = *p;
+    if (auto p = vec3(ir, "position_m", "m", kCoordinate, std::nullopt)) item.position = *p;
     item.diameter_m = ir.number("diameter_m", "m", NumberRule::positive());
     if (auto v = vec3(ir, "velocity_m_per_s", "m/s", any, dem::Vec3d{0, 0, 0})) item.velocity = *v;
     if (auto w = vec3(ir, "angular_velocity_rad_per_s", "rad/s", any, dem::Vec3d{0, 0, 0}))

@@ -16,6 +16,11 @@ namespace voidspan::cli::scene_detail {
 /// a guard: 1e5 attempts per particle already take seconds on a jammed cloud.
 inline const NumberRule kMaxAttemptsRule = NumberRule::count(1, 100000);
 
+/// A position, m. Within 1e6 m of the origin a double still resolves 1e-10 m; beyond,
+/// a 10 mm grain is lost in rounding (at 1e19 m one ulp is 2 km) and the engine's cell
+/// indices overflow (dem_fem's overlap grid did, at 1e19 m).
+inline const NumberRule kCoordinate = NumberRule::closed(-1e6, 1e6);
+
 /// Reads `key` as an array of three numbers obeying `rule` (unit shown in messages).
 /// Absent or null: `fallback`, or a "required" error when there is none.
 std::optional<dem::Vec3d> vec3(ObjectReader& r, const std::string& key, const std::string& unit,

@@ -712,3 +712,42 @@ TEST(SceneConfig, StepsOverrideShapeOfRunReadsBack) {
 
 }  // namespace
 }  // namespace voidspan::cli
+
+namespace voidspan::cli {
+namespace {
+
+// Issue 15, what the malformed-config test found in the scene reader: counts beyond 2^53
+// (converting 1e300 to an integer is undefined behaviour), thread counts that crash
+// OpenMP, attempts that turn the guard into a hang, positions where doubles no longer
+// resolve a grain (and the engine's cell indices overflow), and a particle "file" that
+// never ends a line.
+TEST(SceneConfig, ExtremeValuesFoundByTheMalformedConfigTest) {
+  Json doc = minimal();
+  doc["threads"] = 1e5;
+  doc["run"] = {{"steps", 1e300}};
+  doc["sources"] = Json::parse(R"([
+    {"kind": "random_cloud", "count": 10, "seed": 1e19, "max_attempts_per_particle": 1e6,
+     "box_min_m": [0, 0, 0], "box_max_m": [1e7, 1, 1], "diameter_min_m": 0.02},
+    {"kind": "lattice", "origin_m": [1e19, 0, 0], "counts": [2, 2, 2], "spacing_m": 0.03, "diameter_m": 0.02},
+    {"kind": "lattice", "origin_m": [0, 0, 0], "counts": [100, 2, 2], "spacing_m": 1e5, "diameter_m": 0.02},
+    {"kind": "file", "path": "/dev/zero"}
+  ])");
+  const auto lines = error_lines(doc);
+  EXPECT_NE(error_at(lines, "/threads").find("must be a whole number in [1, 1024], got 1e+05"), std::string::npos)
+      << joined(lines);
+  EXPECT_NE(error_at(lines, "/run/steps").find("[1, 9007199254740992], got 1e+300"), std::string::npos) << joined(lines);
+  EXPECT_NE(error_at(lines, "/sources/0/seed").find("got 1e+19"), std::string::npos) << joined(lines);
+  EXPECT_NE(error_at(lines, "/sources/0/max_attempts_per_particle").find("[1, 1e+05], got 1e+06"), std::string::npos)
+      << joined(lines);
+  EXPECT_NE(error_at(lines, "/sources/0/box_max_m/0").find("must be in [-1e+06, 1e+06] m, got 1e+07"),
+            std::string::npos)
+      << joined(lines);
+  EXPECT_NE(error_at(lines, "/sources/1/origin_m/0").find("got 1e+19"), std::string::npos) << joined(lines);
+  EXPECT_NE(error_at(lines, "/sources/2/spacing_m").find("puts the last lattice site at 9900000 m"), std::string::npos)
+      << joined(lines);
+  EXPECT_NE(error_at(lines, "/sources/3/path").find("file not found: \"/dev/zero\""), std::string::npos)
+      << joined(lines);
+}
+
+}  // namespace
+}  // namespace voidspan::cli
