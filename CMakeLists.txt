@@ -34,6 +34,9 @@ if(VOIDSPAN_FUZZ)
   target_compile_options(voidspan_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(voidspan_warnings INTERFACE -fsanitize=address,undefined)
+  # clang 14 rejects target_clones on function templates (dem_fem/contacts/simd_clones.h);
+  # the fuzz targets do not care which vector width the engine runs at.
+  target_compile_definitions(voidspan_warnings INTERFACE VOIDSPAN_NO_SIMD_CLONES)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
