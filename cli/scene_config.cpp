@@ -207,7 +207,11 @@ std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::
 }
 
 void read_run(ObjectReader r, dem::RunDef& run) {
-  if (auto s = r.optional_number("steps", "", NumberRule::count(1))) run.steps = static_cast<std::int64_t>(*s);
+  // A value the rule refuses is reported, and never converted: 3e31 steps do not fit
+  // an int64 (undefined behaviour; found by fuzz_scene_config).
+  const NumberRule steps_rule = NumberRule::count(1);
+  if (auto s = r.optional_number("steps", "", steps_rule); s && steps_rule.accepts(*s))
+    run.steps = static_cast<std::int64_t>(*s);
   run.time_s = r.optional_number("time_s", "s", NumberRule::positive());
   run.unbalanced_force_ratio = r.optional_number("unbalanced_force_ratio", "", NumberRule::open(0, 1));
   run.max_steps = r.integer("max_steps", NumberRule::count(1), run.max_steps);

@@ -22,5 +22,9 @@ endfunction()
 
 set(examples ${PROJECT_SOURCE_DIR}/data/examples)
 set(cli_cases ${PROJECT_SOURCE_DIR}/tests/cli)
-voidspan_fuzz_target(design_config SEEDS ${examples}/*design*.json ${cli_cases}/bad/*.json)
-voidspan_fuzz_target(scene_config SEEDS ${examples}/*scene*.json ${examples}/bench_*.json ${cli_cases}/scenes/*.json)
+# regressions/: inputs that once crashed a target (<kind>_<what>.json), replayed first
+# by every run since libFuzzer starts by running its corpus.
+set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
+voidspan_fuzz_target(design_config SEEDS ${examples}/*design*.json ${cli_cases}/bad/*.json ${regressions}/design_*)
+voidspan_fuzz_target(scene_config SEEDS ${examples}/*scene*.json ${examples}/bench_*.json ${cli_cases}/scenes/*.json
+                     ${regressions}/scene_*)

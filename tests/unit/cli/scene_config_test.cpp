@@ -724,7 +724,7 @@ namespace {
 TEST(SceneConfig, ExtremeValuesFoundByTheMalformedConfigTest) {
   Json doc = minimal();
   doc["threads"] = 1e5;
-  doc["run"] = {{"steps", 1e300}};
+  doc["run"] = {{"steps", 3e31}};  // was converted to int64 although refused (fuzz_scene_config)
   doc["sources"] = Json::parse(R"([
     {"kind": "random_cloud", "count": 10, "seed": 1e19, "max_attempts_per_particle": 1e6,
      "box_min_m": [0, 0, 0], "box_max_m": [1e7, 1, 1], "diameter_min_m": 0.02},
@@ -735,7 +735,7 @@ TEST(SceneConfig, ExtremeValuesFoundByTheMalformedConfigTest) {
   const auto lines = error_lines(doc);
   EXPECT_NE(error_at(lines, "/threads").find("must be a whole number in [1, 1024], got 1e+05"), std::string::npos)
       << joined(lines);
-  EXPECT_NE(error_at(lines, "/run/steps").find("[1, 9007199254740992], got 1e+300"), std::string::npos) << joined(lines);
+  EXPECT_NE(error_at(lines, "/run/steps").find("[1, 9007199254740992], got 3e+31"), std::string::npos) << joined(lines);
   EXPECT_NE(error_at(lines, "/sources/0/seed").find("got 1e+19"), std::string::npos) << joined(lines);
   EXPECT_NE(error_at(lines, "/sources/0/max_attempts_per_particle").find("[1, 1e+05], got 1e+06"), std::string::npos)
       << joined(lines);
