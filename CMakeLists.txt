@@ -21,9 +21,12 @@ add_library(voidspan_warnings INTERFACE)
 target_compile_options(voidspan_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${VOIDSPAN_WERROR}>:-Werror>)
 if(VOIDSPAN_SANITIZE)
-  target_compile_options(voidspan_warnings INTERFACE -fsanitize=address,undefined
-                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(voidspan_warnings INTERFACE -fsanitize=address,undefined)
+  # GCC leaves float-cast-overflow out of "undefined" (clang has it): a double beyond an
+  # integer's range converted to that integer, which config values such as 1e300 steps
+  # have reached (docs/robustness.md).
+  target_compile_options(voidspan_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined,float-cast-overflow)
+  target_link_options(voidspan_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow)
 endif()
 if(VOIDSPAN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
