@@ -13,6 +13,7 @@ option(VOIDSPAN_WERROR "Treat warnings as errors (CI)" OFF)
 option(VOIDSPAN_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(VOIDSPAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VOIDSPAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VOIDSPAN_FUZZ "Build the libFuzzer targets of the config readers (clang; docs/robustness.md)" OFF)
 
 # What the build assumes about the CPU (`voidspan --version` says it too): no -march, so
 # the compiler's baseline for the target; on x86-64 the contact kernels are also compiled
@@ -42,9 +43,25 @@ add_library(voidspan_warnings INTERFACE)
 target_compile_options(voidspan_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${VOIDSPAN_WERROR}>:-Werror>)
 if(VOIDSPAN_SANITIZE)
-  target_compile_options(voidspan_warnings INTERFACE -fsanitize=address,undefined
+  # GCC leaves float-cast-overflow out of "undefined" (clang has it): a double beyond an
+  # integer's range converted to that integer, which config values such as 1e300 steps
+  # have reached (docs/robustness.md).
+  target_compile_options(voidspan_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined,float-cast-overflow)
+  target_link_options(voidspan_warnings INTERFACE -fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(VOIDSPAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VOIDSPAN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every library the readers use, with ASan and UBSan; the
+  # fuzz targets themselves link -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+  target_compile_options(voidspan_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
                          -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(voidspan_warnings INTERFACE -fsanitize=address,undefined)
+  # clang 14 rejects target_clones on function templates (dem_fem/contacts/simd_clones.h);
+  # the fuzz targets do not care which vector width the engine runs at.
+  target_compile_definitions(voidspan_warnings INTERFACE VOIDSPAN_NO_SIMD_CLONES)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -72,4 +89,7 @@ if(VOIDSPAN_BUILD_TESTS)
 endif()
 if(VOIDSPAN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(VOIDSPAN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

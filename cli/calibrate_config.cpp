@@ -1,5 +1,7 @@
 #include "calibrate_config.h"
 
+#include "calibration/errors.h"
+
 #include <numbers>
 
 
@@ -28,7 +30,14 @@ const std::vector<TargetName>& target_names() {
 
 void read_parameters(ObjectReader r, CalibrateConfig& c) {
   const auto& s = c.triaxial.protocol.sample;
-  c.parameters = calib::default_dem_params(0.5 * (s.diameter_min_m + s.diameter_max_m), c.triaxial.protocol.sigma3_Pa);
+  try {
+    c.parameters = calib::default_dem_params(0.5 * (s.diameter_min_m + s.diameter_max_m), c.triaxial.protocol.sigma3_Pa);
+  } catch (const calib::CalibInputError& e) {
+    // A diameter or sigma3 the protocol reader refused already (NaN when missing): the
+    // config is refused with that error (exit 2), not with this one (it was exit 1).
+    if (r.errors().empty()) r.errors().add(triaxial_field_pointer(e.field()), e.what());
+    c.parameters = calib::default_dem_params(1.0, 1.0);  // placeholders, never used
+  }
   const double current[3] = {c.triaxial.micro.k_n, c.triaxial.micro.kt_over_kn, c.triaxial.micro.mu};
   const char* units[3] = {"N/m", "", ""};
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {
@@ -65,13 +74,13 @@ void read_targets(ObjectReader r, CalibrateConfig& c) {
 
 void read_options(ObjectReader r, CalibrateConfig& c) {
   auto& o = c.options;
-  o.budget = static_cast<int>(r.integer("budget_runs", NumberRule::count(1), 100));
-  o.noise_seeds = static_cast<int>(r.integer("noise_seeds", NumberRule::count(2), 4));
-  o.crn_seeds = static_cast<int>(r.integer("crn_seeds", NumberRule::count(1), 3));
-  o.verify_seeds = static_cast<int>(r.integer("verify_seeds", NumberRule::count(2), 8));
-  o.doe_points = static_cast<int>(r.integer("doe_points", NumberRule::count(-1), -1));
+  o.budget = r.integer32("budget_runs", NumberRule::count(1), 100);
+  o.noise_seeds = r.integer32("noise_seeds", NumberRule::count(2), 4);
+  o.crn_seeds = r.integer32("crn_seeds", NumberRule::count(1), 3);
+  o.verify_seeds = r.integer32("verify_seeds", NumberRule::count(2), 8);
+  o.doe_points = r.integer32("doe_points", NumberRule::count(-1), -1);
   o.seed = static_cast<std::uint64_t>(r.integer("seed", NumberRule::count(0), 1));
-  c.workers = static_cast<int>(r.integer("workers", NumberRule::count(1), 1));
+  c.workers = r.integer32("workers", NumberRule::count(1), 1);
   r.finish();
 }
 

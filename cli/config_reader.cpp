@@ -169,10 +169,32 @@ std::optional<double> ObjectReader::nullable_number(const std::string& key, cons
 }
 
 long long ObjectReader::integer(const std::string& key, const NumberRule& rule) {
+  return whole_number(key, rule, kInt64Type, "9007199254740992 = 2^53 (beyond, a JSON number no longer holds every whole number)");
+}
+
+int ObjectReader::integer32(const std::string& key, const NumberRule& rule, int default_value) {
+  if (!given(key)) {
+    mark_known(key);
+    resolved_[key] = default_value;
+    return default_value;
+  }
+  const std::size_t before = errors_.size();
+  const long long n = whole_number(key, rule, kIntType, "2147483647 (the field is a C++ int)");
+  return errors_.size() == before ? static_cast<int>(n) : default_value;
+}
+
+long long ObjectReader::whole_number(const std::string& key, const NumberRule& rule, const NumberRule& type,
+                                     const std::string& type_limit) {
   NumberRule r = rule;
   r.integer = true;
   const double x = number(key, "", r);
   if (!r.accepts(x)) return 0;  // reported; a whole number outside `rule` may not fit the C++ type
+  // A value the rule accepts but the type cannot hold is refused, never converted
+  // (1e300 steps converted to int64 is undefined behaviour; the fuzzer found 3e31).
+  if (!type.accepts(x)) {
+    errors_.add(child_pointer(key), rule.describe() + " and at most " + type_limit + " in magnitude, got " + format_number(x));
+    return 0;
+  }
   resolved_[key] = static_cast<long long>(x);
   return static_cast<long long>(x);
 }

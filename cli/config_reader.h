@@ -132,10 +132,13 @@ class ObjectReader {
   std::optional<double> nullable_number(const std::string& key, const std::string& unit,
                                         const NumberRule& rule, const std::string& null_meaning);
   /// Whole numbers: required (0 when missing or wrong), optional with a default, or
-  /// optional with absence or null meaning "not given".
+  /// optional with absence or null meaning "not given". Whatever the rule, at most 2^53
+  /// in magnitude (kInt64Type): a larger value is refused, never converted.
   long long integer(const std::string& key, const NumberRule& rule);
   long long integer(const std::string& key, const NumberRule& rule, long long default_value);
   std::optional<long long> optional_integer(const std::string& key, const NumberRule& rule);
+  /// Optional whole number of a C++ int field: beyond the int range it is refused too.
+  int integer32(const std::string& key, const NumberRule& rule, int default_value);
   bool boolean(const std::string& key, bool default_value);
   std::string string(const std::string& key);
   std::string string(const std::string& key, const std::string& default_value);
@@ -199,6 +202,9 @@ class ObjectReader {
  private:
   const Json* find(const std::string& key) const;
   void wrong_type(const std::string& key, const std::string& expected, const Json& got);
+  /// A whole number obeying `rule` that `type` (kInt64Type, kIntType) holds, else 0 and reported.
+  long long whole_number(const std::string& key, const NumberRule& rule, const NumberRule& type,
+                         const std::string& type_limit);
 
   const Json* node_;
   std::string pointer_;

@@ -219,13 +219,13 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
     r.finish();
   }
   read_run(root.object("run", true), def.run);
-  def.threads = static_cast<int>(root.integer("threads", kIntType, def.threads));
+  def.threads = root.integer32("threads", kIntType, def.threads);
   read_domain(root.object("domain", false), def.domain);
   {
     ObjectReader r = root.object("neighbors", false);
     def.neighbors.skin_m = r.number("skin_m", "m", def.neighbors.skin_m);
     def.neighbors.sort_every_rebuilds =
-        static_cast<int>(r.integer("sort_every_rebuilds", kIntType, def.neighbors.sort_every_rebuilds));
+        r.integer32("sort_every_rebuilds", kIntType, def.neighbors.sort_every_rebuilds);
     def.neighbors.inner_skin_fraction = r.number("inner_skin_fraction", "", def.neighbors.inner_skin_fraction);
     r.finish();
   }

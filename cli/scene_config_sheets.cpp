@@ -95,7 +95,7 @@ void read_fibres(ObjectReader& sheet, dem::SheetDef& def) {
   sheet.for_each_object("fibres", true, [&](ObjectReader& r, std::size_t) {
     dem::FibreGroupDef g;
     g.name = r.string("name", "");
-    g.count = static_cast<int>(r.integer("count", NumberRule::count(1), 8));
+    g.count = r.integer32("count", NumberRule::count(1), 8);
     g.start_deg = r.number("start_deg", "deg", NumberRule::any(), 0.0);
     if (r.given("orientations_deg")) {
       const Json* v = r.raw("orientations_deg");

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "dem_fem/io/atomic_file.h"
 #include "dem_fem/def/errors.h"
+#include "dem_fem/def/validate_scene.h"
 #include "dem_fem/scene/simulation.h"
 #include "scene_config.h"
 #include "simulate_observer.h"
@@ -49,8 +50,11 @@ void apply_overrides(const SimulateOptions& o, SceneConfig& cfg) {
 
 std::int64_t planned_steps(const dem::RunDef& run, double dt) {
   if (run.steps) return *run.steps;
-  if (run.time_s && dt > 0) return static_cast<std::int64_t>(std::ceil(*run.time_s / dt - 1e-9));
-  return 0;
+  if (!run.time_s || !(dt > 0)) return 0;
+  // Only shown as progress: a time far beyond what the steps can count (time_s / dt past
+  // int64, converting which would be undefined behaviour) shows as "unknown" (0).
+  const double steps = std::ceil(*run.time_s / dt - 1e-9);
+  return steps < 9.2e18 ? static_cast<std::int64_t>(steps) : 0;
 }
 
 const char* reason_name(dem::StopReason r) {
@@ -183,7 +187,7 @@ void add_simulate_command(CLI::App& app, Action& action) {
   static SimulateOptions opt;
   cmd->add_option("SCENE", opt.scene, "JSON scene file")->required();
   cmd->add_option("--out", opt.out, "output directory (default: the scene's output.directory, else ./<scene>_out)");
-  cmd->add_option("--threads", opt.threads, "threads (overrides the scene's \"threads\")")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", opt.threads, "threads (overrides the scene's \"threads\")")->check(CLI::Range(1, dem::kMaxThreads));
   cmd->add_option("--steps", opt.steps, "run exactly N steps (overrides the scene's \"run\")")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", opt.json, "print one JSON summary object on stdout at the end");
   cmd->callback([&action] { action = [] { return simulate(opt); }; });

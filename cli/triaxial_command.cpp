@@ -9,6 +9,7 @@
 
 #include "calibration/errors.h"
 #include "commands.h"
+#include "dem_fem/def/validate_scene.h"
 #include "output_files.h"
 #include "triaxial_config.h"
 #include "triaxial_output.h"
@@ -113,7 +114,7 @@ void add_triaxial_command(CLI::App& app, Action& action) {
   cmd->add_option("CONFIG", o.config, "JSON config of kind \"triaxial\"")->required();
   cmd->add_option("--out", o.out, "output folder (history.csv, summary.json, plots, checkpoint)");
   cmd->add_flag("--json", o.json, "print the summary as JSON");
-  cmd->add_option("--threads", o.threads, "threads (shared by the seeds)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o.threads, "threads (shared by the seeds)")->check(CLI::Range(1, dem::kMaxThreads));
   cmd->add_option("--seeds", o.seeds, "independent packings: mean, std and values of each output")->check(CLI::Range(1, 1000));
   cmd->callback([&action] { action = [] { return run_triaxial_command(o); }; });
 }

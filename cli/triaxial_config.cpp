@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dem_fem/def/validate_scene.h"
 #include "version.h"
 
 namespace voidspan::cli {
@@ -42,7 +43,7 @@ void read_preparation(ObjectReader r, TriaxialConfig& c) {
   if (redf) {
     p.target_porosity = r.number("target_porosity", "", NumberRule::open(0.0, 1.0), 0.342);
     p.porosity_tolerance = r.number("porosity_tolerance", "", NumberRule::open(0.0, 0.1), 0.003);
-    p.max_trials = static_cast<int>(r.integer("max_trials", NumberRule::count(2), 10));
+    p.max_trials = r.integer32("max_trials", NumberRule::count(2), 10);
   } else {
     p.compaction_friction = r.number("growth_friction", "", NumberRule::non_negative(), 0.0);
   }
@@ -107,7 +108,7 @@ void read_triaxial_protocol(ObjectReader& top, TriaxialConfig& cfg) {
     cfg.protocol.dt_s = t.optional_number("dt_s", "s", NumberRule::positive());
     t.finish();
   }
-  cfg.protocol.threads = static_cast<int>(top.integer("threads", NumberRule::count(1), 1));
+  cfg.protocol.threads = top.integer32("threads", NumberRule{1, dem::kMaxThreads, false, false, true}, 1);
 }
 
 void read_config_head(const Json& doc, ObjectReader& top, const std::string& kind, const std::string& source) {

@@ -142,15 +142,12 @@ bool FieldProblems::name_in(const std::string& pointer, const std::string& name,
 }
 
 bool FieldProblems::unique_name(const std::string& pointer, const std::string& name, const std::string& what,
-                                std::vector<std::pair<std::string, std::string>>& seen) {
-  for (const auto& [n, p] : seen) {
-    if (n != name) continue;
-    add(pointer, "duplicate " + what + " name \"" + name + "\" (also at " + p + "); give each " + what +
-                     " its own name");
-    return false;
-  }
-  seen.emplace_back(name, pointer);
-  return true;
+                                std::unordered_map<std::string, std::string>& seen) {
+  const auto [it, added] = seen.emplace(name, pointer);
+  if (added) return true;
+  add(pointer, "duplicate " + what + " name \"" + name + "\" (also at " + it->second + "); give each " + what +
+                   " its own name");
+  return false;
 }
 
 }  // namespace voidspan::dem

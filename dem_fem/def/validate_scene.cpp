@@ -17,6 +17,13 @@ namespace {
 constexpr double kMaxRandomSolidFraction = 0.64;
 // Lattice counts above this per axis are a typo (1e15 particles), not a scene.
 constexpr double kMaxLatticeCount = 100000;
+// A position, m. Within 1e6 m of the origin a double still resolves 1e-10 m; beyond, a
+// 10 mm grain is lost in rounding (at 1e19 m one ulp is 2 km) and the cell indices of
+// the overlap grid and the neighbour grid overflow (UBSan found it at 1e19 m).
+const NumberRule kCoordinate = NumberRule::closed(-1e6, 1e6);
+// max_attempts_per_particle is a guard against a cloud that does not fit, so it must
+// stay one: 1e5 attempts per particle already take seconds on a jammed cloud.
+const NumberRule kMaxAttempts{1, 1e5, false, false, true};
 
 /// Geometry of one particle in units of its nominal diameter D.
 struct ShapeExtent {
@@ -29,6 +36,22 @@ std::string three_digits(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.3g", v);
   return buf;
+}
+
+/// A finite point within kCoordinate on every axis (a NaN vector is reported once).
+bool position3(const std::string& pointer, const Vec3d& v, FieldProblems& p) {
+  if (!p.finite3(pointer, v, "m")) return false;
+  bool ok = true;
+  for (std::size_t a = 0; a < 3; ++a) ok = p.number(pointer + "/" + std::to_string(a), v[a], kCoordinate, "m") && ok;
+  return ok;
+}
+
+/// An axis-aligned box whose corners are positions.
+bool position_box(const std::string& min_pointer, const std::string& max_pointer, const Vec3d& lo, const Vec3d& hi,
+                  FieldProblems& p) {
+  if (!p.box(min_pointer, max_pointer, lo, hi, "m")) return false;
+  const bool lo_ok = position3(min_pointer, lo, p);
+  return position3(max_pointer, hi, p) && lo_ok;
 }
 
 std::vector<std::string> material_names(const SceneDef& def) {
@@ -59,7 +82,7 @@ void check_viscous(const ViscousDampingDef& v, const std::string& f, FieldProble
 void check_materials(const SceneDef& def, FieldProblems& p) {
   if (def.materials.empty())
     p.add("/materials", "must list at least one material (the contact law that particles and walls name)");
-  std::vector<std::pair<std::string, std::string>> seen;
+  std::unordered_map<std::string, std::string> seen;
   for (std::size_t k = 0; k < def.materials.size(); ++k) {
     const MaterialDef& m = def.materials[k];
     const std::string f = "/materials/" + std::to_string(k);
@@ -106,8 +129,8 @@ void check_random_cloud(const ParticleSourceDef& s, const std::string& f, const 
                                      " m; raise it or lower diameter_min_m");
     dmax_ok = false;
   }
-  p.number(f + "/max_attempts_per_particle", s.max_attempts_per_particle, NumberRule::count(1), "");
-  const bool box_ok = p.box(f + "/box_min_m", f + "/box_max_m", s.box_min, s.box_max, "m");
+  p.number(f + "/max_attempts_per_particle", s.max_attempts_per_particle, kMaxAttempts, "");
+  const bool box_ok = position_box(f + "/box_min_m", f + "/box_max_m", s.box_min, s.box_max, p);
   if (!(count_ok && dmin_ok && dmax_ok && box_ok && shape)) return;
   // Mean of D^3 for D uniform in [a, b]: (b^4 - a^4) / (4 (b - a)).
   const double a = s.diameter_min_m, b = s.diameter_max_m;
@@ -126,13 +149,25 @@ void check_random_cloud(const ParticleSourceDef& s, const std::string& f, const 
 
 void check_lattice(const ParticleSourceDef& s, const std::string& f, const std::optional<ShapeExtent>& shape,
                    FieldProblems& p) {
-  p.finite3(f + "/origin_m", s.origin, "m");
+  const bool origin_ok = position3(f + "/origin_m", s.origin, p);
+  bool counts_ok = true;
   for (std::size_t a = 0; a < 3; ++a)
-    p.number(f + "/counts/" + std::to_string(a), s.counts[a], NumberRule{1, kMaxLatticeCount, false, false, true}, "");
+    counts_ok = p.number(f + "/counts/" + std::to_string(a), s.counts[a],
+                         NumberRule{1, kMaxLatticeCount, false, false, true}, "") && counts_ok;
   const bool spacing_ok = p.number(f + "/spacing_m", s.spacing_m, NumberRule::positive(), "m");
   const bool d_ok = p.number(f + "/diameter_m", s.diameter_m, NumberRule::positive(), "m");
   if (s.clusters && s.random_orientation)
-    p.number(f + "/max_attempts_per_particle", s.max_attempts_per_particle, NumberRule::count(1), "");
+    p.number(f + "/max_attempts_per_particle", s.max_attempts_per_particle, kMaxAttempts, "");
+  // The last site must be a position too, whatever the counts and the spacing.
+  if (origin_ok && counts_ok && spacing_ok) {
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double last = s.origin[a] + (s.counts[a] - 1) * s.spacing_m;
+      if (kCoordinate.accepts(last)) continue;
+      p.add(f + "/spacing_m", "puts the last lattice site at " + format_number(last) + " m, beyond the positions allowed (" +
+                                  kCoordinate.describe() + " m); lower the spacing or the counts");
+      break;
+    }
+  }
   if (!(spacing_ok && d_ok && shape)) return;
   // Aligned: neighbours must not overlap whatever the shape. Random: the generator
   // turns each cluster until it fits, which needs at least one member diameter.
@@ -150,7 +185,7 @@ void check_list(const ParticleSourceDef& s, const std::string& f, FieldProblems&
   for (std::size_t i = 0; i < s.items.size(); ++i) {
     const auto& it = s.items[i];
     const std::string fi = f + "/items/" + std::to_string(i);
-    p.finite3(fi + "/position_m", it.position, "m");
+    position3(fi + "/position_m", it.position, p);
     p.number(fi + "/diameter_m", it.diameter_m, NumberRule::positive(), "m");
     p.finite3(fi + "/velocity_m_per_s", it.velocity, "m/s");
     p.finite3(fi + "/angular_velocity_rad_per_s", it.angular_velocity, "rad/s");
@@ -193,7 +228,7 @@ void check_control(const WallControlDef& c, bool plane, const std::string& f, Fi
 
 void check_walls(const SceneDef& def, FieldProblems& p) {
   const auto names = material_names(def);
-  std::vector<std::pair<std::string, std::string>> seen;
+  std::unordered_map<std::string, std::string> seen;
   for (std::size_t k = 0; k < def.walls.size(); ++k) {
     const WallDef& w = def.walls[k];
     const std::string f = "/walls/" + std::to_string(k);
@@ -202,11 +237,11 @@ void check_walls(const SceneDef& def, FieldProblems& p) {
     p.name_in(f + "/material", w.material, names, "material", "/materials");
     p.finite3(f + "/velocity_m_per_s", w.velocity_m_per_s, "m/s");
     if (w.kind == WallDef::Kind::plane) {
-      p.finite3(f + "/point_m", w.point, "m");
+      position3(f + "/point_m", w.point, p);
       if (p.finite3(f + "/normal", w.normal, "") && w.normal == Vec3d{0, 0, 0})
         p.add(f + "/normal", "must be a non-zero vector pointing into the domain (towards the particles), got [0, 0, 0]");
     } else {
-      p.box(f + "/min_m", f + "/max_m", w.box_min, w.box_max, "m");
+      position_box(f + "/min_m", f + "/max_m", w.box_min, w.box_max, p);
     }
     static const char* kFace[6] = {"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
     if (w.kind == WallDef::Kind::plane) {
@@ -243,11 +278,11 @@ void check_rest(const SceneDef& def, FieldProblems& p) {
   // alpha = 1 would remove every unbalanced force: nothing could move.
   p.number("/damping/local_alpha", def.damping.local_alpha, NumberRule::right_open(0, 1), "");
   check_run(def.run, p);
-  p.number("/threads", def.threads, NumberRule::count(1), "");
+  p.number("/threads", def.threads, NumberRule{1, kMaxThreads, false, false, true}, "");
   const auto& d = def.domain;
-  if (d.min && d.max) p.box("/domain/min_m", "/domain/max_m", *d.min, *d.max, "m");
-  else if (d.min) p.finite3("/domain/min_m", *d.min, "m");
-  else if (d.max) p.finite3("/domain/max_m", *d.max, "m");
+  if (d.min && d.max) position_box("/domain/min_m", "/domain/max_m", *d.min, *d.max, p);
+  else if (d.min) position3("/domain/min_m", *d.min, p);
+  else if (d.max) position3("/domain/max_m", *d.max, p);
   p.number("/neighbors/skin_m", def.neighbors.skin_m, NumberRule::non_negative(), "m");
   p.number("/neighbors/sort_every_rebuilds", def.neighbors.sort_every_rebuilds, NumberRule::count(0), "");
   p.number("/neighbors/inner_skin_fraction", def.neighbors.inner_skin_fraction, NumberRule::closed(0, 1), "");

@@ -23,10 +23,10 @@ endif()
 # voidspan_cli_test(NAME EXIT code ARGS a b ... [CLEAN dir] [ERR re ...] [OUT re ...]
 #                   [KEYS k ...] [EQUAL path=v ...] [RANGE path=lo:hi ...] [FILES f ...]
 #                   [ABSENT f ...] [FILE_REGEX f=re ...] [ENV VAR=v ...]
-#                   [GOLDEN file KIND kind EXAMPLE stem] [LABEL label])
+#                   [GOLDEN file KIND kind EXAMPLE stem] [LABEL label] [MAX_SECONDS s])
 # Lists are passed to the driver joined with "|", so no value may contain "|" or ";".
 function(voidspan_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;CLEAN;GOLDEN;KIND;EXAMPLE;LABEL" "ARGS;ERR;OUT;KEYS;EQUAL;RANGE;FILES;ABSENT;FILE_REGEX;ENV"
+  cmake_parse_arguments(T "" "EXIT;CLEAN;GOLDEN;KIND;EXAMPLE;LABEL;MAX_SECONDS" "ARGS;ERR;OUT;KEYS;EQUAL;RANGE;FILES;ABSENT;FILE_REGEX;ENV"
                         ${ARGN})
   set(defs -DEXE=${VOIDSPAN_EXE} -DEXPECT_EXIT=${T_EXIT})
   if(T_CLEAN)
@@ -35,6 +35,9 @@ function(voidspan_cli_test name)
   if(T_GOLDEN)
     list(APPEND defs -DGOLDEN=${T_GOLDEN} -DGOLDEN_KIND=${T_KIND} -DGOLDEN_EXAMPLE=${T_EXAMPLE}
          -DGOLDEN_TOOL=$<TARGET_FILE:voidspan_golden> -DGOLDEN_ACTUAL=${CMAKE_CURRENT_BINARY_DIR}/golden_out/${name}.json)
+  endif()
+  if(T_MAX_SECONDS)
+    list(APPEND defs -DMAX_SECONDS=${T_MAX_SECONDS})
   endif()
   if(NOT T_LABEL)
     set(T_LABEL cli)
