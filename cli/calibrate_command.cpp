@@ -13,6 +13,7 @@
 #include "calibration/local_evaluator.h"
 #include "calibration/triaxial_dem.h"
 #include "commands.h"
+#include "scene_memory.h"
 #include "output_files.h"
 #include "plot_writer.h"
 #ifdef VOIDSPAN_HAVE_MPI
@@ -76,6 +77,9 @@ PlotJob convergence_plot(const calib::CalibrationSummary& s) {
 int run_calibrate(const CalibrateOptions& o) {
   CalibrateConfig cfg = read_calibrate_config(load_json_file(o.config), o.config);
   const calib::DemTriaxialRunner runner(cfg.triaxial.protocol);
+  // Before any DEM step: the workers' samples side by side must fit (issue 15 finding 4).
+  check_scene_memory(calib::triaxial_scene(cfg.triaxial.protocol, cfg.triaxial.micro, cfg.triaxial.seed), o.config,
+                     cfg.workers);
   calib::EvalFunction fn;
   std::unique_ptr<calib::ParamSpace> space;
   try {

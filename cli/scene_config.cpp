@@ -3,12 +3,18 @@
 #include "scene_config.h"
 
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <iostream>
+#include <mutex>
+#include <thread>
 
 #include "commands.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/def/validate_scene.h"
 #include "scene_config_sheets.h"
+#include "scene_memory.h"
 #include "scene_config_util.h"
 #include "version.h"
 
@@ -237,7 +243,46 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
   return cfg;
 }
 
+namespace {
+
+/// While a large scene is built (the generators place millions of spheres), a line on
+/// stderr every few seconds, so that a long build is not taken for a hang.
+class BuildNotice {
+ public:
+  explicit BuildNotice(double spheres) {
+    if (spheres < kLargeSceneSpheres) return;
+    std::cerr << "voidspan: building a scene of " << format_number(spheres) << " spheres\n";
+    thread_ = std::thread([this] {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::unique_lock lock(mutex_);
+      while (!cv_.wait_for(lock, std::chrono::seconds(5), [this] { return done_; })) {
+        const auto s = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() - t0);
+        std::cerr << "voidspan: still building the scene (" << s.count() << " s)\n";
+      }
+    });
+  }
+  ~BuildNotice() {
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
+}  // namespace
+
 dem::Simulation build_scene(const dem::SceneDef& def, const std::string& source) {
+  const double spheres = check_scene_memory(def, source);
+  BuildNotice notice(spheres);
   try {
     return dem::build_simulation(def);
   } catch (const dem::SceneError& e) {

@@ -12,7 +12,9 @@
 #include "dem_fem/def/errors.h"
 #include "dem_fem/def/validate_scene.h"
 #include "dem_fem/scene/simulation.h"
+#include "dem_fem/scene/memory_estimate.h"
 #include "scene_config.h"
+#include "scene_memory.h"
 #include "simulate_observer.h"
 
 namespace voidspan::cli {
@@ -157,7 +159,10 @@ int simulate(const SimulateOptions& opt) {
     throw InputError(opt.scene + ": " + e.what());
   }
 
-  const Json j = summary_json(sim, summary, def.threads, def.output.energy_ledger, dir);
+  Json j = summary_json(sim, summary, def.threads, def.output.energy_ledger, dir);
+  // The estimate the scene was admitted with beside what the run took (docs/config-scene.md, "Memory").
+  j["memory"] = {{"estimated_bytes", static_cast<std::int64_t>(dem::estimate_scene_memory(def).bytes)},
+                 {"peak_rss_bytes", static_cast<std::int64_t>(peak_rss_bytes())}};
   // With --json stdout carries only the summary object; the human report goes to stderr.
   std::ostream& report = opt.json ? std::cerr : std::cout;
   report << "voidspan: " << j["steps_run"] << " steps (stop: " << j["stop_reason"].get<std::string>()

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "dem_fem/def/validate_scene.h"
 #include "output_files.h"
+#include "scene_memory.h"
 #include "triaxial_config.h"
 #include "triaxial_output.h"
 
@@ -56,6 +57,8 @@ int run_triaxial_command(const TriaxialOptions& o) {
     }
   };
   const std::size_t parallel = std::min<std::size_t>(k, cores);
+  // Before any DEM step: the samples built side by side must fit (issue 15 finding 4).
+  check_scene_memory(calib::triaxial_scene(cfg.protocol, cfg.micro, cfg.seed), o.config, static_cast<int>(parallel));
   for (std::size_t start = 0; start < k; start += parallel) {
     std::vector<std::thread> pool;
     for (std::size_t i = start; i < std::min(k, start + parallel); ++i) pool.emplace_back(job, i);

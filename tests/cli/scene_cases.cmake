@@ -102,3 +102,14 @@ foreach(stem settle_small_scene clusters_small_scene)
                    -DWORK=${VOIDSPAN_SCENE_OUT}/round_trip_${stem} -P ${CMAKE_CURRENT_LIST_DIR}/scene_round_trip_case.cmake)
   set_tests_properties(scene_resolved_round_trip_${stem} PROPERTIES LABELS "cli" TIMEOUT 240)
 endforeach()
+
+# Issue 15 finding 4: a scene that cannot fit in memory is refused before it is built,
+# with the estimate and what the machine has (1e9 spheres: about 1 TB, on a machine of
+# 24 GB), at once; and the estimate is within a factor 2 of the peak resident memory
+# that bench_packed_10000 measures (memory_estimate_case.cmake).
+voidspan_scene_test(bad_cloud_too_big_for_memory EXIT 2 ARGS check ${s}/bad_cloud_too_big_for_memory.json MAX_SECONDS 5
+                    ERR "needs about [0-9.]+ TB \\(1e\\+09 spheres, [0-9.e+]+ neighbour pairs\\), more than the [0-9.]+ [kMGT]B this machine has available")
+add_test(NAME scene_memory_estimate_bench_packed
+         COMMAND ${CMAKE_COMMAND} -DEXE=${VOIDSPAN_EXE} -DSCENE=${PROJECT_SOURCE_DIR}/data/examples/bench_packed_10000.json
+                 -DOUT=${VOIDSPAN_SCENE_OUT}/memory_estimate -P ${CMAKE_CURRENT_LIST_DIR}/memory_estimate_case.cmake)
+set_tests_properties(scene_memory_estimate_bench_packed PROPERTIES LABELS cli TIMEOUT 120)

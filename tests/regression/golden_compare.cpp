@@ -47,7 +47,7 @@ KindRules rules_for(const std::string& kind) {
              {"exact", exact}}};
   }
   if (kind == "scene") {
-    return {{"wall_time_s", "particle_steps_per_s", "stages", "output_dir"},
+    return {{"wall_time_s", "particle_steps_per_s", "stages", "output_dir", "memory"},
             "dem",
             {{"dem",
               {{"relative", 1e-12},
