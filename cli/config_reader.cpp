@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace voidspan::cli {
@@ -39,9 +40,23 @@ bool ConfigErrors::covers(const std::string& pointer) const {
 }
 
 void ConfigErrors::add_problems(const std::vector<dem::FieldProblem>& problems) {
+  // covers() for each problem, with the marks in a sorted set: a scene of 1e5 walls has
+  // 1e5 problems and as many errors, and the pairwise test took minutes.
+  std::set<std::string> marks(unread_.begin(), unread_.end());
+  for (const auto& e : all()) marks.insert(e.pointer);
+  auto covered = [&](const std::string& pointer) {
+    // At or above: every prefix of the pointer that ends at a '/' (the root "" too).
+    for (std::size_t end = 0; end != std::string::npos; end = pointer.find('/', end + 1))
+      if (marks.count(pointer.substr(0, end))) return true;
+    if (marks.count(pointer)) return true;
+    // Below: a mark that starts with pointer + "/".
+    const std::string below = pointer + "/";
+    const auto it = marks.lower_bound(below);
+    return it != marks.end() && it->compare(0, below.size(), below) == 0;
+  };
   std::vector<dem::FieldProblem> fresh;
   for (const auto& p : problems)
-    if (!covers(p.pointer)) fresh.push_back(p);
+    if (!covered(p.pointer)) fresh.push_back(p);
   for (auto& p : fresh) add(std::move(p.pointer), std::move(p.message));
 }
 
