@@ -101,8 +101,18 @@ dem::WallControlDef read_control(ObjectReader r) {
   return c;
 }
 
+// Walls are few in any scene (a box is one), and each costs every sphere a test per
+// step; 1e5 copies of a wall took the reader more than 10 s (the malformed-config test).
+constexpr std::size_t kMaxWalls = 1000;
+
 std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::string>& materials) {
   std::vector<dem::WallDef> out;
+  if (const Json* walls = root.raw("walls"); walls && walls->is_array() && walls->size() > kMaxWalls) {
+    root.errors().add(root.child_pointer("walls"), "must list at most " + std::to_string(kMaxWalls) + " walls, got " +
+                                                       std::to_string(walls->size()) + " (a box wall is one)");
+    root.errors().mark_unread(root.child_pointer("walls"));
+    return out;
+  }
   root.for_each_object("walls", false, [&](ObjectReader& r, std::size_t i) {
     dem::WallDef w;
     const auto kind = r.enumeration("kind", kWallKinds);

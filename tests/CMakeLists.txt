@@ -101,4 +101,4 @@ set(malformed_args --exe $<TARGET_FILE:voidspan> --examples ${PROJECT_SOURCE_DIR
     --work ${CMAKE_CURRENT_BINARY_DIR}/malformed --seed ${malformed_seed} --total ${malformed_total} --jobs 2
     --known ${CMAKE_CURRENT_SOURCE_DIR}/robustness/known_failures.txt ${malformed_sanitized})
 add_test(NAME malformed_configs COMMAND voidspan_malformed_configs ${malformed_args})
-set_tests_properties(malformed_configs PROPERTIES LABELS "cli;malformed" TIMEOUT 600)
+set_tests_properties(malformed_configs PROPERTIES LABELS "cli" TIMEOUT 600)
