@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace voidspan::cli {
@@ -39,9 +40,23 @@ bool ConfigErrors::covers(const std::string& pointer) const {
 }
 
 void ConfigErrors::add_problems(const std::vector<dem::FieldProblem>& problems) {
+  // covers() for each problem, with the marks in a sorted set: a scene of 1e5 walls has
+  // 1e5 problems and as many errors, and the pairwise test took minutes.
+  std::set<std::string> marks(unread_.begin(), unread_.end());
+  for (const auto& e : all()) marks.insert(e.pointer);
+  auto covered = [&](const std::string& pointer) {
+    // At or above: every prefix of the pointer that ends at a '/' (the root "" too).
+    for (std::size_t end = 0; end != std::string::npos; end = pointer.find('/', end + 1))
+      if (marks.count(pointer.substr(0, end))) return true;
+    if (marks.count(pointer)) return true;
+    // Below: a mark that starts with pointer + "/".
+    const std::string below = pointer + "/";
+    const auto it = marks.lower_bound(below);
+    return it != marks.end() && it->compare(0, below.size(), below) == 0;
+  };
   std::vector<dem::FieldProblem> fresh;
   for (const auto& p : problems)
-    if (!covers(p.pointer)) fresh.push_back(p);
+    if (!covered(p.pointer)) fresh.push_back(p);
   for (auto& p : fresh) add(std::move(p.pointer), std::move(p.message));
 }
 
@@ -169,10 +184,32 @@ std::optional<double> ObjectReader::nullable_number(const std::string& key, cons
 }
 
 long long ObjectReader::integer(const std::string& key, const NumberRule& rule) {
+  return whole_number(key, rule, kInt64Type, "9007199254740992 = 2^53 (beyond, a JSON number no longer holds every whole number)");
+}
+
+int ObjectReader::integer32(const std::string& key, const NumberRule& rule, int default_value) {
+  if (!given(key)) {
+    mark_known(key);
+    resolved_[key] = default_value;
+    return default_value;
+  }
+  const std::size_t before = errors_.size();
+  const long long n = whole_number(key, rule, kIntType, "2147483647 (the field is a C++ int)");
+  return errors_.size() == before ? static_cast<int>(n) : default_value;
+}
+
+long long ObjectReader::whole_number(const std::string& key, const NumberRule& rule, const NumberRule& type,
+                                     const std::string& type_limit) {
   NumberRule r = rule;
   r.integer = true;
   const double x = number(key, "", r);
   if (!r.accepts(x)) return 0;  // reported; a whole number outside `rule` may not fit the C++ type
+  // A value the rule accepts but the type cannot hold is refused, never converted
+  // (1e300 steps converted to int64 is undefined behaviour; the fuzzer found 3e31).
+  if (!type.accepts(x)) {
+    errors_.add(child_pointer(key), rule.describe() + " and at most " + type_limit + " in magnitude, got " + format_number(x));
+    return 0;
+  }
   resolved_[key] = static_cast<long long>(x);
   return static_cast<long long>(x);
 }

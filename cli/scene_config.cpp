@@ -3,12 +3,18 @@
 #include "scene_config.h"
 
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <iostream>
+#include <mutex>
+#include <thread>
 
 #include "commands.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/def/validate_scene.h"
 #include "scene_config_sheets.h"
+#include "scene_memory.h"
 #include "scene_config_util.h"
 #include "version.h"
 
@@ -95,8 +101,18 @@ dem::WallControlDef read_control(ObjectReader r) {
   return c;
 }
 
+// Walls are few in any scene (a box is one), and each costs every sphere a test per
+// step; 1e5 copies of a wall took the reader more than 10 s (the malformed-config test).
+constexpr std::size_t kMaxWalls = 1000;
+
 std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::string>& materials) {
   std::vector<dem::WallDef> out;
+  if (const Json* walls = root.raw("walls"); walls && walls->is_array() && walls->size() > kMaxWalls) {
+    root.errors().add(root.child_pointer("walls"), "must list at most " + std::to_string(kMaxWalls) + " walls, got " +
+                                                       std::to_string(walls->size()) + " (a box wall is one)");
+    root.errors().mark_unread(root.child_pointer("walls"));
+    return out;
+  }
   root.for_each_object("walls", false, [&](ObjectReader& r, std::size_t i) {
     dem::WallDef w;
     const auto kind = r.enumeration("kind", kWallKinds);
@@ -219,13 +235,13 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
     r.finish();
   }
   read_run(root.object("run", true), def.run);
-  def.threads = static_cast<int>(root.integer("threads", kIntType, def.threads));
+  def.threads = root.integer32("threads", kIntType, def.threads);
   read_domain(root.object("domain", false), def.domain);
   {
     ObjectReader r = root.object("neighbors", false);
     def.neighbors.skin_m = r.number("skin_m", "m", def.neighbors.skin_m);
     def.neighbors.sort_every_rebuilds =
-        static_cast<int>(r.integer("sort_every_rebuilds", kIntType, def.neighbors.sort_every_rebuilds));
+        r.integer32("sort_every_rebuilds", kIntType, def.neighbors.sort_every_rebuilds);
     def.neighbors.inner_skin_fraction = r.number("inner_skin_fraction", "", def.neighbors.inner_skin_fraction);
     r.finish();
   }
@@ -237,7 +253,46 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
   return cfg;
 }
 
+namespace {
+
+/// While a large scene is built (the generators place millions of spheres), a line on
+/// stderr every few seconds, so that a long build is not taken for a hang.
+class BuildNotice {
+ public:
+  explicit BuildNotice(double spheres) {
+    if (spheres < kLargeSceneSpheres) return;
+    std::cerr << "voidspan: building a scene of " << format_number(spheres) << " spheres\n";
+    thread_ = std::thread([this] {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::unique_lock lock(mutex_);
+      while (!cv_.wait_for(lock, std::chrono::seconds(5), [this] { return done_; })) {
+        const auto s = std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() - t0);
+        std::cerr << "voidspan: still building the scene (" << s.count() << " s)\n";
+      }
+    });
+  }
+  ~BuildNotice() {
+    if (!thread_.joinable()) return;
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
+}  // namespace
+
 dem::Simulation build_scene(const dem::SceneDef& def, const std::string& source) {
+  const double spheres = check_scene_memory(def, source);
+  BuildNotice notice(spheres);
   try {
     return dem::build_simulation(def);
   } catch (const dem::SceneError& e) {

@@ -77,7 +77,7 @@ void read_random_cloud(ObjectReader& r, dem::ParticleSourceDef& s) {
   s.diameter_min_m = r.number("diameter_min_m", "m");
   s.diameter_max_m = r.number("diameter_max_m", "m", s.diameter_min_m);
   s.max_attempts_per_particle =
-      static_cast<int>(r.integer("max_attempts_per_particle", kIntType, s.max_attempts_per_particle));
+      r.integer32("max_attempts_per_particle", kIntType, s.max_attempts_per_particle);
 }
 
 void read_lattice(ObjectReader& r, dem::ParticleSourceDef& s) {
@@ -86,7 +86,7 @@ void read_lattice(ObjectReader& r, dem::ParticleSourceDef& s) {
     s.random_orientation = r.enumeration("orientation", kOrientations, false).value_or(false);
     s.seed = static_cast<std::uint64_t>(r.integer("seed", kUnsignedType, static_cast<long long>(s.seed)));
     s.max_attempts_per_particle =
-        static_cast<int>(r.integer("max_attempts_per_particle", kIntType, s.max_attempts_per_particle));
+        r.integer32("max_attempts_per_particle", kIntType, s.max_attempts_per_particle);
   } else if (r.present("orientation")) {
     r.mark_known("orientation");
     if (r.given("orientation")) r.errors().add(r.child_pointer("orientation"), "only applies with \"shape\": \"cluster\"");

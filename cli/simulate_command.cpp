@@ -10,8 +10,11 @@
 #include "commands.h"
 #include "dem_fem/io/atomic_file.h"
 #include "dem_fem/def/errors.h"
+#include "dem_fem/def/validate_scene.h"
 #include "dem_fem/scene/simulation.h"
+#include "dem_fem/scene/memory_estimate.h"
 #include "scene_config.h"
+#include "scene_memory.h"
 #include "simulate_observer.h"
 
 namespace voidspan::cli {
@@ -49,8 +52,11 @@ void apply_overrides(const SimulateOptions& o, SceneConfig& cfg) {
 
 std::int64_t planned_steps(const dem::RunDef& run, double dt) {
   if (run.steps) return *run.steps;
-  if (run.time_s && dt > 0) return static_cast<std::int64_t>(std::ceil(*run.time_s / dt - 1e-9));
-  return 0;
+  if (!run.time_s || !(dt > 0)) return 0;
+  // Only shown as progress: a time far beyond what the steps can count (time_s / dt past
+  // int64, converting which would be undefined behaviour) shows as "unknown" (0).
+  const double steps = std::ceil(*run.time_s / dt - 1e-9);
+  return steps < 9.2e18 ? static_cast<std::int64_t>(steps) : 0;
 }
 
 const char* reason_name(dem::StopReason r) {
@@ -153,7 +159,10 @@ int simulate(const SimulateOptions& opt) {
     throw InputError(opt.scene + ": " + e.what());
   }
 
-  const Json j = summary_json(sim, summary, def.threads, def.output.energy_ledger, dir);
+  Json j = summary_json(sim, summary, def.threads, def.output.energy_ledger, dir);
+  // The estimate the scene was admitted with beside what the run took (docs/config-scene.md, "Memory").
+  j["memory"] = {{"estimated_bytes", static_cast<std::int64_t>(dem::estimate_scene_memory(def).bytes)},
+                 {"peak_rss_bytes", static_cast<std::int64_t>(peak_rss_bytes())}};
   // With --json stdout carries only the summary object; the human report goes to stderr.
   std::ostream& report = opt.json ? std::cerr : std::cout;
   report << "voidspan: " << j["steps_run"] << " steps (stop: " << j["stop_reason"].get<std::string>()
@@ -183,7 +192,7 @@ void add_simulate_command(CLI::App& app, Action& action) {
   static SimulateOptions opt;
   cmd->add_option("SCENE", opt.scene, "JSON scene file")->required();
   cmd->add_option("--out", opt.out, "output directory (default: the scene's output.directory, else ./<scene>_out)");
-  cmd->add_option("--threads", opt.threads, "threads (overrides the scene's \"threads\")")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", opt.threads, "threads (overrides the scene's \"threads\")")->check(CLI::Range(1, dem::kMaxThreads));
   cmd->add_option("--steps", opt.steps, "run exactly N steps (overrides the scene's \"run\")")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", opt.json, "print one JSON summary object on stdout at the end");
   cmd->callback([&action] { action = [] { return simulate(opt); }; });

@@ -9,7 +9,9 @@
 
 #include "calibration/errors.h"
 #include "commands.h"
+#include "dem_fem/def/validate_scene.h"
 #include "output_files.h"
+#include "scene_memory.h"
 #include "triaxial_config.h"
 #include "triaxial_output.h"
 
@@ -55,6 +57,8 @@ int run_triaxial_command(const TriaxialOptions& o) {
     }
   };
   const std::size_t parallel = std::min<std::size_t>(k, cores);
+  // Before any DEM step: the samples built side by side must fit (issue 15 finding 4).
+  check_scene_memory(calib::triaxial_scene(cfg.protocol, cfg.micro, cfg.seed), o.config, static_cast<int>(parallel));
   for (std::size_t start = 0; start < k; start += parallel) {
     std::vector<std::thread> pool;
     for (std::size_t i = start; i < std::min(k, start + parallel); ++i) pool.emplace_back(job, i);
@@ -113,7 +117,7 @@ void add_triaxial_command(CLI::App& app, Action& action) {
   cmd->add_option("CONFIG", o.config, "JSON config of kind \"triaxial\"")->required();
   cmd->add_option("--out", o.out, "output folder (history.csv, summary.json, plots, checkpoint)");
   cmd->add_flag("--json", o.json, "print the summary as JSON");
-  cmd->add_option("--threads", o.threads, "threads (shared by the seeds)")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o.threads, "threads (shared by the seeds)")->check(CLI::Range(1, dem::kMaxThreads));
   cmd->add_option("--seeds", o.seeds, "independent packings: mean, std and values of each output")->check(CLI::Range(1, 1000));
   cmd->callback([&action] { action = [] { return run_triaxial_command(o); }; });
 }

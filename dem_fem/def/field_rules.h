@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace voidspan::dem {
@@ -74,9 +75,10 @@ class FieldProblems {
   /// `name` must be one of `names` (what = "material", "wall", ...), with a suggestion.
   bool name_in(const std::string& pointer, const std::string& name, const std::vector<std::string>& names,
                const std::string& what, const std::string& where);
-  /// `name` must not be in `seen` (at `first_pointer`); then adds it.
+  /// `name` must not be in `seen` (name -> its pointer); then adds it. A map: a config
+  /// of 1e5 walls made a list of names quadratic (the malformed-config test's time limit).
   bool unique_name(const std::string& pointer, const std::string& name, const std::string& what,
-                   std::vector<std::pair<std::string, std::string>>& seen);
+                   std::unordered_map<std::string, std::string>& seen);
 
  private:
   std::vector<FieldProblem> problems_;

@@ -16,6 +16,11 @@
 
 namespace voidspan::dem {
 
+/// Most threads a scene may ask for (`threads`, `simulate --threads`): far above any
+/// machine's cores, and below the counts at which OpenMP itself fails (libgomp crashed
+/// in GOMP_parallel at 1e5 threads; issue 15).
+inline constexpr int kMaxThreads = 1024;
+
 /// Every problem of `def` (empty = valid). Rules that need the built particles (the
 /// stable time step, particle files, random placement, checkpoints) are checked when
 /// the scene is built.
