@@ -22,8 +22,9 @@ Json resolve_any_config(const Json& doc, const std::string& source) {
   if (kind == "scene") return resolve_scene_config_json(doc, source);
   if (kind == "triaxial") return resolve_triaxial_config_json(doc, source);
   if (kind == "calibration") return resolve_calibrate_config_json(doc, source);
-  std::string msg = source + ": /kind: must be \"design\", \"scene\", \"triaxial\" or \"calibration\", got \"" + kind + "\"";
-  if (auto hint = did_you_mean(kind, {"design", "scene", "triaxial", "calibration"})) msg += " (did you mean \"" + *hint + "\"?)";
+  if (kind == "compare") return resolve_compare_config_json(doc, source);
+  std::string msg = source + ": /kind: must be \"design\", \"scene\", \"triaxial\", \"calibration\" or \"compare\", got \"" + kind + "\"";
+  if (auto hint = did_you_mean(kind, {"design", "scene", "triaxial", "calibration", "compare"})) msg += " (did you mean \"" + *hint + "\"?)";
   throw InputError(msg);
 }
 

@@ -22,6 +22,7 @@ using Action = std::function<int()>;
 void add_design_command(CLI::App& app, Action& action);
 void add_simulate_command(CLI::App& app, Action& action);
 void add_check_command(CLI::App& app, Action& action);
+void add_compare_command(CLI::App& app, Action& action);
 
 /// Validates a config of any kind and returns it resolved with defaults.
 /// Dispatches on the top-level "kind" key.
@@ -30,6 +31,7 @@ Json resolve_any_config(const Json& doc, const std::string& source);
 /// Per-kind resolvers used by `check` (each throws InputError with all errors).
 Json resolve_design_config_json(const Json& doc, const std::string& source);
 Json resolve_scene_config_json(const Json& doc, const std::string& source);
+Json resolve_compare_config_json(const Json& doc, const std::string& source);
 
 std::string version_string();
 

@@ -1,4 +1,4 @@
-// voidspan: one program, subcommands design | simulate | check.
+// voidspan: one program, subcommands design | simulate | check | triaxial | calibrate | compare.
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add_check_command(app, action);
   add_triaxial_command(app, action);
   add_calibrate_command(app, action);
+  add_compare_command(app, action);
   // After the subcommands: CLI11 copies the footer into subcommands created later.
   app.footer(
       "\nCommands:\n"
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
       "      DEM drained triaxial test (REDF preparation, consolidation, shear); docs/triaxial.md\n"
       "  calibrate CONFIG.json [--out DIR] [--json] [--resume]\n"
       "      fit k_n, k_t/k_n, mu to triaxial targets (mpirun -n R voidspan calibrate ... spreads the runs)\n"
+      "  compare CONFIG.json [--out DIR] [--json] [--threads N]\n"
+      "      the analytical design and the FEM-DEM model of one case side by side; docs/compare.md\n"
       "Configs are strict JSON: unknown keys, wrong types and out-of-range values are reported\n"
       "together, each with its JSON pointer. See README.md and docs/config-design.md.\n"
       "Exit codes: 0 success, 1 runtime failure, 2 invalid input, 3 calibration targets not met.");

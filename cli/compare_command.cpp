@@ -1,0 +1,202 @@
+// `voidspan compare CFG.json [--out DIR] [--json] [--threads N]`: the analytical design
+// and the FEM-DEM model of one case, side by side (docs/compare.md).
+//
+// Order: read and derive everything (input errors leave no files), write the two
+// derived documents, run the design, run the staged scene (its own outputs go to
+// DIR/simulation), extract, compare, then write the comparison's files atomically.
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "commands.h"
+#include "compare_config.h"
+#include "compare_output.h"
+#include "compare_run.h"
+#include "dem_fem/def/errors.h"
+#include "design_config.h"
+#include "design_output.h"
+#include "output_files.h"
+#include "plot_writer.h"
+#include "profile_writer.h"
+#include "scene_config.h"
+#include "simulate_observer.h"
+
+namespace voidspan::cli {
+namespace {
+
+namespace fs = std::filesystem;
+namespace an = voidspan::analytical;
+
+struct CompareOptions {
+  std::string config;
+  std::string out;
+  bool json = false;
+  int threads = 0;
+};
+
+std::string dump(const Json& j) { return j.dump(2) + "\n"; }
+
+/// Fill height and porosity as deposited: the mean over bins along x of the highest
+/// cluster centre plus a quarter of the mean diameter, above the sheet's upper face.
+void deposited_fill(const dem::Simulation& sim, const CompareCase& c, double sheet_top, NumericalExtras& x) {
+  const dem::ClusterView cl = dem::clusters(sim);
+  const auto bins = static_cast<std::size_t>(std::max(1.0, std::floor(c.length_m / c.profile_bin_m)));
+  std::vector<double> top(bins, -1e300);
+  double solid = 0;
+  for (std::size_t k = 0; k < cl.size(); ++k) {
+    const auto b = std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, cl.x[k] / c.length_m * static_cast<double>(bins))));
+    top[b] = std::max(top[b], cl.z[k]);
+    solid += cl.mass[k] / c.grain_density_kg_per_m3;
+  }
+  double sum = 0, n = 0;
+  for (double t : top)
+    if (t > -1e299) sum += t, n += 1;
+  const double d_mean = 0.5 * (c.diameter_min_m + c.diameter_max_m);
+  x.fill_height_m = n > 0 ? sum / n + 0.25 * d_mean - sheet_top : std::nan("");
+  x.porosity = 1.0 - solid / (c.length_m * c.width_m * x.fill_height_m);
+}
+
+int run_compare(const CompareOptions& o) {
+  CompareConfig cfg = read_compare_config(load_json_file(o.config), o.config);
+  if (o.threads > 0) {
+    cfg.threads = o.threads;
+    cfg.scene_doc["threads"] = o.threads;
+  }
+  const std::string out = fs::absolute(o.out.empty() ? fs::path(o.config).stem().string() + "_out" : o.out)
+                              .lexically_normal()
+                              .string();
+  const DesignConfig dcfg = read_design_config(cfg.design_doc, (fs::path(out) / "design_input.json").string());
+  const std::string scene_path = (fs::path(out) / "scene.json").string();
+  SceneConfig scfg = read_scene_config(cfg.scene_doc, scene_path);
+  dem::Simulation sim = build_scene(scfg.def, scene_path);
+
+  // The derived documents first: a failed run still leaves what it ran.
+  fs::create_directories(out);
+  write_file_atomic(fs::path(out) / "design_input.json", dump(cfg.design_doc));
+  write_file_atomic(fs::path(out) / "scene.json", dump(cfg.scene_doc));
+
+  std::vector<an::DesignResult> results;
+  for (const auto& in : dcfg.runs) {
+    try {
+      results.push_back(an::run_design(in));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("the ") + an::to_string(in.method) + " design rejected the input: " + e.what());
+    }
+  }
+  const Json analytical = design_document_json(dcfg, results);
+  const Json primary = design_result_json(results.front());
+
+  const dem::SceneDef& def = scfg.def;
+  fs::create_directories(def.output.directory);
+  SimulateObserver observer(def, def.output.directory, 0, isatty(STDERR_FILENO) == 1 && !o.json);
+  CompareRun run;
+  try {
+    run = run_compare_stages(sim, def, cfg.c.collapse_stage, 0, observer);
+  } catch (const dem::SimulationFailure& e) {
+    std::cerr << "voidspan: simulation failed: " << e.what() << '\n';
+    try {
+      std::cerr << "voidspan: " << observer.write_last_good(sim) << '\n';
+    } catch (const std::exception& w) {
+      std::cerr << "voidspan: could not write the last good state: " << w.what() << '\n';
+    }
+    return kExitRuntime;
+  } catch (const dem::SceneError& e) {
+    throw InputError(scene_path + ": " + e.what());
+  }
+
+  // Extraction.
+  const CompareCase& c = cfg.c;
+  const dem::SheetOutput sheet = dem::sheets(sim);
+  SheetProfileSpec spec{c.sheet_left_m, c.width_m, c.profile_bin_m, c.fibre_orientations_deg};
+  const SheetProfile profile = extract_sheet_profile(sheet, dem::contacts(sim), spec, run.sheet_reference);
+  NumericalExtras x;
+  x.surface_settlement_m = surface_settlement(run.fill_reference, body_positions(sim, 0), c.cavity_centre_m(),
+                                              0.5 * c.profile_bin_m, c.diameter_max_m);
+  x.expansion_coefficient = std::nan("");
+  x.expansion_note = "the Delaunay volumetric strain is not merged yet";
+  deposited_fill(sim, c, 0.0, x);
+  x.dt_s = dem::time_step_s(sim);
+  x.sheet_mass_scaling = sheet.mass_scaling.empty() ? 1.0 : sheet.mass_scaling.front();
+  x.particles = dem::particles(sim).size();
+  x.clusters = dem::clusters(sim).size();
+  const Json numerical = numerical_json(c, profile, run, x);
+  const Json differences = differences_json(primary, numerical);
+  Json doc = Json::object();
+  doc["analytical"] = analytical;
+  doc["numerical"] = numerical;
+  doc["differences"] = differences;
+  doc["differences_method"] = an::to_string(results.front().method);
+  doc["warnings"] = run.warnings;
+
+  // Files.
+  OutputSet files;
+  files.add("result.json", dump(doc));
+  files.add("resolved_config.json", dump(cfg.resolved));
+  files.add("sheet_profile.csv", sheet_profile_csv(c, profile));
+  files.add("profile_numerical.csv", numerical_profile_csv(c, profile));
+  std::vector<ProfileSeries> series = {{"profile_numerical.csv", "FEM-DEM"}};
+  for (const auto& r : results) {
+    if (r.profile.x_m.empty()) continue;
+    const std::string name = std::string("profile_") + an::to_string(r.method) + ".csv";
+    files.add(name, profile_csv(r.profile));
+    series.push_back({name, an::to_string(r.method)});
+  }
+  std::vector<PlotJob> plots = {profile_plot_job("compare_profiles", series,
+                                                 (c.title.empty() ? std::string() : c.title + ": ") + "analytical and FEM-DEM",
+                                                 c.cavity_width_m)};
+  for (auto& p : stress_plot_jobs(c, profile, results.front())) plots.push_back(std::move(p));
+  for (const auto& p : plots) files.add(p.script_name, p.script);
+  std::vector<std::string> names = {"design_input.json", "scene.json", "simulation/"};
+  for (const auto& n : files.names()) names.push_back(n);
+  names.emplace_back("report.md");
+  for (const auto& p : plots) names.insert(names.end(), p.outputs.begin(), p.outputs.end());
+  files.add("report.md", compare_report_md(cfg, o.config, primary, numerical, differences, names));
+  files.write(out);
+  std::vector<std::string> warnings = run_plot_jobs(out, plots);
+  warnings.insert(warnings.end(), run.warnings.begin(), run.warnings.end());
+
+  if (o.json) {
+    std::cout << dump(doc);
+  } else {
+    std::cout << "voidspan compare: " << (c.title.empty() ? o.config : c.title) << "\n";
+    for (auto it = differences.begin(); it != differences.end(); ++it)
+      std::cout << "  " << it.key() << ": analytical " << (*it)["analytical"].dump() << ", numerical "
+                << (*it)["numerical"].dump() << "\n";
+    std::cout << "outputs in " << out << '\n';
+  }
+  for (const auto& w : warnings) std::cerr << "voidspan: warning: " << w << '\n';
+  return kExitOk;
+}
+
+constexpr const char* kCompareHelp = R"(
+The config (JSON, "kind": "compare"; docs/compare.md lists every key):
+  geometry {length_m, width_m, fill_height_m, wall_friction_angle_deg, sheet_start_m, sheet_length_m,
+            cavity {shape strip|circular, width_m, left_edge_m | centre_m}}
+  fill {porosity, unit_weight_kN_per_m3 | grain_density_kg_per_m3, friction_angle_deg, expansion_coefficient}
+  sheet {fibres[] {count|orientations_deg, stiffness_kN_per_m, in_design_stiffness}, thickness_m, ...}
+  interfaces {upper/lower_friction_angle_deg, mobilisation_displacement_m, E_ti_N_per_m3}
+  anchorage {left_end, right_end: free|fixed}; subsoil {modulus_Pa, thickness_m, sphere_diameter_m}
+  analytical {method, arching, options, checks}     (the design config's keys)
+  numerical {particles, micro_parameters, stages (deposition, equilibrium, collapse), ...}
+Outputs of --out DIR: design_input.json, scene.json (rerun alone with voidspan design /
+simulate), simulation/ (the scene's outputs), result.json, sheet_profile.csv, profile_*.csv,
+compare_*.gp/.svg/.png, report.md.
+Exit codes: 0 success, 1 runtime failure (e.g. a stage criterion not met), 2 invalid input.)";
+
+}  // namespace
+
+void add_compare_command(CLI::App& app, Action& action) {
+  auto* cmd = app.add_subcommand("compare", "Analytical design and FEM-DEM model of one case, side by side");
+  static CompareOptions o;
+  cmd->add_option("CONFIG", o.config, "JSON compare config")->required();
+  cmd->add_option("--out", o.out, "output directory (default ./<config stem>_out)")->type_name("DIR");
+  cmd->add_flag("--json", o.json, "print one JSON object {analytical, numerical, differences}");
+  cmd->add_option("--threads", o.threads, "threads of the FEM-DEM run (overrides numerical.threads)")
+      ->check(CLI::PositiveNumber);
+  cmd->footer(kCompareHelp);
+  cmd->callback([&action] { action = [] { return run_compare(o); }; });
+}
+
+}  // namespace voidspan::cli
