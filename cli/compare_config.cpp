@@ -444,7 +444,11 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   const double e = thickness;
   const double gap = 0.05 * D;  // subsoil spheres clear of the frictional walls
   const auto lattice_count = [&](double extent) { return std::max<long long>(1, static_cast<long long>(std::floor((extent - 2 * gap) / D))); };
-  const long long nx = lattice_count(c.length_m), ny = lattice_count(c.width_m);
+  // Along x the columns are placed so that the cavity's left edge falls midway between
+  // two of them (no sphere centre on the edge of the removal region).
+  const double x0 = c.cavity_left_m - 0.5 * D - std::floor((c.cavity_left_m - D - gap) / D) * D;
+  const long long nx = std::max<long long>(1, static_cast<long long>(std::floor((c.length_m - gap - (x0 - 0.5 * D)) / D)));
+  const long long ny = lattice_count(c.width_m);
   const double z_sub = -(0.5 * D + 0.5 * e + 1e-7 * D);
   Json& sc = cfg.scene_doc;
   sc["kind"] = "scene";
@@ -458,7 +462,6 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
        {"tangential_stiffness_N_per_m", c.k_t}, {"friction_coefficient", std::tan(c.lower_friction_deg * kDegToRad)}},
       {{"name", "wall"}, {"density_kg_per_m3", c.grain_density_kg_per_m3}, {"normal_stiffness_N_per_m", c.k_n},
        {"tangential_stiffness_N_per_m", c.k_t}, {"friction_coefficient", mu_wall}}});
-  const double x0 = 0.5 * (c.length_m - static_cast<double>(nx) * D) + 0.5 * D;
   const double y0 = 0.5 * (c.width_m - static_cast<double>(ny) * D) + 0.5 * D;
   const double dz = 0.01 * c.diameter_min_m;
   sc["sources"] = Json::array({

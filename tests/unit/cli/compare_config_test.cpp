@@ -1,0 +1,141 @@
+// The compare config: the derived design input against the design example of the same
+// case, the particle model of decision 1, the derived scene's geometry, and bad input
+// naming the field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "compare_config.h"
+#include "design_config.h"
+
+namespace voidspan::cli {
+namespace {
+
+Json example(const std::string& name) { return load_json_file(std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/" + name); }
+
+/// The scene reader is run on the derived scene only where the engine has stages.
+CompareConfig derive(const Json& doc) { return read_compare_config(doc, "test.json", /*validate_scene=*/false); }
+
+std::string errors_of(const Json& doc) {
+  try {
+    derive(doc);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return {};
+}
+
+TEST(CompareConfig, DesignInputIsThePaperDesignExampleWhereTheyDescribeTheSameCase) {
+  const CompareConfig cfg = derive(example("paper_sinkhole_compare.json"));
+  Json derived = read_design_config(cfg.design_doc, "derived").resolved;
+  Json paper = read_design_config(example("paper_sinkhole_design.json"), "paper").resolved;
+  // The paper's analytical case anchors 3 m on the left; the model has 2 m (free end).
+  EXPECT_DOUBLE_EQ(derived["anchorage"]["left_length_m"].get<double>(), 2.0);
+  EXPECT_TRUE(derived["anchorage"]["right_length_m"].is_null());  // the fixed end: infinite
+  for (Json* j : {&derived, &paper}) {
+    j->erase("title");
+    (*j)["anchorage"].erase("left_length_m");
+  }
+  // gamma goes through rho_s = gamma / ((1 - n) g) and back: equal to round-off.
+  EXPECT_NEAR(derived["fill"]["unit_weight_kN_per_m3"].get<double>(), 17.0, 1e-12);
+  derived["fill"]["unit_weight_kN_per_m3"] = 17.0;
+  EXPECT_EQ(derived.dump(2), paper.dump(2));
+}
+
+TEST(CompareConfig, ScaledClustersFillTheLayerAtThePorosity) {
+  const CompareConfig cfg = derive(example("paper_sinkhole_compare.json"));
+  const CompareCase& c = cfg.c;
+  EXPECT_EQ(c.cluster_count, 10000);
+  EXPECT_NEAR(c.diameter_max_m / c.diameter_min_m, 1.333, 1e-12);
+  // N mean V = (1 - n) L W H, the union volume 2.25 pi R^3 (decision 2).
+  const double solid = 10000 * mean_cluster_volume_m3(c.diameter_min_m, c.diameter_max_m);
+  EXPECT_NEAR(solid, (1 - 0.342) * 10.0 * 0.5 * 0.5, 1e-12);
+  EXPECT_GT(c.diameter_min_m, 0.048);  // decision 1: D about 0.05-0.067 m (0.0486-0.0648 here)
+  EXPECT_LT(c.diameter_max_m, 0.068);
+  EXPECT_NEAR(cluster_volume_m3(2.0), 2.25 * std::numbers::pi, 1e-12);
+  // J of the design: the yarns only; the sheet along x: 25 + 1100 kN/m (decision 3).
+  EXPECT_NEAR(c.design_stiffness_N_per_m, 1.1e6, 1e-6);
+  EXPECT_NEAR(c.sheet_plane_strain_stiffness_N_per_m, 1.125e6, 1e-6);
+  ASSERT_EQ(c.fibre_orientations_deg.size(), 9u);
+  EXPECT_DOUBLE_EQ(c.fibre_orientations_deg[8], 0.0);
+}
+
+TEST(CompareConfig, GradationGivesTheCount) {
+  Json doc = example("paper_sinkhole_compare.json");
+  doc["numerical"]["particles"] = {{"diameter_min_m", 0.02}, {"diameter_max_m", 0.04}};
+  const CompareCase c = derive(doc).c;
+  const double expected = (1 - 0.342) * 2.5 / mean_cluster_volume_m3(0.02, 0.04);
+  EXPECT_EQ(c.cluster_count, std::llround(expected));
+  EXPECT_GT(c.cluster_count, 55000);  // physics.md decision 1: about 60,000
+  EXPECT_FALSE(c.scaled_particles);
+}
+
+TEST(CompareConfig, SceneHasTheSubsoilUnderTheSheetAndTheCavityRegion) {
+  const CompareConfig cfg = derive(example("paper_sinkhole_compare.json"));
+  const Json& s = cfg.scene_doc;
+  const Json& sub = s["sources"][0];
+  EXPECT_EQ(sub["mobility"], "vertical_only");
+  EXPECT_DOUBLE_EQ(sub["elastic_support"]["modulus_Pa"].get<double>(), 2.5e8);
+  // 248 x 12 spheres of 0.04 m, clear of the walls, their tops on the sheet's lower face.
+  EXPECT_EQ(sub["counts"], Json({248, 12, 1}));
+  const double x0 = sub["origin_m"][0].get<double>(), z0 = sub["origin_m"][2].get<double>();
+  EXPECT_GT(x0 - 0.02, 0.0);
+  EXPECT_LT(x0 + 0.04 * 247 + 0.02, 10.0);
+  EXPECT_NEAR(z0 + 0.02, -0.0025, 1e-8);
+  // The removal box spans the cavity and no column centre sits on its edges.
+  const Json& region = s["stages"][2]["actions"][0]["region"];
+  EXPECT_DOUBLE_EQ(region["min_m"][0].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(region["max_m"][0].get<double>(), 4.0);
+  double nearest = 1e9;  // the cavity's edges fall midway between two columns
+  for (int i = 0; i < 248; ++i) nearest = std::min({nearest, std::abs(x0 + 0.04 * i - 2.0), std::abs(x0 + 0.04 * i - 4.0)});
+  EXPECT_NEAR(nearest, 0.02, 1e-9);
+  EXPECT_EQ(s["stages"][2]["reference_positions"], true);
+  EXPECT_EQ(s["sheets"][0]["supports"].size(), 2u);  // plane strain, right end fixed
+  EXPECT_EQ(s["sheets"][0]["supports"][1]["edge"], "xmax");
+  EXPECT_DOUBLE_EQ(s["sheets"][0]["fibres"][1]["strain_at_break"].get<double>(), 0.12);
+}
+
+TEST(CompareConfig, BadInputNamesTheField) {
+  const Json base = example("paper_sinkhole_compare.json");
+  Json doc = base;
+  doc["geometry"]["cavity"]["left_edge_m"] = 9.0;  // 9..11 m in a 10 m box
+  EXPECT_NE(errors_of(doc).find("/geometry/cavity/left_edge_m: the cavity [9, 11] m must lie inside the box [0, 10] m"),
+            std::string::npos)
+      << errors_of(doc);
+  doc = base;
+  doc["geometry"]["sheet_start_m"] = 3.0;  // the sheet 3..13 m: outside the box, the cavity off the sheet
+  doc["geometry"]["sheet_length_m"] = 7.0;
+  EXPECT_NE(errors_of(doc).find("/geometry/cavity/left_edge_m: the cavity [2, 4] m must lie on the sheet [3, 10] m"),
+            std::string::npos)
+      << errors_of(doc);
+  doc = base;
+  doc["geometry"]["sheet_length_m"] = 1.5;
+  EXPECT_NE(errors_of(doc).find("/geometry/sheet_length_m: the sheet (1.5 m) must be longer than the cavity (2 m)"),
+            std::string::npos)
+      << errors_of(doc);
+  doc = base;
+  doc["geometry"]["sheet_length_m"] = 12.0;
+  EXPECT_NE(errors_of(doc).find("/geometry/sheet_length_m: the sheet [0, 12] m must lie inside the box [0, 10] m"),
+            std::string::npos)
+      << errors_of(doc);
+  doc = base;
+  doc["numerical"]["deposition"]["frictoin_coefficient"] = 0.1;
+  EXPECT_NE(errors_of(doc).find("/numerical/deposition/frictoin_coefficient: unknown key (did you mean \"friction_coefficient\"?)"),
+            std::string::npos)
+      << errors_of(doc);
+  doc = base;
+  doc["fill"]["grain_density_kg_per_m3"] = 2650;  // with unit_weight_kN_per_m3 too
+  EXPECT_NE(errors_of(doc).find("/fill: must give exactly one of unit_weight_kN_per_m3"), std::string::npos) << errors_of(doc);
+  doc = base;
+  doc["analytical"]["options"]["edge_friction"] = "lowr";  // the design reader's message, at the compare field
+  EXPECT_NE(errors_of(doc).find("/analytical/options/edge_friction (design_input.json/options/edge_friction)"),
+            std::string::npos)
+      << errors_of(doc);
+  doc = base;
+  doc["numerical"]["micro_parameters"].erase("source");
+  EXPECT_NE(errors_of(doc).find("/numerical/micro_parameters/source: is required"), std::string::npos) << errors_of(doc);
+}
+
+}  // namespace
+}  // namespace voidspan::cli
