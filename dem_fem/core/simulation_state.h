@@ -14,6 +14,8 @@
 #include "dem_fem/store/neighbor_state.h"
 #include "dem_fem/store/particle_store.h"
 #include "dem_fem/store/sphere_force_inbox.h"
+#include "dem_fem/store/stage_store.h"
+#include "dem_fem/store/support_store.h"
 #include "dem_fem/def/scene_def.h"
 #include "dem_fem/core/sphere_pipeline.h"
 #include "dem_fem/core/state_registry.h"
@@ -106,6 +108,10 @@ struct SimulationState {
   /// The stores' checkpoint sections and sphere-keyed remaps (core/state_registry.h).
   std::vector<StateSection> sections;
   std::vector<SphereKeyedStore> sphere_keyed;
+  /// The elastic supports (empty without: then no support stage runs).
+  SupportStore support;
+  /// The staged run's state (used only by scenes with stages).
+  StageStore staging;
   /// The scene's sheets; null without (then nothing of the sheet runs).
   std::unique_ptr<SheetSystem, SheetSystemDeleter> sheets;
   /// Adds the sheets' terms to a ledger (set by build_sheet_system; diagnostics/ may

@@ -52,6 +52,17 @@ enum class Mobility {
   fixed           ///< does not move at all
 };
 
+/// A vertical linear spring under each sphere of a source, to the sphere's initial
+/// height: F_z = -k_s (z - z_0), k_s = modulus * area / thickness (fem-dem §3.8: the
+/// constrained modulus of a 1-D soil column of height `thickness` under the sphere's
+/// tributary area). Only for vertical_only spheres (the paper's subsoil).
+struct ElasticSupportDef {
+  double modulus_Pa = kNotSet;        ///< E > 0 (constrained modulus of the subsoil)
+  double thickness_m = kNotSet;       ///< H > 0 (height of the column)
+  /// A_trib > 0; absent = spacing_m^2 of a lattice source (required for other kinds).
+  std::optional<double> tributary_area_m2;
+};
+
 /// Shape of a rigid cluster in its body frame: member sphere offsets and radii,
 /// expressed for a cluster of nominal size 1 (diameter of the member spheres = 1
 /// when scale = D). Default: two spheres of radius R with centre distance d = R
@@ -99,6 +110,9 @@ struct ParticleSourceDef {
     Vec3d axis{0, 0, 1};  ///< cluster body z-axis direction in the world frame
   };
   std::vector<Item> items;
+
+  /// Each sphere of the source on its own vertical spring (mobility vertical_only).
+  std::optional<ElasticSupportDef> elastic_support;
 };
 
 /// How a wall moves (fem-dem §3.6). The wall stage that moves walls exists when any
@@ -140,11 +154,55 @@ struct WallDef {
   std::array<WallControlDef, 6> face_control{};
 };
 
+/// "At rest": every limit given holds at `hold_checks` consecutive checks, one every
+/// `check_every_steps` steps. An absent limit is not checked.
+struct RestDef {
+  std::optional<double> unbalanced_force_ratio;      ///< below this (and contacts exist)
+  std::optional<double> max_particle_speed_m_per_s;  ///< every sphere's |v| below this
+  std::optional<double> max_sheet_speed_m_per_s;     ///< every sheet node's |v| below this
+  std::int64_t check_every_steps = 100;
+  std::int64_t hold_checks = 3;
+};
+
 struct RunDef {
   std::optional<std::int64_t> steps;               ///< run length in steps, or
   std::optional<double> time_s;                    ///< in simulated time, or
-  std::optional<double> unbalanced_force_ratio;    ///< until the ratio falls below this
-  std::int64_t max_steps = 10'000'000;             ///< guard for the ratio criterion
+  std::optional<double> unbalanced_force_ratio;    ///< until the ratio falls below this, or
+  std::optional<RestDef> rest;                     ///< until the scene is at rest
+  std::int64_t max_steps = 10'000'000;             ///< guard for the ratio and rest criteria
+};
+
+/// A region of space for stage actions (a sphere is in it when its centre is).
+struct RegionDef {
+  enum class Kind { box, vertical_cylinder };
+  Kind kind = Kind::box;
+  Vec3d min = kNotSet3, max = kNotSet3;  ///< box: [min, max]
+  std::array<double, 2> centre{kNotSet, kNotSet};  ///< vertical_cylinder: axis (x, y)
+  double radius_m = kNotSet;                       ///< vertical_cylinder: > 0
+  bool contains(double x, double y, double z) const {
+    if (kind == Kind::box)
+      return x >= min[0] && x <= max[0] && y >= min[1] && y <= max[1] && z >= min[2] && z <= max[2];
+    const double dx = x - centre[0], dy = y - centre[1];
+    return dx * dx + dy * dy <= radius_m * radius_m;
+  }
+};
+
+/// What a stage does at its start, before its run (in order).
+struct StageActionDef {
+  enum class Kind { remove_particles, set_friction };
+  Kind kind = Kind::remove_particles;
+  RegionDef region;              ///< remove_particles
+  std::optional<std::string> material;  ///< remove_particles: only this material (filter); set_friction: required
+  double friction_coefficient = kNotSet;  ///< set_friction
+};
+
+/// One stage of a staged scene (docs/config-scene.md "stages").
+struct StageDef {
+  std::string name;  ///< unique, [a-z0-9_]+ (names the stage checkpoint)
+  std::vector<StageActionDef> actions;
+  std::optional<double> local_alpha;  ///< local damping from this stage on
+  bool reference_positions = false;   ///< displacements are measured from this stage's start
+  RunDef run;
 };
 
 struct TimeStepDef {
@@ -199,6 +257,10 @@ struct SceneDef {
   OutputDef output;
   int threads = 1;
   std::optional<std::string> restart_from;  ///< checkpoint file to resume from
+  /// Staged run (run_stages): replaces `run`; empty = the single `run`.
+  std::vector<StageDef> stages;
+  /// With restart_from: the stage to start at (its actions applied); empty = the first.
+  std::optional<std::string> start_stage;
   std::vector<std::shared_ptr<const SheetSceneDef>> sheets;  ///< fibre-membrane sheets (may be empty)
 };
 

@@ -159,6 +159,20 @@ void check_list(const ParticleSourceDef& s, const std::string& f, FieldProblems&
   }
 }
 
+void check_support(const ParticleSourceDef& s, const std::string& f, FieldProblems& p) {
+  const ElasticSupportDef& e = *s.elastic_support;
+  const std::string g = f + "/elastic_support";
+  if (s.mobility != Mobility::vertical_only || s.clusters)
+    p.add(g, "needs spheres with \"mobility\": \"vertical_only\" (the support is a vertical spring; a sphere that "
+             "moves sideways or rotates would slide off it); set /sources/*/mobility or remove elastic_support");
+  p.number(g + "/modulus_Pa", e.modulus_Pa, NumberRule::positive(), "Pa");
+  p.number(g + "/thickness_m", e.thickness_m, NumberRule::positive(), "m");
+  if (e.tributary_area_m2) p.number(g + "/tributary_area_m2", *e.tributary_area_m2, NumberRule::positive(), "m2");
+  else if (s.kind != ParticleSourceDef::Kind::lattice)
+    p.add(g + "/tributary_area_m2", "is required for a source that is not a lattice (a lattice's default is "
+                                    "spacing_m^2): the soil area each sphere carries, in m2");
+}
+
 void check_sources(const SceneDef& def, FieldProblems& p) {
   const auto names = material_names(def);
   for (std::size_t k = 0; k < def.sources.size(); ++k) {
@@ -177,6 +191,7 @@ void check_sources(const SceneDef& def, FieldProblems& p) {
       case Kind::lattice: check_lattice(s, f, shape, p); break;
       case Kind::list: check_list(s, f, p); break;
     }
+    if (s.elastic_support) check_support(s, f, p);
   }
 }
 
@@ -217,6 +232,8 @@ void check_walls(const SceneDef& def, FieldProblems& p) {
   }
 }
 
+void check_rest_criterion(const RestDef& r, const std::string& f, FieldProblems& p);
+
 void check_run(const RunDef& run, FieldProblems& p) {
   // The config must give one criterion (the reader's rule); a C++ driver that calls
   // step() itself may give none, but two would leave it unclear which one stops.
@@ -233,7 +250,91 @@ void check_run(const RunDef& run, FieldProblems& p) {
   if (run.time_s) p.number("/run/time_s", *run.time_s, NumberRule::positive(), "s");
   if (run.unbalanced_force_ratio)
     p.number("/run/unbalanced_force_ratio", *run.unbalanced_force_ratio, NumberRule::open(0, 1), "");
+  if (run.rest) {
+    if (run.steps || run.time_s || run.unbalanced_force_ratio)
+      p.add("/run/rest", "cannot be combined with another run-length criterion; keep one");
+    check_rest_criterion(*run.rest, "/run/rest", p);
+  }
   p.number("/run/max_steps", static_cast<double>(run.max_steps), NumberRule::count(1), "");
+}
+
+void check_rest_criterion(const RestDef& r, const std::string& f, FieldProblems& p) {
+  if (!r.unbalanced_force_ratio && !r.max_particle_speed_m_per_s && !r.max_sheet_speed_m_per_s)
+    p.add(f, "must give at least one limit: \"unbalanced_force_ratio\", \"max_particle_speed_m_per_s\" or "
+             "\"max_sheet_speed_m_per_s\"");
+  if (r.unbalanced_force_ratio)
+    p.number(f + "/unbalanced_force_ratio", *r.unbalanced_force_ratio, NumberRule::open(0, 1), "");
+  if (r.max_particle_speed_m_per_s)
+    p.number(f + "/max_particle_speed_m_per_s", *r.max_particle_speed_m_per_s, NumberRule::positive(), "m/s");
+  if (r.max_sheet_speed_m_per_s)
+    p.number(f + "/max_sheet_speed_m_per_s", *r.max_sheet_speed_m_per_s, NumberRule::positive(), "m/s");
+  p.number(f + "/check_every_steps", static_cast<double>(r.check_every_steps), NumberRule::count(1), "steps");
+  p.number(f + "/hold_checks", static_cast<double>(r.hold_checks), NumberRule::count(1), "");
+}
+
+void check_region(const RegionDef& r, const std::string& f, FieldProblems& p) {
+  if (r.kind == RegionDef::Kind::box) {
+    p.box(f + "/min_m", f + "/max_m", r.min, r.max, "m");
+    return;
+  }
+  p.number(f + "/centre_m/0", r.centre[0], NumberRule::any(), "m");
+  p.number(f + "/centre_m/1", r.centre[1], NumberRule::any(), "m");
+  p.number(f + "/radius_m", r.radius_m, NumberRule::positive(), "m");
+}
+
+/// Whether the name is [a-z0-9_]+ (it names a file: stage_<name>.checkpoint).
+bool stage_name_ok(const std::string& n) {
+  if (n.empty()) return false;
+  for (char c : n)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return true;
+}
+
+void check_stages(const SceneDef& def, FieldProblems& p) {
+  const auto names = material_names(def);
+  if (!def.stages.empty() && (def.run.steps || def.run.time_s || def.run.unbalanced_force_ratio || def.run.rest))
+    p.add("/stages", "and /run are both given: a staged scene gives each stage its own \"run\"; remove /run");
+  std::vector<std::pair<std::string, std::string>> seen;
+  std::vector<std::string> stage_names;
+  for (std::size_t k = 0; k < def.stages.size(); ++k) {
+    const StageDef& st = def.stages[k];
+    const std::string f = "/stages/" + std::to_string(k);
+    if (!stage_name_ok(st.name))
+      p.add(f + "/name", "must be a non-empty name of lower-case letters, digits and _ (it names the file "
+                         "stage_<name>.checkpoint), got \"" + st.name + "\"");
+    else p.unique_name(f + "/name", st.name, "stage", seen);
+    stage_names.push_back(st.name);
+    if (st.local_alpha) p.number(f + "/damping/local_alpha", *st.local_alpha, NumberRule::right_open(0, 1), "");
+    for (std::size_t a = 0; a < st.actions.size(); ++a) {
+      const StageActionDef& act = st.actions[a];
+      const std::string fa = f + "/actions/" + std::to_string(a);
+      if (act.kind == StageActionDef::Kind::remove_particles) {
+        check_region(act.region, fa + "/region", p);
+        if (act.material) p.name_in(fa + "/material", *act.material, names, "material", "/materials");
+      } else {
+        if (!act.material) p.add(fa + "/material", "is required: the material whose friction coefficient is set");
+        else p.name_in(fa + "/material", *act.material, names, "material", "/materials");
+        p.number(fa + "/friction_coefficient", act.friction_coefficient, NumberRule::non_negative(), "");
+      }
+    }
+    const RunDef& r = st.run;
+    const int given = (r.steps ? 1 : 0) + (r.time_s ? 1 : 0) + (r.unbalanced_force_ratio ? 1 : 0) + (r.rest ? 1 : 0);
+    if (given != 1)
+      p.add(f + "/run", "must give exactly one criterion: \"steps\", \"time_s\", \"unbalanced_force_ratio\" or "
+                        "\"rest\", got " + std::to_string(given));
+    if (r.steps) p.number(f + "/run/steps", static_cast<double>(*r.steps), NumberRule::count(0), "");
+    if (r.time_s) p.number(f + "/run/time_s", *r.time_s, NumberRule::positive(), "s");
+    if (r.unbalanced_force_ratio)
+      p.number(f + "/run/unbalanced_force_ratio", *r.unbalanced_force_ratio, NumberRule::open(0, 1), "");
+    if (r.rest) check_rest_criterion(*r.rest, f + "/run/rest", p);
+    p.number(f + "/run/max_steps", static_cast<double>(r.max_steps), NumberRule::count(1), "");
+  }
+  if (def.start_stage) {
+    if (def.stages.empty()) p.add("/start_stage", "needs /stages (it names the stage a restart starts at)");
+    else if (!def.restart_from)
+      p.add("/start_stage", "needs /restart_from (the checkpoint of the stages before it, e.g. stage_<name>.checkpoint)");
+    else p.name_in("/start_stage", *def.start_stage, stage_names, "stage", "/stages");
+  }
 }
 
 void check_rest(const SceneDef& def, FieldProblems& p) {
@@ -268,6 +369,7 @@ std::vector<FieldProblem> scene_problems(const SceneDef& def) {
   check_sources(def, p);
   check_walls(def, p);
   check_rest(def, p);
+  check_stages(def, p);
   return p.all();
 }
 

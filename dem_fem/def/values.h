@@ -31,6 +31,11 @@ struct EnergyLedger {
   double work_sheet_loads = 0.0;        ///< gravity, loads and supports on the sheet, cumulative
   double sheet_contact_elastic = 0.0;   ///< particle-sheet contact springs now
   double sheet_contact_friction = 0.0;  ///< particle-sheet Coulomb slip + released springs, cumulative
+  /// Elastic supports of spheres (0 without): spring energy now.
+  double support_elastic = 0.0;
+  /// Stored energy (kinetic + elastic) carried away by particles removed by a stage
+  /// action (remove_particles), cumulative; counted with the dissipation.
+  double removed_energy = 0.0;
   double initial_kinetic = 0.0;        ///< kinetic + ... at step 0 of the run
   double initial_elastic = 0.0;
   double kinetic() const { return kinetic_translational + kinetic_rotational; }

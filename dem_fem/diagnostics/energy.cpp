@@ -5,6 +5,7 @@
 #include "dem_fem/model/cundall_strack.h"
 #include "dem_fem/contacts/spring_lag.h"
 #include "dem_fem/core/simulation_state.h"
+#include "dem_fem/support/elastic_support.h"
 
 namespace voidspan::dem {
 
@@ -126,6 +127,11 @@ EnergyLedger compute_ledger(const SimulationState& s) {
   L.work_walls = s.energy.walls;
   L.work_size_change = s.energy.size_change;
   L.contact_time_centring = s.energy.centring + (s.ledger ? pending_spring_lag(s) : 0.0);
+  if (s.support.size() > 0) {  // exactly the old sums without supports
+    L.support_elastic = support_elastic_energy(s);
+    if (s.ledger) L.contact_time_centring += support_centring(s);
+  }
+  L.removed_energy = s.staging.removed_energy;
   L.initial_kinetic = s.energy.initial_kinetic;
   L.initial_elastic = s.energy.initial_elastic;
   if (s.add_sheet_ledger) s.add_sheet_ledger(s, L);

@@ -77,6 +77,9 @@ TimeStepEstimate estimate_critical_time_step(const SimulationState& s) {
     add_contact(s, K, i, n, c, s.materials.get(static_cast<std::size_t>(s.walls.material[w]), static_cast<std::size_t>(p.material[i])));
   }
 
+  // An elastic support adds its k_s to the sphere's vertical stiffness.
+  for (std::size_t k = 0; k < s.support.size(); ++k) K[s.support.sphere[k]].k[2] += s.support.k[k];
+
   TimeStepEstimate est;
   double best = std::numeric_limits<double>::infinity();
   auto consider = [&](double inertia, double k, std::int64_t id, bool cluster, std::int32_t mat, const char* dof) {
@@ -123,6 +126,10 @@ double default_time_step(const SimulationState& s, double safety) {
   const ParticleStore& p = s.p;
   for (std::size_t i = 0; i < s.ranges.spheres_end(); ++i)
     if (p.inv_mass[i] > 0) t = std::min(t, std::sqrt(1.0 / (p.inv_mass[i] * kmax)));
+  for (std::size_t k = 0; k < s.support.size(); ++k) {  // a supported sphere: contact + support
+    const std::uint32_t i = s.support.sphere[k];
+    if (p.inv_mass[i] > 0) t = std::min(t, std::sqrt(1.0 / (p.inv_mass[i] * (kmax + s.support.k[k]))));
+  }
   const ClusterStore& cs = s.clusters;
   for (std::size_t c = 0; c < cs.size(); ++c) {
     t = std::min(t, std::sqrt(cs.mass[c] / kmax));

@@ -21,6 +21,7 @@
 #include "dem_fem/neighbors/verlet_build.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/scene/particle_sources.h"
+#include "dem_fem/support/elastic_support.h"
 #include "dem_fem/scene/simulation.h"
 #include "dem_fem/core/simulation_state.h"
 #include "dem_fem/core/sphere_pipeline.h"
@@ -158,6 +159,19 @@ void fill_stores(SimulationState& s, const std::vector<BodySpec>& bodies, const 
   s.ranges.begin[SphereRanges::kCount] = s.p.size();
 }
 
+/// The source of each sphere in store order (-1 for cluster members: no support).
+std::vector<std::int32_t> sources_of_spheres(const SimulationState& s, const std::vector<BodySpec>& bodies,
+                                             const std::vector<ResolvedShape>& shapes) {
+  std::vector<std::int32_t> by_id;
+  for (const BodySpec& b : bodies) {
+    if (!b.cluster) by_id.push_back(static_cast<std::int32_t>(b.source));
+    else by_id.resize(by_id.size() + shapes[static_cast<std::size_t>(b.source)].radii.size(), -1);
+  }
+  std::vector<std::int32_t> out(s.p.size(), -1);
+  for (std::size_t i = 0; i < s.p.size(); ++i) out[i] = by_id[static_cast<std::size_t>(s.cold.id[i])];
+  return out;
+}
+
 /// The index of the material a wall names. validate_scene has already rejected unknown
 /// names; this still refuses one instead of falling back to material 0, which would give
 /// the wall another material's stiffness without a word.
@@ -264,6 +278,7 @@ void build_stages(SimulationState& s) {
   const bool spheres = s.p.size() > 0;
   if (spheres) L.add("neighbors", &refresh_neighbors_stage);
   add_sheet_contact_stage(s);  // before "spheres": it fills their inbox
+  if (spheres) add_support_stage(s);  // the same
   if (spheres) {
     const bool integrated = s.ranges.first(SphereRanges::kFree) < s.ranges.last(SphereRanges::kVertical);
     SpherePipeline phases;
@@ -380,7 +395,9 @@ Simulation build_simulation(const SceneDef& def) {
   std::vector<ResolvedShape> shapes(def.sources.size());
   for (std::size_t k = 0; k < def.sources.size(); ++k)
     if (def.sources[k].clusters) shapes[k] = resolve_shape(def.sources[k].cluster_shape);
-  fill_stores(s, generate_bodies(def, shapes), shapes);
+  const std::vector<BodySpec> bodies = generate_bodies(def, shapes);
+  fill_stores(s, bodies, shapes);
+  build_elastic_support(s, sources_of_spheres(s, bodies, shapes));
   build_walls(s);
   build_sheet_system(s, !def.restart_from);
   s.neighbors.sort_every_builds = def.neighbors.sort_every_rebuilds;

@@ -23,7 +23,7 @@ const std::map<std::string, int>& layers() {
       {"store", 2},                                                               // structure-of-arrays stores
       {"core", 3},                                                                // the state, stage list, fused sphere stage
       {"contacts", 4}, {"walls", 4},     {"neighbors", 4}, {"integrate", 4},     // kernels
-      {"clusters", 4}, {"diagnostics", 4}, {"sheet", 4},   {"coupling", 4},
+      {"clusters", 4}, {"diagnostics", 4}, {"sheet", 4},   {"coupling", 4}, {"support", 4},
       {"checkpoint", 5},                                                          // state <-> bytes
       {"scene", 6},                                                               // assembly and the public API
       {"io", 7},                                                                  // writers over the public API
