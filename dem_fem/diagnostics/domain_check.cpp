@@ -20,7 +20,8 @@ bool outside(const SimulationState& s, std::size_t i) {
   return false;
 }
 
-/// Removes the listed spheres (and whole clusters of listed members).
+}  // namespace
+
 void remove_spheres(SimulationState& s, const std::vector<std::size_t>& gone) {
   std::vector<std::uint8_t> drop(s.p.size(), 0), drop_cluster(s.clusters.size(), 0);
   for (std::size_t i : gone) {
@@ -42,8 +43,6 @@ void remove_spheres(SimulationState& s, const std::vector<std::size_t>& gone) {
       if (!drop[i]) keep[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(i));
   apply_body_order(s, keep, keep_c);
 }
-
-}  // namespace
 
 void domain_check_stage(SimulationState& s) {
   if (!s.left_domain) return;

@@ -5,10 +5,17 @@
 // sphere actually leaves.
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 namespace voidspan::dem {
 
 struct SimulationState;
 
 void domain_check_stage(SimulationState& s);
+
+/// Removes the listed spheres, and the whole clusters of listed members, from every
+/// store; their gravity potential is banked (the work of gravity stays in the ledger).
+void remove_spheres(SimulationState& s, const std::vector<std::size_t>& gone);
 
 }  // namespace voidspan::dem

@@ -23,6 +23,7 @@
 #include "dem_fem/scene/particle_sources.h"
 #include "dem_fem/support/elastic_support.h"
 #include "dem_fem/scene/simulation.h"
+#include "dem_fem/scene/stage_assembly.h"
 #include "dem_fem/core/simulation_state.h"
 #include "dem_fem/core/sphere_pipeline.h"
 #include "dem_fem/def/validate_scene.h"
@@ -270,6 +271,8 @@ void set_domain(SimulationState& s) {
   }
 }
 
+}  // namespace
+
 void build_stages(SimulationState& s) {
   StageList& L = s.stages;
   const bool has_walls = s.walls.size() > 0;
@@ -296,6 +299,8 @@ void build_stages(SimulationState& s) {
   if (has_walls && s.walls.any_movable()) L.add("walls_move", &walls_move_stage);
   if (spheres) L.add("domain", &domain_check_stage);
 }
+
+namespace {
 
 /// A given /time_step/dt_s replaces the default (or, on a restart, the checkpoint's
 /// step) once it passes the stability check.
@@ -398,6 +403,7 @@ Simulation build_simulation(const SceneDef& def) {
   const std::vector<BodySpec> bodies = generate_bodies(def, shapes);
   fill_stores(s, bodies, shapes);
   build_elastic_support(s, sources_of_spheres(s, bodies, shapes));
+  register_stage_state(s);
   build_walls(s);
   build_sheet_system(s, !def.restart_from);
   s.neighbors.sort_every_builds = def.neighbors.sort_every_rebuilds;

@@ -40,6 +40,17 @@ void pass_warnings(Simulation& sim, Observer& obs) {
   while (s.warnings_reported < s.warnings.size()) obs.on_warning(sim, s.warnings[s.warnings_reported++]);
 }
 
+/// Whether every limit of the rest criterion holds now.
+bool at_rest(const Simulation& sim, const RestDef& r) {
+  const SimulationState& s = sim.state();
+  if (r.unbalanced_force_ratio &&
+      !(compute_unbalanced_force_ratio(s) < *r.unbalanced_force_ratio && count_touching_pairs(s) > 0))
+    return false;
+  if (r.max_particle_speed_m_per_s && !(max_particle_speed(sim) < *r.max_particle_speed_m_per_s)) return false;
+  if (r.max_sheet_speed_m_per_s && !(max_sheet_node_speed(sim) < *r.max_sheet_speed_m_per_s)) return false;
+  return true;
+}
+
 }  // namespace
 
 RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
@@ -52,7 +63,7 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
   } else if (def.time_s) {
     target = start + static_cast<std::int64_t>(std::ceil(*def.time_s / s.dt - 1e-9));
     reason = StopReason::time;
-  } else if (def.unbalanced_force_ratio) {
+  } else if (def.unbalanced_force_ratio || def.rest) {
     target = start + def.max_steps;
     reason = StopReason::max_steps;
   }
@@ -61,12 +72,16 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
   std::size_t sphere_steps = 0;
   std::string snapshot;
   const bool ratio_stop = def.unbalanced_force_ratio && !def.steps && !def.time_s;
+  const bool rest_stop = def.rest && !def.steps && !def.time_s && !def.unbalanced_force_ratio;
+  const std::int64_t rest_every = rest_stop ? def.rest->check_every_steps : 1;
+  const bool rest_ratio = rest_stop && def.rest->unbalanced_force_ratio;
+  std::int64_t rest_held = 0;
   RecordContactForcesOnExit keep_recording{s};
   while (s.step < target) {
     if ((s.step - start) % kSnapshotEvery == 0) state_snapshot(sim, snapshot);
     const std::int64_t next = s.step + 1;
     s.record_contact_forces = next >= target || (ratio_stop && (next - start) % kRatioCheckEvery == 0) ||
-                           obs.needs_contact_forces(sim, next);
+                              (rest_ratio && (next - start) % rest_every == 0) || obs.needs_contact_forces(sim, next);
     try {
       step(sim);
     } catch (const NonFiniteFailure&) {
@@ -84,6 +99,13 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
         compute_unbalanced_force_ratio(s) < *def.unbalanced_force_ratio && count_touching_pairs(s) > 0) {
       reason = StopReason::unbalanced_force;
       break;
+    }
+    if (rest_stop && (s.step - start) % rest_every == 0) {
+      rest_held = at_rest(sim, *def.rest) ? rest_held + 1 : 0;
+      if (rest_held >= def.rest->hold_checks) {
+        reason = StopReason::rest;
+        break;
+      }
     }
   }
   RunSummary sum;

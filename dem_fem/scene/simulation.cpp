@@ -42,13 +42,31 @@ void step(Simulation& sim) {
 
 ParticleView particles(const Simulation& sim) {
   const ParticleStore& p = sim.state().p;
-  return ParticleView{p.x, p.y, p.z, p.vx, p.vy, p.vz, p.wx, p.wy, p.wz, p.fx, p.fy, p.fz, p.radius,
-                      sim.state().cold.id, p.cluster, p.material};
+  const StageStore& g = sim.state().staging;
+  ParticleView v{p.x, p.y, p.z, p.vx, p.vy, p.vz, p.wx, p.wy, p.wz, p.fx, p.fy, p.fz, p.radius,
+                 sim.state().cold.id, p.cluster, p.material, {}, {}, {}};
+  if (g.has_reference) {
+    v.x_ref = g.x_ref;
+    v.y_ref = g.y_ref;
+    v.z_ref = g.z_ref;
+  }
+  return v;
 }
 
 ClusterView clusters(const Simulation& sim) {
   const ClusterStore& c = sim.state().clusters;
   return ClusterView{c.x, c.y, c.z, c.vx, c.vy, c.vz, c.wx, c.wy, c.wz, c.qw, c.qx, c.qy, c.qz, c.mass, c.id};
+}
+
+const char* stop_reason_name(StopReason r) {
+  switch (r) {
+    case StopReason::steps: return "steps";
+    case StopReason::time: return "time";
+    case StopReason::unbalanced_force: return "unbalanced_force";
+    case StopReason::max_steps: return "max_steps";
+    case StopReason::rest: return "rest";
+  }
+  return "unknown";
 }
 
 const char* contact_kind_name(ContactKind k) {

@@ -34,10 +34,12 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "dem_fem/def/errors.h"
 #include "dem_fem/def/scene_def.h"
 #include "dem_fem/def/values.h"
 
@@ -89,6 +91,9 @@ struct ParticleView {
   std::span<const std::int64_t> id;    ///< stable sphere id
   std::span<const std::int32_t> cluster;   ///< index into ClusterView, or -1 for a free sphere
   std::span<const std::int32_t> material;  ///< index into SceneDef::materials
+  /// Positions at the last set_reference_positions (a stage with reference_positions);
+  /// empty before one.
+  std::span<const double> x_ref, y_ref, z_ref;
   std::size_t size() const { return x.size(); }
 };
 ParticleView particles(const Simulation& sim);
@@ -188,6 +193,22 @@ double friction(const Simulation& sim, const std::string& material);
 /// make dt unstable. (REDF, fem-dem §3.5.)
 void scale_particle_sizes(Simulation& sim, double factor);
 
+/// Removes every sphere whose centre lies in `region` (of `material` only, if given),
+/// each with its whole cluster (a cluster goes when any member is in), from the next
+/// step on; fixed spheres too. Returns the number of spheres removed (members
+/// included). The stored energy they carry away (kinetic, contacts, supports) is booked
+/// as EnergyLedger::removed_energy, so the balance holds across the removal. SceneError
+/// for an unknown material. (The trapdoor: the subsoil over the cavity, fem-dem §3.8.)
+std::int64_t remove_particles(Simulation& sim, const RegionDef& region, const std::optional<std::string>& material = {});
+/// Particle displacements are measured from the current positions from now on
+/// (ParticleView::x_ref; the particle VTU's displacement_m).
+void set_reference_positions(Simulation& sim);
+/// Cundall local damping coefficient from the next step on (stage damping).
+void set_local_damping(Simulation& sim, double alpha);
+/// Largest |v| of a moving sphere [m/s] (0 without); of a sheet node (0 without sheets).
+double max_particle_speed(const Simulation& sim);
+double max_sheet_node_speed(const Simulation& sim);
+
 EnergyLedger energies(const Simulation& sim);
 
 /// yade's unbalancedForce: mean |resultant force (incl. gravity) on free bodies| /
@@ -211,7 +232,10 @@ std::vector<StageTiming> stage_timings(const Simulation& sim);
 std::vector<std::string> stage_names(const Simulation& sim);
 std::string format_stage_table(const std::vector<StageTiming>& timings);
 
-enum class StopReason { steps, time, unbalanced_force, max_steps };
+/// `rest`: the RestDef limits held (RunDef::rest); `max_steps`: the guard stopped an
+/// unbalanced-force or rest run before its criterion was met.
+enum class StopReason { steps, time, unbalanced_force, max_steps, rest };
+const char* stop_reason_name(StopReason r);
 
 struct RunSummary {
   std::int64_t steps_run = 0;
@@ -226,6 +250,8 @@ struct RunSummary {
   std::vector<std::string> warnings;  ///< leave-domain warnings/removals, naming ids and step
 };
 
+struct StageSummary;
+
 /// Callbacks of run(). on_step is called after every completed step (cheap to ignore).
 class Observer {
  public:
@@ -238,12 +264,50 @@ class Observer {
   virtual bool needs_contact_forces(const Simulation&, std::int64_t /*step*/) const { return true; }
   virtual void on_warning(const Simulation&, const std::string& /*message*/) {}
   virtual void on_finish(const Simulation&, const RunSummary&) {}
+  /// run_stages: before a stage's actions, and after its run (the stage's summary).
+  virtual void on_stage_start(const Simulation&, const StageDef&) {}
+  virtual void on_stage_end(const Simulation&, const StageSummary&) {}
 };
 
 /// Runs until the RunDef criterion (steps, time_s, or unbalanced force ratio with
 /// max_steps as guard); with none given, runs 0 steps.
 RunSummary run(Simulation& sim, const RunDef& def, Observer& observer);
 RunSummary run(Simulation& sim, const RunDef& def);
+
+/// One stage of run_stages.
+struct StageSummary {
+  std::string name;
+  std::size_t index = 0;               ///< in SceneDef::stages
+  std::int64_t steps = 0;              ///< steps run in this stage
+  double simulated_time_s = 0.0;       ///< simulated time of this stage
+  StopReason reason = StopReason::steps;
+  bool criterion_met = true;           ///< false: the guard max_steps stopped it
+  double final_unbalanced_force_ratio = 0.0;
+  double max_particle_speed_m_per_s = 0.0;
+  double max_sheet_speed_m_per_s = 0.0;
+  std::int64_t removed_particles = 0;  ///< spheres removed by its actions
+  double wall_seconds = 0.0;           ///< actions and run
+  RunSummary run;                      ///< the run's own summary (energies at its end, timings)
+};
+
+/// A stage whose criterion was not met within its max_steps (exit 1): the message names
+/// the stage and the values reached; `stages` holds the summaries up to it, included.
+class StageFailure : public SimulationFailure {
+ public:
+  StageFailure(const std::string& message, std::vector<StageSummary> done)
+      : SimulationFailure(message), stages(std::move(done)) {}
+  std::vector<StageSummary> stages;
+};
+
+/// Runs the scene's stages (SceneDef::stages) in order from `start_stage` (empty: the
+/// scene's start_stage, else after a restart the checkpoint's next stage, else the
+/// first): per stage, on_stage_start, its actions (set_friction, remove_particles), its
+/// damping, its reference positions, run(sim, stage.run, observer), on_stage_end. A
+/// restart at stage k first re-applies the set_friction actions and the damping of the
+/// stages before k (parameters, not state). Throws StageFailure when a stage's criterion
+/// is not met, SceneError for an unknown start_stage.
+std::vector<StageSummary> run_stages(Simulation& sim, const SceneDef& def, Observer& observer,
+                                     const std::string& start_stage = "");
 
 /// Binary checkpoint: magic, format version, full state incl. contact history and step
 /// counter, FNV-1a checksum. Restart + N steps is bitwise identical to an uninterrupted run.

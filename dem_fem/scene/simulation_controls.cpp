@@ -9,7 +9,11 @@
 #include "dem_fem/clusters/cluster_integrate.h"
 #include "dem_fem/core/simulation_state.h"
 #include "dem_fem/def/errors.h"
+#include "dem_fem/coupling/sheet_system.h"
+#include "dem_fem/diagnostics/domain_check.h"
 #include "dem_fem/diagnostics/energy.h"
+#include "dem_fem/model/permute.h"
+#include "dem_fem/scene/stage_assembly.h"
 #include "dem_fem/integrate/time_step.h"
 #include "dem_fem/scene/simulation.h"
 
@@ -27,7 +31,83 @@ WallStore& movable_wall(Simulation& sim, std::size_t index, const char* what) {
   return w;
 }
 
+/// The reference positions follow the spheres (sort, removal).
+void remap_reference(SimulationState& s, const std::vector<std::uint32_t>& order, const std::vector<std::uint32_t>&) {
+  StageStore& g = s.staging;
+  if (!g.has_reference) return;
+  std::vector<double> scratch;
+  for (auto* a : {&g.x_ref, &g.y_ref, &g.z_ref}) gather_in_place(*a, order, scratch);
+}
+
 }  // namespace
+
+void register_reference_remap(SimulationState& s) {
+  for (const SphereKeyedStore& k : s.sphere_keyed)
+    if (k.name == "stage_reference") return;
+  s.sphere_keyed.push_back({"stage_reference", &remap_reference});
+}
+
+void set_reference_positions(Simulation& sim) {
+  SimulationState& s = sim.state();
+  register_reference_remap(s);
+  s.staging.has_reference = 1;
+  s.staging.x_ref = s.p.x;
+  s.staging.y_ref = s.p.y;
+  s.staging.z_ref = s.p.z;
+}
+
+std::int64_t remove_particles(Simulation& sim, const RegionDef& region, const std::optional<std::string>& material) {
+  SimulationState& s = sim.state();
+  std::int32_t mat = -1;
+  if (material) {
+    for (std::size_t m = 0; m < s.def.materials.size(); ++m)
+      if (s.def.materials[m].name == *material) mat = static_cast<std::int32_t>(m);
+    if (mat < 0) throw SceneError("remove_particles: unknown material \"" + *material + "\"");
+  }
+  std::vector<std::size_t> gone;
+  for (std::size_t i = 0; i < s.p.size(); ++i)
+    if ((mat < 0 || s.p.material[i] == mat) && region.contains(s.p.x[i], s.p.y[i], s.p.z[i])) gone.push_back(i);
+  if (gone.empty()) return 0;
+  const std::size_t before_count = s.p.size();
+  // What the removed bodies carry away (kinetic energy, contact and support springs,
+  // pending centring terms) leaves the stored terms: booked so the residual is unchanged.
+  const double r0 = compute_ledger(s).residual();
+  remove_spheres(s, gone);
+  const double r1 = compute_ledger(s).residual();
+  s.staging.removed_energy += r1 - r0;
+  return static_cast<std::int64_t>(before_count - s.p.size());
+}
+
+void set_local_damping(Simulation& sim, double alpha) {
+  SimulationState& s = sim.state();
+  if (!(alpha >= 0.0 && alpha < 1.0)) throw SceneError("set_local_damping: local_alpha must be in [0, 1)");
+  const bool was = s.local_alpha > 0.0;
+  s.local_alpha = alpha;
+  s.def.damping.local_alpha = alpha;
+  if (was == (alpha > 0.0)) return;
+  // The damped and undamped integrators are different instantiations, chosen when the
+  // list is built: rebuild it (its timings restart).
+  s.stages = StageList{};
+  build_stages(s);
+}
+
+double max_particle_speed(const Simulation& sim) {
+  const ParticleStore& p = sim.state().p;
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.inv_mass[i] > 0) v2 = std::max(v2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+  return std::sqrt(v2);
+}
+
+double max_sheet_node_speed(const Simulation& sim) {
+  const SimulationState& s = sim.state();
+  if (!s.sheets) return 0.0;
+  const SheetStore& st = s.sheets->store;
+  double v2 = 0.0;
+  for (std::size_t i = 0; i < st.node_count(); ++i)
+    v2 = std::max(v2, st.vx[i] * st.vx[i] + st.vy[i] * st.vy[i] + st.vz[i] * st.vz[i]);
+  return std::sqrt(v2);
+}
 
 void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& v) {
   WallStore& w = movable_wall(sim, index, "set_wall_velocity");
