@@ -25,6 +25,37 @@ std::string material_ref(ObjectReader& r, const std::vector<std::string>& names)
   return r.string("material", names.front());
 }
 
+void read_rest(ObjectReader r, dem::RestDef& rest) {
+  rest.unbalanced_force_ratio = r.optional_number("unbalanced_force_ratio", "");
+  rest.max_particle_speed_m_per_s = r.optional_number("max_particle_speed_m_per_s", "m/s");
+  rest.max_sheet_speed_m_per_s = r.optional_number("max_sheet_speed_m_per_s", "m/s");
+  rest.check_every_steps = r.integer("check_every_steps", kInt64Type, rest.check_every_steps);
+  rest.hold_checks = r.integer("hold_checks", kInt64Type, rest.hold_checks);
+  r.finish();
+}
+
+void read_run(ObjectReader r, dem::RunDef& run) {
+  // null = not given (a resolved config writes null for the criteria not used).
+  run.steps = r.optional_integer("steps", kInt64Type);
+  run.time_s = r.optional_number("time_s", "s");
+  run.unbalanced_force_ratio = r.optional_number("unbalanced_force_ratio", "");
+  if (r.given("rest")) {
+    run.rest.emplace();
+    read_rest(r.object("rest", true), *run.rest);
+  } else if (r.present("rest")) {
+    r.mark_known("rest");
+  }
+  run.max_steps = r.integer("max_steps", kInt64Type, run.max_steps);
+  // A config says how long to run; more than one criterion is the engine's error (a
+  // C++ driver that steps itself gives none).
+  if (!r.given("steps") && !r.given("time_s") && !r.given("unbalanced_force_ratio") && !r.given("rest")) {
+    r.errors().add(r.pointer(), "must give one run-length criterion: \"steps\", \"time_s\", "
+                                "\"unbalanced_force_ratio\" or \"rest\" (\"max_steps\" is only the guard of the "
+                                "last two), got none");
+  }
+  r.finish();
+}
+
 }  // namespace scene_detail
 
 namespace {
@@ -135,21 +166,6 @@ std::vector<dem::WallDef> read_walls(ObjectReader& root, const std::vector<std::
   return out;
 }
 
-void read_run(ObjectReader r, dem::RunDef& run) {
-  // null = not given (a resolved config writes null for the criteria not used).
-  run.steps = r.optional_integer("steps", kInt64Type);
-  run.time_s = r.optional_number("time_s", "s");
-  run.unbalanced_force_ratio = r.optional_number("unbalanced_force_ratio", "");
-  run.max_steps = r.integer("max_steps", kInt64Type, run.max_steps);
-  // A config says how long to run; more than one criterion is the engine's error (a
-  // C++ driver that steps itself gives none).
-  if (!r.given("steps") && !r.given("time_s") && !r.given("unbalanced_force_ratio")) {
-    r.errors().add(r.pointer(), "must give one run-length criterion: \"steps\", \"time_s\" or "
-                                "\"unbalanced_force_ratio\" (\"max_steps\" is only the guard of the last), got none");
-  }
-  r.finish();
-}
-
 void read_outputs(ObjectReader r, const std::string& base_dir, dem::OutputDef& out) {
   const std::string dir = r.string("directory", "");
   out.directory = resolve_path(r.errors(), r.child_pointer("directory"), base_dir, dir, false);
@@ -218,7 +234,11 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
     def.damping.local_alpha = r.number("local_alpha", "", def.damping.local_alpha);
     r.finish();
   }
-  read_run(root.object("run", true), def.run);
+  // A staged scene gives each stage its run; both is the engine's error (it names both).
+  const bool staged = root.given("stages");
+  if (!staged || root.given("run")) read_run(root.object("run", true), def.run);
+  else root.mark_known("run");
+  read_stages(root, def);
   def.threads = static_cast<int>(root.integer("threads", kIntType, def.threads));
   read_domain(root.object("domain", false), def.domain);
   {

@@ -133,6 +133,17 @@ void read_sources(ObjectReader& root, const std::vector<std::string>& material_n
     else if (kind == Kind::random_cloud) read_random_cloud(r, s);
     else if (kind == Kind::lattice) read_lattice(r, s);
     else if (kind == Kind::list) read_list(r, s);
+    if (r.given("elastic_support")) {
+      ObjectReader e = r.object("elastic_support", true);
+      dem::ElasticSupportDef sup;
+      sup.modulus_Pa = e.number("modulus_Pa", "Pa");
+      sup.thickness_m = e.number("thickness_m", "m");
+      sup.tributary_area_m2 = e.optional_number("tributary_area_m2", "m2");
+      e.finish();
+      s.elastic_support = sup;
+    } else if (r.present("elastic_support")) {
+      r.mark_known("elastic_support");
+    }
     out.push_back(std::move(s));
   });
 }

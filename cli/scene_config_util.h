@@ -18,4 +18,10 @@ std::string material_ref(ObjectReader& r, const std::vector<std::string>& names)
 void read_sources(ObjectReader& root, const std::vector<std::string>& material_names,
                   const std::string& base_dir, bool required, std::vector<dem::ParticleSourceDef>& out);
 
+/// Reads a "run" object (steps | time_s | unbalanced_force_ratio | rest; max_steps).
+void read_run(ObjectReader r, dem::RunDef& run);
+
+/// Reads "stages" and "start_stage" (scene_config_stages.cpp); nothing when absent.
+void read_stages(ObjectReader& root, dem::SceneDef& def);
+
 }  // namespace voidspan::cli::scene_detail

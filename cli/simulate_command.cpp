@@ -37,6 +37,10 @@ void apply_overrides(const SimulateOptions& o, SceneConfig& cfg) {
   if (o.steps >= 0) {
     cfg.def.run = dem::RunDef{};
     cfg.def.run.steps = o.steps;
+    cfg.def.stages.clear();  // exactly N steps, whatever the stages
+    cfg.def.start_stage.reset();
+    cfg.resolved.erase("stages");
+    cfg.resolved.erase("start_stage");
     cfg.resolved["run"] = Json{{"steps", o.steps}, {"time_s", nullptr},
                                {"unbalanced_force_ratio", nullptr}, {"max_steps", cfg.def.run.max_steps}};
   }
@@ -53,14 +57,42 @@ std::int64_t planned_steps(const dem::RunDef& run, double dt) {
   return 0;
 }
 
-const char* reason_name(dem::StopReason r) {
-  switch (r) {
-    case dem::StopReason::steps: return "steps";
-    case dem::StopReason::time: return "time";
-    case dem::StopReason::unbalanced_force: return "unbalanced_force";
-    case dem::StopReason::max_steps: return "max_steps";
+const char* reason_name(dem::StopReason r) { return dem::stop_reason_name(r); }
+
+/// The stages of a staged run, for the --json summary ("run_stages") and the report.
+Json stages_json(const std::vector<dem::StageSummary>& stages) {
+  Json a = Json::array();
+  for (const auto& st : stages)
+    a.push_back({{"name", st.name},
+                 {"steps", st.steps},
+                 {"time_s", st.simulated_time_s},
+                 {"stop_reason", reason_name(st.reason)},
+                 {"unbalanced_force_ratio", st.final_unbalanced_force_ratio},
+                 {"max_particle_speed_m_per_s", st.max_particle_speed_m_per_s},
+                 {"max_sheet_speed_m_per_s", st.max_sheet_speed_m_per_s},
+                 {"removed_particles", st.removed_particles},
+                 {"wall_time_s", st.wall_seconds}});
+  return a;
+}
+
+/// One RunSummary over the stages (the totals of the single-run summary).
+dem::RunSummary combined(const dem::Simulation& sim, const std::vector<dem::StageSummary>& stages) {
+  dem::RunSummary r;
+  double sphere_steps = 0.0;
+  for (const auto& st : stages) {
+    r.steps_run += st.steps;
+    r.wall_seconds += st.wall_seconds;
+    sphere_steps += st.run.particle_steps_per_s * st.run.wall_seconds;
+    r.warnings = st.run.warnings;  // every warning so far
   }
-  return "unknown";
+  if (!stages.empty()) r.reason = stages.back().reason;
+  r.final_step = dem::step_count(sim);
+  r.simulated_time_s = dem::time_s(sim);
+  r.particle_steps_per_s = r.wall_seconds > 0 ? sphere_steps / r.wall_seconds : 0.0;
+  r.final_unbalanced_force_ratio = dem::unbalanced_force_ratio(sim);
+  r.energies = dem::energies(sim);
+  r.timings = dem::stage_timings(sim);
+  return r;
 }
 
 Json summary_json(const dem::Simulation& sim, const dem::RunSummary& s, int threads, bool ledger,
@@ -139,8 +171,14 @@ int simulate(const SimulateOptions& opt) {
                                  [&](std::ostream& os) { os << cfg.resolved.dump(2) << '\n'; });
   SimulateObserver observer(def, dir, planned_steps(def.run, dem::time_step_s(sim)), isatty(STDERR_FILENO) == 1);
   dem::RunSummary summary;
+  std::vector<dem::StageSummary> stages;
   try {
-    summary = dem::run(sim, def.run, observer);
+    if (def.stages.empty()) {
+      summary = dem::run(sim, def.run, observer);
+    } else {
+      stages = dem::run_stages(sim, def, observer);
+      summary = combined(sim, stages);
+    }
   } catch (const dem::SimulationFailure& e) {
     std::cerr << "voidspan: simulation failed: " << e.what() << '\n';
     try {
@@ -153,7 +191,8 @@ int simulate(const SimulateOptions& opt) {
     throw InputError(opt.scene + ": " + e.what());
   }
 
-  const Json j = summary_json(sim, summary, def.threads, def.output.energy_ledger, dir);
+  Json j = summary_json(sim, summary, def.threads, def.output.energy_ledger, dir);
+  if (!def.stages.empty()) j["run_stages"] = stages_json(stages);  // "stages" is the timing table
   // With --json stdout carries only the summary object; the human report goes to stderr.
   std::ostream& report = opt.json ? std::cerr : std::cout;
   report << "voidspan: " << j["steps_run"] << " steps (stop: " << j["stop_reason"].get<std::string>()
@@ -169,6 +208,11 @@ int simulate(const SimulateOptions& opt) {
            << js["contact_dt_limit_s"].get<double>() << " s), mass scaling " << js["mass_scaling"].dump() << ", "
            << js["breaks"].size() << " fibre break(s)\n";
   }
+  for (const auto& st : stages)
+    report << "voidspan: stage " << st.name << ": " << st.steps << " steps (stop: " << reason_name(st.reason)
+           << "), t = " << st.simulated_time_s << " s, unbalanced force ratio " << st.final_unbalanced_force_ratio
+           << ", max speed " << st.max_particle_speed_m_per_s << " m/s (sheet " << st.max_sheet_speed_m_per_s
+           << " m/s), " << st.removed_particles << " particle(s) removed, " << st.wall_seconds << " s wall\n";
   for (const auto& w : summary.warnings) report << "voidspan: warning: " << w << '\n';
   report << dem::format_stage_table(summary.timings);
   report << "voidspan: outputs in " << dir << '\n';

@@ -39,6 +39,8 @@ dem::io::Box SimulateObserver::drawing_box(const dem::Simulation& s) const {
 }
 
 void SimulateObserver::on_start(const dem::Simulation& s) {
+  if (started_) return;  // the next stage of a staged run: the series go on
+  started_ = true;
   start_step_ = dem::step_count(s);  // a restart starts counting from its checkpoint
   const auto& o = def_.output;
   if (o.vtu_every_steps > 0) {
@@ -50,7 +52,7 @@ void SimulateObserver::on_start(const dem::Simulation& s) {
     std::vector<std::string> names;
     for (const auto& w : dem::walls(s)) names.push_back(w.name);
     const std::string path = (fs::path(dir_) / "time_series.csv").string();
-    csv_.emplace(path, names, !def_.sheets.empty());
+    csv_.emplace(path, names, !def_.sheets.empty(), !def_.stages.empty());
     files_.push_back(path);
   }
   write_frame(s);
@@ -125,7 +127,17 @@ void SimulateObserver::write_row(const dem::Simulation& s) {
     row.sheet = {e.sheet_kinetic,         e.sheet_elastic,          e.sheet_dissipation,
                  e.work_sheet_loads,      e.sheet_contact_elastic,  e.sheet_contact_friction,
                  static_cast<double>(dem::sheets(s).contacts)};
+  row.stage = stage_;
   csv_->append(row);
+}
+
+void SimulateObserver::on_stage_start(const dem::Simulation&, const dem::StageDef& stage) { stage_ = stage.name; }
+
+void SimulateObserver::on_stage_end(const dem::Simulation& s, const dem::StageSummary& summary) {
+  const std::string path = (fs::path(dir_) / ("stage_" + summary.name + ".checkpoint")).string();
+  dem::write_checkpoint(s, path + ".tmp");
+  fs::rename(path + ".tmp", path);
+  files_.push_back(path);
 }
 
 void SimulateObserver::write_checkpoint(const dem::Simulation& s) {

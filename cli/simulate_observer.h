@@ -25,6 +25,9 @@ class SimulateObserver final : public dem::Observer {
   bool needs_contact_forces(const dem::Simulation& s, std::int64_t step) const override;
   void on_warning(const dem::Simulation& s, const std::string& message) override;
   void on_finish(const dem::Simulation& s, const dem::RunSummary& summary) override;
+  /// Staged scenes: the CSV's stage column, and <out>/stage_<name>.checkpoint at each end.
+  void on_stage_start(const dem::Simulation& s, const dem::StageDef& stage) override;
+  void on_stage_end(const dem::Simulation& s, const dem::StageSummary& summary) override;
 
   /// After a SimulationFailure: the simulation holds the last good state; writes it as
   /// last_good.vtu + last_good.checkpoint and returns a sentence naming the files.
@@ -50,6 +53,8 @@ class SimulateObserver final : public dem::Observer {
   std::optional<dem::io::Box> box_;
   std::int64_t last_frame_ = -1, last_row_ = -1;
   std::int64_t start_step_ = 0;  // step count when the run started (non-zero after a restart)
+  bool started_ = false;         // run_stages calls on_start once per stage: outputs open once
+  std::string stage_;            // the running stage (staged scenes)
   std::vector<std::string> files_;
 };
 

@@ -14,7 +14,8 @@ void put(std::ofstream& os, double v) {
 }
 }  // namespace
 
-std::vector<std::string> TimeSeriesCsv::header(const std::vector<std::string>& wall_names, bool sheet_columns) {
+std::vector<std::string> TimeSeriesCsv::header(const std::vector<std::string>& wall_names, bool sheet_columns,
+                                               bool stage_column) {
   std::vector<std::string> cols = {"step", "time_s", "kinetic_energy_J", "elastic_energy_J",
                                    "friction_dissipation_J", "damping_dissipation_J", "gravity_work_J",
                                    "wall_work_J", "unbalanced_force_ratio", "coordination_number",
@@ -23,13 +24,16 @@ std::vector<std::string> TimeSeriesCsv::header(const std::vector<std::string>& w
     for (const char* axis : {"x", "y", "z"}) cols.push_back("wall_" + w + "_force_" + axis + "_N");
   if (sheet_columns)
     for (const char* c : kSheetColumns) cols.push_back(c);
+  if (stage_column) cols.push_back("stage");
   return cols;
 }
 
-TimeSeriesCsv::TimeSeriesCsv(const std::string& path, std::vector<std::string> wall_names, bool sheet_columns)
-    : path_(path), walls_(std::move(wall_names)), sheets_(sheet_columns), out_(path, std::ios::trunc) {
+TimeSeriesCsv::TimeSeriesCsv(const std::string& path, std::vector<std::string> wall_names, bool sheet_columns,
+                             bool stage_column)
+    : path_(path), walls_(std::move(wall_names)), sheets_(sheet_columns), stage_(stage_column),
+      out_(path, std::ios::trunc) {
   if (!out_) throw std::runtime_error("cannot write " + path + " (check the output directory)");
-  const auto cols = header(walls_, sheets_);
+  const auto cols = header(walls_, sheets_, stage_);
   for (std::size_t i = 0; i < cols.size(); ++i) out_ << (i ? "," : "") << cols[i];
   out_ << '\n';
   out_.flush();
@@ -51,6 +55,7 @@ void TimeSeriesCsv::append(const TimeSeriesRow& r) {
     for (std::size_t k = 0; k + 1 < r.sheet.size(); ++k) put(out_, r.sheet[k]);
     out_ << ',' << static_cast<std::int64_t>(r.sheet.back());
   }
+  if (stage_) out_ << ',' << r.stage;  // [a-z0-9_]+: no quoting needed
   out_ << '\n';
   out_.flush();
   if (!out_) throw std::runtime_error("writing " + path_ + " failed (disk full?)");

@@ -31,6 +31,8 @@ struct TimeSeriesRow {
   /// Scenes with sheets only (columns "sheet_*", kSheetColumns): kinetic, elastic,
   /// dissipation, work of loads, contact elastic, contact friction [J], contacts.
   std::array<double, 7> sheet{};
+  /// Staged scenes only (the last column, "stage"): the running stage's name.
+  std::string stage;
 };
 inline constexpr const char* kSheetColumns[7] = {
     "sheet_kinetic_energy_J",  "sheet_elastic_energy_J",          "sheet_dissipation_J", "sheet_load_work_J",
@@ -39,14 +41,17 @@ inline constexpr const char* kSheetColumns[7] = {
 class TimeSeriesCsv {
  public:
   /// Creates (truncates) `path` and writes the header.
-  TimeSeriesCsv(const std::string& path, std::vector<std::string> wall_names, bool sheet_columns = false);
+  TimeSeriesCsv(const std::string& path, std::vector<std::string> wall_names, bool sheet_columns = false,
+                bool stage_column = false);
   void append(const TimeSeriesRow& row);
-  static std::vector<std::string> header(const std::vector<std::string>& wall_names, bool sheet_columns = false);
+  static std::vector<std::string> header(const std::vector<std::string>& wall_names, bool sheet_columns = false,
+                                         bool stage_column = false);
 
  private:
   std::string path_;
   std::vector<std::string> walls_;
   bool sheets_ = false;
+  bool stage_ = false;
   std::ofstream out_;
 };
 

@@ -119,6 +119,12 @@ void write_particles_vtu(const std::string& path, const ParticleView& p) {
   g.point_data.push_back({"velocity_m_per_s", "Float64", 3, [&](std::ostream& o, std::size_t i, int c) {
                             put(o, (c == 0 ? p.vx : c == 1 ? p.vy : p.vz)[i]);
                           }});
+  if (!p.x_ref.empty()) {  // since the last reference_positions (staged runs)
+    require_sizes(n, p.x_ref.size(), "x_ref");
+    g.point_data.push_back({"displacement_m", "Float64", 3, [&](std::ostream& o, std::size_t i, int c) {
+                              put(o, c == 0 ? p.x[i] - p.x_ref[i] : c == 1 ? p.y[i] - p.y_ref[i] : p.z[i] - p.z_ref[i]);
+                            }});
+  }
   auto int_array = [&](const std::string& name, auto v) {
     if (v.empty()) return;  // optional columns
     require_sizes(n, v.size(), name.c_str());
