@@ -149,9 +149,13 @@ double compute_unbalanced_force_ratio(const SimulationState& s) {
   const ParticleStore& p = s.p;
   double sum_res = 0.0, sum_contact = 0.0;
   std::size_t nb = 0, nc = 0;
+  // A vertical-only sphere's lateral force is held by its constraint: only z is unbalanced.
+  const std::size_t vertical = s.ranges.first(SphereRanges::kVertical);
   for (std::size_t i = 0; i < s.ranges.last(SphereRanges::kVertical); ++i) {
     const double m = 1.0 / p.inv_mass[i];
-    const double fx = p.fx[i] + m * s.gx, fy = p.fy[i] + m * s.gy, fz = p.fz[i] + m * s.gz;
+    const bool lateral = i < vertical;
+    const double fx = lateral ? p.fx[i] + m * s.gx : 0.0, fy = lateral ? p.fy[i] + m * s.gy : 0.0,
+                 fz = p.fz[i] + m * s.gz;
     sum_res += std::sqrt(fx * fx + fy * fy + fz * fz);
     ++nb;
   }
