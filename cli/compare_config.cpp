@@ -336,7 +336,7 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
       errors.add(part.child_pointer("diameter_max_m"), "must be >= diameter_min_m (" + format_number(c.diameter_min_m) + " m)");
   }
   const long long seed = part.integer("seed", NumberRule::count(0), 1);
-  const double cloud_fraction = part.number("cloud_solid_fraction", "", NumberRule::closed(0.05, 0.4), 0.25);
+  const double cloud_fraction = part.number("cloud_solid_fraction", "", NumberRule::closed(0.05, 0.4), 0.15);
   part.finish();
   read_micro(num.object("micro_parameters", true), base_dir, c);
   c.element_size_m = num.number("sheet_element_size_m", "m", NumberRule::positive(), 0.05);
@@ -443,12 +443,13 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   // --- the staged scene -------------------------------------------------------------
   const double e = thickness;
   const double gap = 0.05 * D;  // subsoil spheres clear of the frictional walls
-  const auto lattice_count = [&](double extent) { return std::max<long long>(1, static_cast<long long>(std::floor((extent - 2 * gap) / D))); };
-  // Along x the columns are placed so that the cavity's left edge falls midway between
-  // two of them (no sphere centre on the edge of the removal region).
-  const double x0 = c.cavity_left_m - 0.5 * D - std::floor((c.cavity_left_m - D - gap) / D) * D;
-  const long long nx = std::max<long long>(1, static_cast<long long>(std::floor((c.length_m - gap - (x0 - 0.5 * D)) / D)));
-  const long long ny = lattice_count(c.width_m);
+  // Subsoil columns per segment along x (strip: left anchorage, cavity, right anchorage),
+  // each filling its segment at a spacing s >= D (clear of the frictional walls by
+  // `gap`), so that the sheet is supported up to the walls and the cavity edges and no
+  // sphere centre lies on an edge. s^2 is the tributary area of each sphere.
+  std::vector<std::pair<double, double>> segments;
+  if (c.circular) segments = {{0.0, c.length_m}};
+  else segments = {{0.0, c.cavity_left_m}, {c.cavity_left_m, c.cavity_right_m()}, {c.cavity_right_m(), c.length_m}};
   const double z_sub = -(0.5 * D + 0.5 * e + 1e-7 * D);
   Json& sc = cfg.scene_doc;
   sc["kind"] = "scene";
@@ -462,16 +463,25 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
        {"tangential_stiffness_N_per_m", c.k_t}, {"friction_coefficient", std::tan(c.lower_friction_deg * kDegToRad)}},
       {{"name", "wall"}, {"density_kg_per_m3", c.grain_density_kg_per_m3}, {"normal_stiffness_N_per_m", c.k_n},
        {"tangential_stiffness_N_per_m", c.k_t}, {"friction_coefficient", mu_wall}}});
-  const double y0 = 0.5 * (c.width_m - static_cast<double>(ny) * D) + 0.5 * D;
   const double dz = 0.01 * c.diameter_min_m;
-  sc["sources"] = Json::array({
-      {{"kind", "lattice"}, {"material", "subsoil"}, {"mobility", "vertical_only"},
-       {"origin_m", {x0, y0, z_sub}}, {"counts", {nx, ny, 1}}, {"spacing_m", D}, {"diameter_m", D},
-       {"elastic_support", {{"modulus_Pa", c.subsoil_modulus_Pa}, {"thickness_m", c.subsoil_thickness_m}}}},
-      {{"kind", "random_cloud"}, {"material", "fill"}, {"shape", "cluster"}, {"seed", seed},
-       {"count", c.cluster_count}, {"box_min_m", {dz, dz, 0.5 * e + dz}},
-       {"box_max_m", {c.length_m - dz, c.width_m - dz, 0.5 * e + dz + cloud_height}},
-       {"diameter_min_m", c.diameter_min_m}, {"diameter_max_m", c.diameter_max_m}}});
+  sc["sources"] = Json::array();
+  for (const auto& [a, b] : segments) {
+    const double lo = a + (a <= 0 ? gap : 0.0), hi = b - (b >= c.length_m ? gap : 0.0);
+    const auto nx = static_cast<long long>(std::floor((hi - lo) / D));
+    if (nx < 1) continue;  // shorter than one sphere: the sheet spans it
+    const double spacing = (hi - lo) / static_cast<double>(nx);
+    const long long ny = std::max<long long>(1, static_cast<long long>(std::floor((c.width_m - 2 * gap) / spacing)));
+    const double y0 = 0.5 * (c.width_m - static_cast<double>(ny - 1) * spacing);
+    sc["sources"].push_back({{"kind", "lattice"}, {"material", "subsoil"}, {"mobility", "vertical_only"},
+                             {"origin_m", {lo + 0.5 * spacing, y0, z_sub}}, {"counts", {nx, ny, 1}},
+                             {"spacing_m", spacing}, {"diameter_m", D},
+                             {"elastic_support", {{"modulus_Pa", c.subsoil_modulus_Pa}, {"thickness_m", c.subsoil_thickness_m}}}});
+  }
+  const std::size_t fill_source = sc["sources"].size();
+  sc["sources"].push_back({{"kind", "random_cloud"}, {"material", "fill"}, {"shape", "cluster"}, {"seed", seed},
+                           {"count", c.cluster_count}, {"box_min_m", {dz, dz, 0.5 * e + dz}},
+                           {"box_max_m", {c.length_m - dz, c.width_m - dz, 0.5 * e + dz + cloud_height}},
+                           {"diameter_min_m", c.diameter_min_m}, {"diameter_max_m", c.diameter_max_m}});
   sc["walls"] = Json::array({
       {{"kind", "plane"}, {"name", "left"}, {"material", "wall"}, {"point_m", {0, 0, 0}}, {"normal", {1, 0, 0}}},
       {{"kind", "plane"}, {"name", "right"}, {"material", "wall"}, {"point_m", {c.length_m, 0, 0}}, {"normal", {-1, 0, 0}}},
@@ -526,8 +536,8 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
       throw InputError(source + ": the derived scene is invalid:\n" +
                        remap_errors(ex.what(), "scene.json",
                                     {{"/materials/0", "/numerical/micro_parameters"},
-                                     {"/sources/0", "/subsoil"},
-                                     {"/sources/1", "/numerical/particles"},
+                                     {"/sources", "/subsoil"},
+                                     {"/sources/" + std::to_string(fill_source), "/numerical/particles"},
                                      {"/sheets/0/fibres", "/sheet/fibres"},
                                      {"/sheets/0/interface", "/interfaces"},
                                      {"/sheets/0/mesh", "/numerical/sheet_element_size_m"},

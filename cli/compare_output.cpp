@@ -140,7 +140,8 @@ std::vector<PlotJob> stress_plot_jobs(const CompareCase& c, const SheetProfile& 
   const double x0 = -xc, x1 = c.sheet_length_m - xc, half = 0.5 * c.cavity_width_m;
   const auto series = [&](const std::string& label, double colour, const std::vector<double>& v) {
     ChartLine l{label, colour, {}};
-    for (std::size_t k = 0; k < p.x_m.size(); ++k) l.points.emplace_back(p.x_m[k] - xc, v[k] * 1e-3);
+    for (std::size_t k = 0; k < p.x_m.size(); ++k)
+      if (std::isfinite(v[k])) l.points.emplace_back(p.x_m[k] - xc, v[k] * 1e-3);
     return l;
   };
   const auto level = [](const std::string& label, double colour, double a, double b, double y) {

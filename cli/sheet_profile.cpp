@@ -67,21 +67,15 @@ SheetProfile extract_sheet_profile(const dem::SheetOutput& sheet, const std::vec
   for (std::size_t i = 0; i < n; ++i) xs[i] = ref[i][0];
   const std::vector<double> cols = distinct(xs, 1e-9 * std::max(1.0, x_hi - x_lo));
   const std::size_t nc = cols.size();
-  std::vector<Vec3d> mean_now(nc, Vec3d{0, 0, 0}), mean_u(nc, Vec3d{0, 0, 0});
+  std::vector<Vec3d> mean_u(nc, Vec3d{0, 0, 0});
   std::vector<double> count(nc, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t k = nearest(cols, ref[i][0]);
-    for (int a = 0; a < 3; ++a) {
-      mean_now[k][a] += ref[i][a] + u[i][a];
-      mean_u[k][a] += u[i][a];
-    }
+    for (int a = 0; a < 3; ++a) mean_u[k][a] += u[i][a];
     count[k] += 1;
   }
   for (std::size_t k = 0; k < nc; ++k)
-    for (int a = 0; a < 3; ++a) {
-      mean_now[k][a] /= count[k];
-      mean_u[k][a] /= count[k];
-    }
+    for (int a = 0; a < 3; ++a) mean_u[k][a] /= count[k];
   for (std::size_t k = 0; k < nc; ++k) {
     p.node_x_m.push_back(cols[k] - spec.sheet_left_m);
     p.node_sag_m.push_back(-mean_u[k][2]);
@@ -94,8 +88,6 @@ SheetProfile extract_sheet_profile(const dem::SheetOutput& sheet, const std::vec
     p.x_m.push_back(0.5 * (cols[k] + cols[k + 1]) - spec.sheet_left_m);
     p.sag_m.push_back(-0.5 * (mean_u[k][2] + mean_u[k + 1][2]));
     p.horizontal_displacement_m.push_back(0.5 * (mean_u[k][0] + mean_u[k + 1][0]));
-    const Vec3d d = sub(mean_now[k + 1], mean_now[k]);
-    p.strain.push_back(std::sqrt(dot(d, d)) / (cols[k + 1] - cols[k]) - 1.0);
   }
 
   // Tension along x per element column: sum_k T_k cos^2(theta_k), averaged.
@@ -103,7 +95,7 @@ SheetProfile extract_sheet_profile(const dem::SheetOutput& sheet, const std::vec
   std::vector<double> cos2(nf, 0.0);
   for (std::size_t k = 0; k < nf && k < spec.family_orientations_deg.size(); ++k)
     cos2[k] = std::pow(std::cos(spec.family_orientations_deg[k] * std::numbers::pi / 180.0), 2);
-  std::vector<double> t_sum(rows, 0.0), t_count(rows, 0.0);
+  std::vector<double> t_sum(rows, 0.0), t_count(rows, 0.0), e_sum(rows, 0.0);
   std::vector<double> elem_x(ne);
   std::vector<Vec3d> elem_normal(ne), elem_tangent(ne);
   for (std::size_t e = 0; e < ne; ++e) {
@@ -115,6 +107,15 @@ SheetProfile extract_sheet_profile(const dem::SheetOutput& sheet, const std::vec
     elem_tangent[e] = unit(Vec3d{1 - nrm[0] * nrm[0], -nrm[0] * nrm[1], -nrm[0] * nrm[2]});  // e_x on the plane
     const auto col = static_cast<std::size_t>(std::upper_bound(cols.begin(), cols.end(), elem_x[e]) - cols.begin());
     if (col == 0 || col > rows) continue;
+    // Stretch of the material line along x: |F e_x| = |sum_i x_i dN_i/dX| over the
+    // reference triangle (what a fibre at 0 deg measures, slack or not).
+    const Vec3d &X0 = ref[t[0]], &X1 = ref[t[1]], &X2 = ref[t[2]];
+    const double det = (X1[0] - X0[0]) * (X2[1] - X0[1]) - (X2[0] - X0[0]) * (X1[1] - X0[1]);
+    const double g[3] = {(X1[1] - X2[1]) / det, (X2[1] - X0[1]) / det, (X0[1] - X1[1]) / det};
+    Vec3d Fx{0, 0, 0};
+    for (int i = 0; i < 3; ++i)
+      for (int a = 0; a < 3; ++a) Fx[a] += (ref[t[i]][a] + u[t[i]][a]) * g[i];
+    e_sum[col - 1] += std::sqrt(dot(Fx, Fx)) - 1.0;
     double T = 0;
     for (std::size_t k = 0; k < nf; ++k) {
       const double v = sheet.tension_N_per_m[e * nf + k];
@@ -123,8 +124,11 @@ SheetProfile extract_sheet_profile(const dem::SheetOutput& sheet, const std::vec
     t_sum[col - 1] += T;
     t_count[col - 1] += 1;
   }
-  for (std::size_t k = 0; k < rows; ++k)
-    p.tension_N_per_m.push_back(t_count[k] > 0 ? t_sum[k] / t_count[k] : std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t k = 0; k < rows; ++k) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    p.tension_N_per_m.push_back(t_count[k] > 0 ? t_sum[k] / t_count[k] : nan);
+    p.strain.push_back(t_count[k] > 0 ? e_sum[k] / t_count[k] : nan);
+  }
 
   // Contact forces on the sheet, per face, at the reference x of their element.
   struct FaceForce {

@@ -30,7 +30,7 @@ struct SheetProfile {
   std::vector<double> x_m;
   std::vector<double> sag_m;                      ///< -u_z, mean of the two node columns
   std::vector<double> horizontal_displacement_m;  ///< u_x, same
-  std::vector<double> strain;                     ///< stretch of the mean centre line - 1
+  std::vector<double> strain;                     ///< |F e_x| - 1 per element, mean over the column
   std::vector<double> tension_N_per_m;            ///< mean over the column's elements
   std::vector<double> normal_upper_Pa, shear_upper_Pa, normal_lower_Pa, shear_lower_Pa;
   /// The node columns themselves (x from the left end, sag, u_x): the maximum sag is

@@ -74,22 +74,30 @@ TEST(CompareConfig, GradationGivesTheCount) {
 TEST(CompareConfig, SceneHasTheSubsoilUnderTheSheetAndTheCavityRegion) {
   const CompareConfig cfg = derive(example("paper_sinkhole_compare.json"));
   const Json& s = cfg.scene_doc;
-  const Json& sub = s["sources"][0];
-  EXPECT_EQ(sub["mobility"], "vertical_only");
-  EXPECT_DOUBLE_EQ(sub["elastic_support"]["modulus_Pa"].get<double>(), 2.5e8);
-  // 248 x 12 spheres of 0.04 m, clear of the walls, their tops on the sheet's lower face.
-  EXPECT_EQ(sub["counts"], Json({248, 12, 1}));
-  const double x0 = sub["origin_m"][0].get<double>(), z0 = sub["origin_m"][2].get<double>();
-  EXPECT_GT(x0 - 0.02, 0.0);
-  EXPECT_LT(x0 + 0.04 * 247 + 0.02, 10.0);
-  EXPECT_NEAR(z0 + 0.02, -0.0025, 1e-8);
-  // The removal box spans the cavity and no column centre sits on its edges.
+  // Three lattices of 0.04 m spheres (left anchorage, cavity, right anchorage) and the fill.
+  ASSERT_EQ(s["sources"].size(), 4u);
+  EXPECT_EQ(s["sources"][3]["shape"], "cluster");
+  const double edges[4] = {0.0, 2.0, 4.0, 10.0};
+  const double gap = 0.05 * 0.04;
+  for (int k = 0; k < 3; ++k) {
+    const Json& sub = s["sources"][k];
+    EXPECT_EQ(sub["mobility"], "vertical_only");
+    EXPECT_DOUBLE_EQ(sub["elastic_support"]["modulus_Pa"].get<double>(), 2.5e8);
+    const long long nx = sub["counts"][0].get<long long>();
+    const double sp = sub["spacing_m"].get<double>(), x0 = sub["origin_m"][0].get<double>();
+    EXPECT_GE(sp, 0.04);
+    EXPECT_LT(sp, 0.04 * (1 + 1.0 / static_cast<double>(nx)));
+    // The segment is filled: to the walls less the gap, to the cavity edges exactly.
+    EXPECT_NEAR(x0 - 0.5 * sp, edges[k] + (k == 0 ? gap : 0.0), 1e-12) << k;
+    EXPECT_NEAR(x0 + (static_cast<double>(nx) - 0.5) * sp, edges[k + 1] - (k == 2 ? gap : 0.0), 1e-12) << k;
+    EXPECT_EQ(sub["counts"][1], 12);
+    EXPECT_NEAR(sub["origin_m"][2].get<double>() + 0.02, -0.0025, 1e-8);  // tops on the sheet's lower face
+  }
+  EXPECT_EQ(s["sources"][1]["counts"][0], 50);  // the cavity: 2 m / 0.04 m
+  // The removal box spans the cavity only.
   const Json& region = s["stages"][2]["actions"][0]["region"];
   EXPECT_DOUBLE_EQ(region["min_m"][0].get<double>(), 2.0);
   EXPECT_DOUBLE_EQ(region["max_m"][0].get<double>(), 4.0);
-  double nearest = 1e9;  // the cavity's edges fall midway between two columns
-  for (int i = 0; i < 248; ++i) nearest = std::min({nearest, std::abs(x0 + 0.04 * i - 2.0), std::abs(x0 + 0.04 * i - 4.0)});
-  EXPECT_NEAR(nearest, 0.02, 1e-9);
   EXPECT_EQ(s["stages"][2]["reference_positions"], true);
   EXPECT_EQ(s["sheets"][0]["supports"].size(), 2u);  // plane strain, right end fixed
   EXPECT_EQ(s["sheets"][0]["supports"][1]["edge"], "xmax");
