@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <sstream>
@@ -185,11 +186,18 @@ std::string remap_errors(const std::string& text, const std::string& document,
   return out.str();
 }
 
+/// A length for a message: 12 significant digits (0.35 + 0.3 shows as 0.65).
+std::string len(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
 void check_inside(ConfigErrors& e, const std::string& ptr, const std::string& what, double lo, double hi,
                   double box_lo, double box_hi, const std::string& box_name) {
   if (lo < box_lo - 1e-12 || hi > box_hi + 1e-12) {
-    e.add(ptr, what + " [" + format_number(lo) + ", " + format_number(hi) + "] m must lie inside " + box_name + " [" +
-                   format_number(box_lo) + ", " + format_number(box_hi) + "] m");
+    e.add(ptr, what + " [" + len(lo) + ", " + len(hi) + "] m must lie inside " + box_name + " [" +
+                   len(box_lo) + ", " + len(box_hi) + "] m");
   }
 }
 
@@ -372,12 +380,12 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
     check_inside(errors, "/geometry/cavity/centre_m/1", "the cavity across", c.cavity_centre_y_m - 0.5 * c.cavity_width_m,
                  c.cavity_centre_y_m + 0.5 * c.cavity_width_m, 0, c.width_m, "the box's width");
   if (c.sheet_length_m <= c.cavity_width_m) {
-    errors.add("/geometry/sheet_length_m", "the sheet (" + format_number(c.sheet_length_m) + " m) must be longer than the cavity (" +
-                                               format_number(c.cavity_width_m) + " m): it spans the cavity and anchors on both sides");
+    errors.add("/geometry/sheet_length_m", "the sheet (" + len(c.sheet_length_m) + " m) must be longer than the cavity (" +
+                                               len(c.cavity_width_m) + " m): it spans the cavity and anchors on both sides");
   } else if (c.cavity_left_m <= c.sheet_left_m || c.cavity_right_m() >= sheet_right) {
     errors.add(c.circular ? "/geometry/cavity/centre_m" : "/geometry/cavity/left_edge_m",
-               "the cavity [" + format_number(c.cavity_left_m) + ", " + format_number(c.cavity_right_m()) +
-                   "] m must lie on the sheet [" + format_number(c.sheet_left_m) + ", " + format_number(sheet_right) +
+               "the cavity [" + len(c.cavity_left_m) + ", " + len(c.cavity_right_m()) +
+                   "] m must lie on the sheet [" + len(c.sheet_left_m) + ", " + len(sheet_right) +
                    "] m with an anchorage on each side");
   }
   const double D = c.subsoil_diameter_m;

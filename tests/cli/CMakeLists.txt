@@ -5,6 +5,7 @@
 #   design_cases.cmake  design outputs, sweeps, invalid design configs (bad/), and the
 #                       runner of design examples
 #   scene_cases.cmake   simulate runs, invalid scenes (scenes/), and the runner of scene examples
+#   compare_cases.cmake compare runs, invalid compare configs (compare/), and the runner of compare examples
 #   examples.cmake      every data/examples/*.json, run by the runner of its "kind"
 # A new case is one voidspan_cli_test() call.
 
@@ -56,4 +57,5 @@ endfunction()
 include(${CMAKE_CURRENT_SOURCE_DIR}/design_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scene_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/triaxial_cases.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/compare_cases.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/examples.cmake)

@@ -3,7 +3,7 @@
 # (design_cases.cmake, scene_cases.cmake). The runner adds the example's tests, at
 # least golden_<stem>, which compares the run's --json output with
 # tests/regression/golden/<stem>.json. An example of a kind without a runner (a new
-# compare example before its runner exists) or without a readable "kind" gets a test
+# kind before its runner exists) or without a readable "kind" gets a test
 # that fails and says so: no example can be skipped silently.
 #
 # To add a kind: define voidspan_example_<kind>(stem file) (a runner), and give the
@@ -37,8 +37,8 @@ voidspan_run_examples(${PROJECT_SOURCE_DIR}/data/examples golden_)
 # The dispatch itself: an example of a kind without a runner, and one without a kind,
 # must each give a failing test with that reason (here turned into passes).
 voidspan_run_examples(${CMAKE_CURRENT_LIST_DIR}/examples_without_runner dispatch_)
-set_tests_properties(dispatch_compare_demo PROPERTIES PASS_REGULAR_EXPRESSION
-                     "compare_demo.json has \"kind\": \"compare\", and there is no runner for kind compare")
+set_tests_properties(dispatch_future_kind_demo PROPERTIES PASS_REGULAR_EXPRESSION
+                     "future_kind_demo.json has \"kind\": \"future_kind\", and there is no runner for kind future_kind")
 set_tests_properties(dispatch_no_kind PROPERTIES PASS_REGULAR_EXPRESSION "no_kind.json has no \"kind\"")
 
 # The golden comparison itself: a golden file with a wrong value, a wrong state and a

@@ -2,7 +2,7 @@
 // tests/regression/golden/<example>.json, or rewrites that file (--regenerate). Run by
 // tests/cli/run_case.cmake for the golden_<example> tests (tests/cli/examples.cmake).
 //
-//   voidspan_golden --golden FILE --actual FILE --kind design|scene --example NAME [--regenerate]
+//   voidspan_golden --golden FILE --actual FILE --kind design|scene|compare --example NAME [--regenerate]
 //
 // A golden file holds named tolerance classes, each with its reason, and one entry per
 // quantity (a JSON pointer into the output) with its value and its class. A quantity
@@ -60,6 +60,18 @@ KindRules rules_for(const std::string& kind) {
                {"absolute", 0.0},
                {"reason", "the energy residual is a difference of the ledger's sums: the cancellation amplifies the "
                           "round-off of its terms by about 1/residual"}}},
+             {"exact", exact}}};
+  }
+  if (kind == "compare") {
+    // The analytical side is pinned as tightly as the DEM side: both are deterministic.
+    return {{"inputs", "assumptions", "formula", "voidspan_version", "preparation_wall_time_s", "collapse_wall_time_s",
+             "wall_time_s", "source", "warnings", "expansion_coefficient_note"},
+            "dem",
+            {{"dem",
+              {{"relative", 1e-12},
+               {"absolute", 0.0},
+               {"reason", "the staged FEM-DEM run is bitwise deterministic for a fixed thread count and the design is "
+                          "closed forms and roots: this leaves room for round-off in a compiler or libm change only"}}},
              {"exact", exact}}};
   }
   return {};

@@ -1,0 +1,44 @@
+# CLI tests of `voidspan compare` through the real executable: the runner of compare
+# examples (check; the small ones run to the end with golden key numbers, the paper's
+# case only checked: it takes minutes and belongs to bench/), bad input (exit 2 naming
+# the field) and a stage criterion never met (exit 1, the last good state kept).
+# Included from tests/cli/CMakeLists.txt; every test is labelled "cli".
+set(VOIDSPAN_COMPARE_CASES ${CMAKE_CURRENT_LIST_DIR}/compare)
+set(VOIDSPAN_COMPARE_OUT ${CMAKE_CURRENT_BINARY_DIR}/compare_out)
+set(VOIDSPAN_COMPARE_KEYS "analytical/sag_m|numerical/sag_m|numerical/strain_max|numerical/T_max_kN_per_m|numerical/edge_displacement_left_m|numerical/edge_displacement_right_m|numerical/surface_settlement_m|numerical/preparation_wall_time_s|numerical/collapse_wall_time_s|differences/sag_m/relative")
+
+function(voidspan_example_compare stem file)
+  voidspan_cli_test(compare_check_${stem} EXIT 0 ARGS check ${file} OUT "\"kind\": \"compare\"")
+  if(stem MATCHES "^paper_")
+    return()  # minutes on 2 cores: bench/bench_paper_compare.sh runs it
+  endif()
+  set(o ${VOIDSPAN_COMPARE_OUT}/golden_${stem})
+  voidspan_cli_test(golden_${stem} EXIT 0 CLEAN ${o} ARGS compare ${file} --out ${o} --json
+                    KEYS ${VOIDSPAN_COMPARE_KEYS}
+                    FILES ${o}/design_input.json ${o}/scene.json ${o}/result.json ${o}/report.md ${o}/sheet_profile.csv
+                          ${o}/profile_numerical.csv ${o}/profile_briancon_villard.csv ${o}/compare_profiles.gp
+                          ${o}/compare_normal_stress.gp ${o}/compare_shear_stress.gp
+                          ${o}/simulation/stage_collapse.checkpoint
+                    FILE_REGEX "${o}/sheet_profile.csv=^x_m,x_from_cavity_centre_m,sag_m,horizontal_displacement_m,strain,tension_kN_per_m,normal_stress_upper_kPa,shear_stress_upper_kPa,normal_stress_lower_kPa,shear_stress_lower_kPa"
+                               "${o}/report.md=## Why they differ.*No friction over the cavity.*Mobilisation displacement"
+                    GOLDEN ${VOIDSPAN_GOLDEN_DIR}/${stem}.json KIND compare EXAMPLE ${stem} LABEL regression)
+  # The derived documents rerun alone: the design input gives the analytical side exactly.
+  voidspan_cli_test(compare_design_input_reruns_${stem} EXIT 0 ARGS design ${o}/design_input.json --json
+                    KEYS sag_m status)
+  set_tests_properties(compare_design_input_reruns_${stem} PROPERTIES DEPENDS golden_${stem})
+endfunction()
+
+set(c ${VOIDSPAN_COMPARE_CASES})
+voidspan_cli_test(compare_bad_cavity_outside_box EXIT 2 ARGS compare ${c}/bad_cavity_outside_box.json --out ${VOIDSPAN_COMPARE_OUT}/bad
+                  ERR "/geometry/cavity/left_edge_m: the cavity \\[0.8, 1.1\\] m must lie inside the box \\[0, 1\\] m"
+                  ABSENT ${VOIDSPAN_COMPARE_OUT}/bad/scene.json)
+voidspan_cli_test(compare_bad_sheet_shorter_than_cavity EXIT 2 ARGS compare ${c}/bad_sheet_shorter_than_cavity.json
+                  ERR "/geometry/sheet_length_m: the sheet \\(0.2 m\\) must be longer than the cavity \\(0.3 m\\)")
+voidspan_cli_test(compare_bad_cavity_outside_sheet EXIT 2 ARGS check ${c}/bad_cavity_outside_sheet.json
+                  ERR "/geometry/cavity/left_edge_m: the cavity \\[0.35, 0.65\\] m must lie on the sheet \\[0.4, 1\\] m")
+voidspan_cli_test(compare_bad_unknown_key EXIT 2 ARGS compare ${c}/bad_unknown_key.json
+                  ERR "/subsoil/modulus_pa: unknown key \\(did you mean \"modulus_Pa\"\\?\\)")
+set(o ${VOIDSPAN_COMPARE_OUT}/fail_collapse)
+voidspan_cli_test(compare_fail_collapse_not_at_rest EXIT 1 CLEAN ${o} ARGS compare ${c}/fail_collapse_not_at_rest.json --out ${o}
+                  ERR "stage \"collapse\": its criterion was not met within max_steps = 200"
+                  FILES ${o}/design_input.json ${o}/scene.json ${o}/simulation/last_good.checkpoint)
