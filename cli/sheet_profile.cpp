@@ -108,13 +108,14 @@ SheetProfile extract_sheet_profile(const dem::SheetOutput& sheet, const std::vec
     const auto col = static_cast<std::size_t>(std::upper_bound(cols.begin(), cols.end(), elem_x[e]) - cols.begin());
     if (col == 0 || col > rows) continue;
     // Stretch of the material line along x: |F e_x| = |sum_i x_i dN_i/dX| over the
-    // reference triangle (what a fibre at 0 deg measures, slack or not).
+    // reference triangle (what a fibre at 0 deg measures, slack or not); from the current
+    // positions against the mesh, not since `reference`: the fibres carry the total.
     const Vec3d &X0 = ref[t[0]], &X1 = ref[t[1]], &X2 = ref[t[2]];
     const double det = (X1[0] - X0[0]) * (X2[1] - X0[1]) - (X2[0] - X0[0]) * (X1[1] - X0[1]);
     const double g[3] = {(X1[1] - X2[1]) / det, (X2[1] - X0[1]) / det, (X0[1] - X1[1]) / det};
     Vec3d Fx{0, 0, 0};
     for (int i = 0; i < 3; ++i)
-      for (int a = 0; a < 3; ++a) Fx[a] += (ref[t[i]][a] + u[t[i]][a]) * g[i];
+      for (int a = 0; a < 3; ++a) Fx[a] += sheet.position[t[i]][a] * g[i];
     e_sum[col - 1] += std::sqrt(dot(Fx, Fx)) - 1.0;
     double T = 0;
     for (std::size_t k = 0; k < nf; ++k) {
