@@ -5,7 +5,7 @@ file(GLOB VOIDSPAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c
 list(REMOVE_ITEM VOIDSPAN_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(voidspan_cli STATIC ${VOIDSPAN_CLI_SOURCES})
 target_include_directories(voidspan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(voidspan_cli PUBLIC voidspan_analytical voidspan_dem_fem voidspan_calibration
+target_link_libraries(voidspan_cli PUBLIC voidspan_analytical voidspan_dem_fem voidspan_dem_strain voidspan_calibration
                       nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE voidspan_warnings)
 
 add_executable(voidspan main.cpp)

@@ -15,6 +15,7 @@
 #include "compare_output.h"
 #include "compare_run.h"
 #include "dem_fem/def/errors.h"
+#include "dem_fem/strain/strain_report.h"
 #include "design_config.h"
 #include "design_output.h"
 #include "output_files.h"
@@ -114,15 +115,39 @@ int run_compare(const CompareOptions& o) {
   NumericalExtras x;
   x.surface_settlement_m = surface_settlement(run.fill_reference, body_positions(sim, 0), c.cavity_centre_m(),
                                               0.5 * c.profile_bin_m, c.diameter_max_m);
-  x.expansion_coefficient = std::nan("");
-  x.expansion_note = "the Delaunay volumetric strain is not merged yet";
+  // The expansion of the collapsed zone: the fill over the cavity (docs/strain.md).
+  namespace st = dem::strain;
+  const st::MatchedCentres matched = st::match(run.fill_centres, st::body_centres(sim, 0));
+  st::StrainReportOptions so;
+  if (c.circular) {
+    so.zone.kind = st::Region::Kind::vertical_cylinder;
+    so.zone.centre_m = {c.cavity_centre_m(), c.cavity_centre_y_m};
+    so.zone.radius_m = 0.5 * c.cavity_width_m;
+  } else {
+    so.zone.kind = st::Region::Kind::box;
+    so.zone.min_m = {c.cavity_left_m, -c.width_m, -1e300};
+    so.zone.max_m = {c.cavity_right_m(), 2 * c.width_m, 1e300};
+  }
+  so.zone.z_min_m = 0.0;
+  Json strain_json;
+  try {
+    const st::StrainSummary ss = st::delaunay_strain_report(matched.reference, matched.current, so, out);
+    x.expansion_coefficient = ss.in_zone.expansion_coefficient;
+    strain_json = st::to_json(ss);
+  } catch (const std::invalid_argument& e) {  // too few or degenerate bodies: reported, not fatal
+    x.expansion_coefficient = std::nan("");
+    x.expansion_note = std::string("no Delaunay strain: ") + e.what();
+  }
   deposited_fill(sim, c, 0.0, x);
   x.dt_s = dem::time_step_s(sim);
   x.sheet_mass_scaling = sheet.mass_scaling.empty() ? 1.0 : sheet.mass_scaling.front();
   x.particles = dem::particles(sim).size();
   x.clusters = dem::clusters(sim).size();
-  const Json numerical = numerical_json(c, profile, run, x);
-  const Json differences = differences_json(primary, numerical);
+  Json numerical = numerical_json(c, profile, run, x);
+  if (!strain_json.is_null()) numerical["delaunay_strain"] = strain_json;
+  Json given = primary;  // C_e is an input of the design, measured in the model
+  given["expansion_coefficient"] = c.expansion_coefficient;
+  const Json differences = differences_json(given, numerical);
   Json doc = Json::object();
   doc["analytical"] = analytical;
   doc["numerical"] = numerical;
@@ -148,7 +173,7 @@ int run_compare(const CompareOptions& o) {
                                                  c.cavity_width_m)};
   for (auto& p : stress_plot_jobs(c, profile, results.front())) plots.push_back(std::move(p));
   for (const auto& p : plots) files.add(p.script_name, p.script);
-  std::vector<std::string> names = {"design_input.json", "scene.json", "simulation/"};
+  std::vector<std::string> names = {"design_input.json", "scene.json", "simulation/", "delaunay_strain.vtu"};
   for (const auto& n : files.names()) names.push_back(n);
   names.emplace_back("report.md");
   for (const auto& p : plots) names.insert(names.end(), p.outputs.begin(), p.outputs.end());

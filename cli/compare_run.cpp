@@ -25,6 +25,7 @@ class CompareObserver final : public dem::Observer {
     if (stage.name == collapse_) {
       run_.sheet_reference = dem::sheets(s).displacement;
       run_.fill_reference = body_positions(s, fill_);
+      run_.fill_centres = dem::strain::body_centres(s, fill_);
     }
     inner_.on_stage_start(s, stage);
   }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dem_fem/scene/simulation.h"
+#include "dem_fem/strain/body_centres.h"
 
 namespace voidspan::cli {
 
@@ -26,6 +27,7 @@ struct CompareRun {
   double preparation_wall_s = 0, collapse_wall_s = 0;
   std::vector<dem::Vec3d> sheet_reference;             ///< node displacements at the collapse start
   std::map<std::int64_t, dem::Vec3d> fill_reference;   ///< fill bodies at the collapse start
+  dem::strain::BodyCentres fill_centres;               ///< the same, for the Delaunay strain
   std::vector<std::string> warnings;
 };
 
