@@ -8,6 +8,7 @@ build=${1:-build}
 out=${2:-out/paper_compare}
 threads=${3:-2}
 root=$(cd "$(dirname "$0")/.." && pwd)
+mkdir -p "$(dirname "$out")"
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 "$build/cli/voidspan" compare "$root/data/examples/paper_sinkhole_compare.json" --out "$out" --threads "$threads" --json \
   > "$out.json"

@@ -30,6 +30,15 @@ EdgeValues at_edges(const CompareCase& c, const SheetProfile& p, const std::vect
   return {p.at(v, xl), p.at(v, xr), p.at(v, xl - c.profile_bin_m), p.at(v, xr + c.profile_bin_m)};
 }
 
+/// Four significant digits, for the report's tables.
+std::string sig(double v) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
 std::string num(double v) { return std::isfinite(v) ? format_number(v) : std::string(); }
 
 std::string fixed(double v, int digits) {
@@ -177,7 +186,7 @@ std::string compare_report_md(const CompareConfig& cfg, const std::string& sourc
     << "| quantity | analytical | numerical | numerical - analytical | relative |\n|---|---|---|---|---|\n";
   for (auto it = differences.begin(); it != differences.end(); ++it) {
     const Json& d = *it;
-    const auto cell = [&](const char* k) { return d.contains(k) && d[k].is_number() ? format_number(d[k].get<double>()) : "n/a"; };
+    const auto cell = [&](const char* k) { return d.contains(k) && d[k].is_number() ? sig(d[k].get<double>()) : "n/a"; };
     o << "| `" << it.key() << "` | " << cell("analytical") << " | " << cell("numerical") << " | " << cell("absolute")
       << " | " << (d.contains("relative") && d["relative"].is_number() ? fixed(100 * d["relative"].get<double>(), 1) + " %" : "n/a")
       << " |\n";
@@ -198,7 +207,7 @@ std::string compare_report_md(const CompareConfig& cfg, const std::string& sourc
     << "- **Mobilisation displacement**: the analytical anchorage mobilises friction linearly up to U0 = "
     << format_number(c.mobilisation_displacement_m) << " m; in the model the interface's tangential stiffness E_ti = "
     << format_number(c.E_ti_N_per_m3) << " N/m3 reaches full friction after about tan(delta) sigma_n / E_ti (≈ "
-    << format_number(std::tan(c.upper_friction_deg * kDeg) * c.unit_weight_N_per_m3 * c.fill_height_m / c.E_ti_N_per_m3)
+    << sig(std::tan(c.upper_friction_deg * kDeg) * c.unit_weight_N_per_m3 * c.fill_height_m / c.E_ti_N_per_m3)
     << " m at gamma H): the numerical anchorages are stiffer, the edge displacements smaller.\n"
     << "- **Expansion coefficient**: given as C_e = " << format_number(c.expansion_coefficient)
     << " to the analytical settlement rule; the model's own is measured ("
@@ -212,9 +221,9 @@ std::string compare_report_md(const CompareConfig& cfg, const std::string& sourc
     << format_number(std::min(std::tan(c.wall_friction_deg * kDeg), c.mu))
     << "), which hold part of the collapsing soil up.\n"
     << "- **Particle scaling** (decision 1): " << c.cluster_count << " two-sphere clusters, D in ["
-    << format_number(c.diameter_min_m) << ", " << format_number(c.diameter_max_m) << "] m"
+    << sig(c.diameter_min_m) << ", " << sig(c.diameter_max_m) << "] m"
     << (c.scaled_particles ? " (scaled so that the count fills the layer at the porosity)" : " (the gradation as given)")
-    << "; " << format_number(c.fill_height_m / c.diameter_max_m) << " largest particles over the fill height.\n"
+    << "; " << sig(c.fill_height_m / c.diameter_max_m) << " largest particles over the fill height.\n"
     << "- **Damping**: Cundall local damping";
   for (std::size_t k = 0; k < c.stage_names.size(); ++k)
     o << (k ? ", " : " ") << c.stage_names[k] << " " << format_number(c.stage_damping[k]);
