@@ -20,6 +20,8 @@ set(VOIDSPAN_TEST_LIBS_sheet_contact voidspan_dem_fem)
 # The sheets inside the engine and the CLI (dem_fem/coupling/, cli/scene_config_sheets.cpp).
 set(VOIDSPAN_TEST_LIBS_sheet_engine voidspan_cli)
 set(VOIDSPAN_TEST_LIBS_calibration voidspan_calibration)
+# Staged scenes read from their JSON (the example) and run through the engine.
+set(VOIDSPAN_TEST_LIBS_stages voidspan_cli)
 
 foreach(kind ${VOIDSPAN_TEST_KINDS})
   file(GLOB parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${kind} ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*)

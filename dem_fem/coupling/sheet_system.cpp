@@ -56,7 +56,29 @@ void describe_sheets(Archive& a, SimulationState& s) {
     throw SceneError(a.what() + ": the checkpoint's sheets have " + std::to_string(nodes) + " nodes and " +
                      std::to_string(elements) + " elements, the scene's " + std::to_string(S.store.node_count()) +
                      " and " + std::to_string(S.store.element_count()) + "; restart with the same /sheets");
+  // The reference mesh is the scene's (parameters such as the fibre stiffness or the
+  // interface may change on a restart, the mesh may not): it must come back unchanged.
+  std::vector<double> ref;
+  std::vector<std::int32_t> tri;
+  if (a.reading()) {
+    ref = S.store.x_ref;
+    ref.insert(ref.end(), S.store.y_ref.begin(), S.store.y_ref.end());
+    ref.insert(ref.end(), S.store.z_ref.begin(), S.store.z_ref.end());
+    for (const auto* t : {&S.store.n0, &S.store.n1, &S.store.n2}) tri.insert(tri.end(), t->begin(), t->end());
+  }
   S.store.for_each_array([&](auto& v) { a.vec(v); });
+  if (a.reading()) {
+    bool same = true;
+    const std::size_t n = S.store.node_count();
+    for (std::size_t i = 0; i < n && same; ++i)
+      same = ref[i] == S.store.x_ref[i] && ref[n + i] == S.store.y_ref[i] && ref[2 * n + i] == S.store.z_ref[i];
+    const std::size_t ne = S.store.element_count();
+    for (std::size_t e = 0; e < ne && same; ++e)
+      same = tri[e] == S.store.n0[e] && tri[ne + e] == S.store.n1[e] && tri[2 * ne + e] == S.store.n2[e];
+    if (!same)
+      throw SceneError(a.what() + ": the checkpoint's sheet mesh (reference node positions or triangles) is not the "
+                                  "scene's; restart with the same /sheets/*/mesh");
+  }
   a.vec(S.store.breaks);
   a.value(S.store.ledger);
   S.slots.for_each_array([&](auto& v) { a.vec(v); });

@@ -362,6 +362,33 @@ void check_neighbor_grid(const SimulationState& s, const std::string& origin) {
     }
 }
 
+/// The spheres the scene's sources generate, by id (their material): a restart scene
+/// that has sources must have those of the checkpoint (some may have been removed
+/// since; the radii may have been scaled, scale_particle_sizes).
+struct ParticleSet {
+  std::vector<std::int32_t> material;
+};
+
+ParticleSet particle_set(const SimulationState& s) {
+  ParticleSet set;
+  set.material.assign(s.p.size(), -1);
+  for (std::size_t i = 0; i < s.p.size(); ++i) set.material[static_cast<std::size_t>(s.cold.id[i])] = s.p.material[i];
+  return set;
+}
+
+void check_particle_set(const SimulationState& s, const ParticleSet& set, const std::string& path) {
+  if (set.material.empty()) return;  // a restart scene without sources takes the checkpoint's
+  for (std::size_t i = 0; i < s.p.size(); ++i) {
+    const std::int64_t id = s.cold.id[i];
+    const bool known = id >= 0 && static_cast<std::size_t>(id) < set.material.size();
+    if (known && set.material[static_cast<std::size_t>(id)] == s.p.material[i]) continue;
+    throw SceneError("/restart_from: \"" + path + "\" holds sphere id " + std::to_string(id) +
+                     (known ? " of another material than in" : ", which is not among") +
+                     " the spheres of this scene's /sources: the checkpoint was written by another particle set; "
+                     "restart with the sources that wrote it (or with none)");
+  }
+}
+
 /// Restored state must be self-consistent before anything is derived from it.
 void check_restored_state(const SimulationState& s, const std::string& path) {
   const std::string f = "/restart_from: \"" + path + "\"";
@@ -415,8 +442,10 @@ Simulation build_simulation(const SceneDef& def) {
     // scene's sources: a restart scene may have none. Restoring replaces the stores.
     // A dt_s given by the restart scene overrides the checkpoint's step (e.g. a bed
     // settled with a long step, then run with a short one).
+    const ParticleSet scene_set = particle_set(s);
     read_checkpoint(sim, *def.restart_from);  // restores the ledger too
     check_restored_state(s, *def.restart_from);
+    check_particle_set(s, scene_set, *def.restart_from);
     if (s.p.size() > 0) check_neighbor_grid(s, "/restart_from");
     s.dt_estimate = estimate_critical_time_step(s);
     choose_sheet_time_step(s, s.dt, s.def.time_step.safety_factor, false);  // limits only: masses are restored

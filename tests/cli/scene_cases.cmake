@@ -102,3 +102,22 @@ foreach(stem settle_small_scene clusters_small_scene)
                    -DWORK=${VOIDSPAN_SCENE_OUT}/round_trip_${stem} -P ${CMAKE_CURRENT_LIST_DIR}/scene_round_trip_case.cmake)
   set_tests_properties(scene_resolved_round_trip_${stem} PROPERTIES LABELS "cli" TIMEOUT 240)
 endforeach()
+
+# Staged scenes (stages, actions, regions, rest, elastic supports, start_stage).
+voidspan_scene_test(bad_stage_duplicate_name EXIT 2 ARGS simulate ${s}/bad_stage_duplicate_name.json
+                    ERR "/stages/1/name: duplicate stage name \"drop\"")
+voidspan_scene_test(bad_stage_unknown_action EXIT 2 ARGS simulate ${s}/bad_stage_unknown_action.json
+                    ERR "/stages/0/actions/0/kind: .*explode")
+voidspan_scene_test(bad_stage_inverted_region EXIT 2 ARGS simulate ${s}/bad_stage_inverted_region.json
+                    ERR "/stages/0/actions/0/region/max_m/0: must be > 0 m")
+voidspan_scene_test(bad_support_without_vertical_only EXIT 2 ARGS simulate ${s}/bad_support_without_vertical_only.json
+                    ERR "/sources/0/elastic_support: needs spheres with \"mobility\": \"vertical_only\"")
+voidspan_scene_test(bad_start_stage_unknown EXIT 2 ARGS simulate ${s}/bad_start_stage_unknown.json
+                    ERR "/start_stage: .*\"trapdoor\"")
+voidspan_scene_test(bad_stages_and_run EXIT 2 ARGS simulate ${s}/bad_stages_and_run.json
+                    ERR "/stages: and /run are both given")
+set(o ${VOIDSPAN_SCENE_OUT}/fail_rest_never_met)
+voidspan_scene_test(fail_rest_never_met EXIT 1 ARGS simulate ${s}/fail_rest_never_met.json --out ${o}
+                    ERR "stage \"drop\": its criterion was not met within max_steps = 50 steps; reached: .*max particle speed .*\\(limit 1e-09\\)"
+                        "last good state"
+                    FILES ${o}/stage_drop.checkpoint ${o}/last_good.checkpoint)

@@ -1,0 +1,142 @@
+// Staged runs (scene key "stages", run_stages): a restart at the second stage from the
+// first stage's checkpoint is bitwise the straight run, on 1 and 2 threads (and those
+// two agree); a prepared embankment is reusable with other parameters (the trapdoor
+// region, the fibre stiffness, the interface friction), not with another mesh or
+// another particle set. On the bundled example, shortened to 600 + 500 steps.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "dem_fem/scene/simulation.h"
+#include "scene_config.h"
+
+namespace voidspan::dem {
+namespace {
+
+namespace fs = std::filesystem;
+using cli::Json;
+
+const std::string kExample = std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/trapdoor_small_scene.json";
+
+Json shortened() {
+  Json j = cli::load_json_file(kExample);
+  j["stages"][0]["run"] = Json{{"steps", 600}};
+  j["stages"][1]["run"] = Json{{"steps", 500}};
+  j.erase("output");
+  return j;
+}
+
+SceneDef scene_of(const Json& j, int threads) {
+  SceneDef d = cli::read_scene_config(j, kExample).def;
+  d.threads = threads;
+  return d;
+}
+
+/// Writes <dir>/stage_<name>.checkpoint at the end of each stage (as simulate does).
+struct StageCheckpoints : Observer {
+  fs::path dir;
+  void on_stage_end(const Simulation& s, const StageSummary& sum) override {
+    write_checkpoint(s, (dir / ("stage_" + sum.name + ".checkpoint")).string());
+  }
+};
+
+/// Positions by particle id, then the sheet nodes.
+std::vector<double> final_state(const Simulation& sim) {
+  const ParticleView p = particles(sim);
+  std::vector<std::size_t> by_id(p.size());
+  std::iota(by_id.begin(), by_id.end(), 0);
+  std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+  std::vector<double> out;
+  for (std::size_t i : by_id) out.insert(out.end(), {static_cast<double>(p.id[i]), p.x[i], p.y[i], p.z[i]});
+  for (const Vec3d& n : sheets(sim).position) out.insert(out.end(), n.begin(), n.end());
+  return out;
+}
+
+struct Runs {
+  std::vector<double> straight, restarted;
+  std::vector<StageSummary> stages;
+  fs::path dir;
+};
+
+Runs straight_and_restarted(int threads) {
+  Runs r;
+  r.dir = fs::temp_directory_path() / ("voidspan_staged_restart_" + std::to_string(threads));
+  fs::create_directories(r.dir);
+  StageCheckpoints obs;
+  obs.dir = r.dir;
+  const Json j = shortened();
+  Simulation sim = build_simulation(scene_of(j, threads));
+  r.stages = run_stages(sim, scene_of(j, threads), obs);
+  r.straight = final_state(sim);
+  SceneDef again = scene_of(j, threads);
+  again.restart_from = (r.dir / "stage_fill.checkpoint").string();
+  again.start_stage = "trapdoor";
+  Simulation resumed = build_simulation(again);
+  StageCheckpoints none;
+  none.dir = r.dir / "resumed";
+  fs::create_directories(none.dir);
+  const auto rest = run_stages(resumed, again, none);
+  EXPECT_EQ(rest.size(), 1u);
+  r.restarted = final_state(resumed);
+  return r;
+}
+
+TEST(StagedRun, ARestartAtTheSecondStageIsBitwiseTheStraightRun) {
+  const Runs one = straight_and_restarted(1), two = straight_and_restarted(2);
+  ASSERT_EQ(one.stages.size(), 2u);
+  EXPECT_EQ(one.stages[0].removed_particles, 0);
+  EXPECT_EQ(one.stages[1].removed_particles, 36) << "the subsoil spheres under the 0.12 m strip: 6 x 6";
+  EXPECT_EQ(one.straight, one.restarted);
+  EXPECT_EQ(two.straight, two.restarted);
+  EXPECT_EQ(one.straight, two.straight) << "1 and 2 threads";
+}
+
+TEST(StagedRun, APreparedEmbankmentTakesOtherParametersButNotAnotherMeshOrParticleSet) {
+  const Runs base = straight_and_restarted(1);
+  const std::string checkpoint = (base.dir / "stage_fill.checkpoint").string();
+  auto restart = [&](Json j) {
+    SceneDef d = scene_of(j, 1);
+    d.restart_from = checkpoint;
+    d.start_stage = "trapdoor";
+    return d;
+  };
+  Json other = shortened();
+  other["stages"][1]["actions"][0]["region"] =
+      Json{{"kind", "vertical_cylinder"}, {"centre_m", {0.2, 0.06}}, {"radius_m", 0.05}};
+  other["sheets"][0]["fibres"][0]["stiffness_N_per_m"] = 40000.0;
+  other["sheets"][0]["interface"]["upper_friction_angle_deg"] = 20.0;
+  const SceneDef d = restart(other);
+  Simulation sim = build_simulation(d);
+  StageCheckpoints obs;
+  obs.dir = base.dir / "other";
+  fs::create_directories(obs.dir);
+  const auto stages = run_stages(sim, d, obs);
+  ASSERT_EQ(stages.size(), 1u);
+  EXPECT_GT(stages[0].removed_particles, 0);
+  EXPECT_NE(stages[0].removed_particles, base.stages[1].removed_particles) << "the cylinder is another trapdoor";
+  EXPECT_NE(final_state(sim), base.straight);
+
+  Json moved = shortened();
+  moved["sheets"][0]["mesh"]["origin_m"] = {0.0, 0.0, 0.023};  // same node and element counts
+  try {
+    build_simulation(restart(moved));
+    ADD_FAILURE() << "a checkpoint of another mesh was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("sheet mesh"), std::string::npos) << e.what();
+  }
+  Json fewer = shortened();
+  fewer["sources"][1]["count"] = 200;
+  try {
+    build_simulation(restart(fewer));
+    ADD_FAILURE() << "a checkpoint of another particle set was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("another particle set"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace voidspan::dem
