@@ -96,7 +96,7 @@ add_test(NAME scene_checkpoint_round_trip
 set_tests_properties(scene_checkpoint_round_trip PROPERTIES LABELS "cli" TIMEOUT 120)
 
 # A resolved config (check output, simulate's resolved_config.json) reads back as itself.
-foreach(stem settle_small_scene clusters_small_scene)
+foreach(stem settle_small_scene clusters_small_scene trapdoor_small_scene)
   add_test(NAME scene_resolved_round_trip_${stem}
            COMMAND ${CMAKE_COMMAND} -DEXE=${VOIDSPAN_EXE} -DSCENE=${PROJECT_SOURCE_DIR}/data/examples/${stem}.json
                    -DWORK=${VOIDSPAN_SCENE_OUT}/round_trip_${stem} -P ${CMAKE_CURRENT_LIST_DIR}/scene_round_trip_case.cmake)
@@ -121,3 +121,11 @@ voidspan_scene_test(fail_rest_never_met EXIT 1 ARGS simulate ${s}/fail_rest_neve
                     ERR "stage \"drop\": its criterion was not met within max_steps = 50 steps; reached: .*max particle speed .*\\(limit 1e-09\\)"
                         "last good state"
                     FILES ${o}/stage_drop.checkpoint ${o}/last_good.checkpoint)
+set(o ${VOIDSPAN_SCENE_OUT}/staged_outputs)
+voidspan_scene_test(staged_outputs EXIT 0 ARGS simulate ${s}/staged_two_spheres.json --out ${o} --json
+                    OUT "\"run_stages\"" "\"removed_particles\": 1" "\"stop_reason\": \"rest\""
+                    ERR "stage settle: .*1 particle\\(s\\) removed" "removed no particle"
+                    FILES ${o}/stage_drop.checkpoint ${o}/stage_settle.checkpoint
+                    FILE_REGEX "${o}/time_series.csv=,wall_floor_force_z_N,stage\n0,.*,drop\n"
+                               "${o}/time_series.csv=,settle\n"
+                               "${o}/vtu/particles_0000000200.vtu=displacement_m")
