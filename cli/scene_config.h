@@ -21,10 +21,17 @@
 //       counts, spacing_m, diameter_m; clusters: orientation [aligned] | random, seed,
 //       max_attempts_per_particle) | list (items[]: position_m, diameter_m,
 //       velocity_m_per_s, angular_velocity_rad_per_s, axis); material [first], mobility
-//       [free], shape [sphere] | cluster (cluster_shape {offsets_D, radii_D})
+//       [free], shape [sphere] | cluster (cluster_shape {offsets_D, radii_D}),
+//       elastic_support {modulus_Pa, thickness_m, tributary_area_m2 [lattice spacing^2]}
 //   walls[]: kind plane (point_m, normal) | box (min_m, max_m); name, material, velocity_m_per_s
 //   time_step {dt_s | safety_factor [0.2]}, damping {local_alpha [0]}
-//   run {exactly one of steps, time_s, unbalanced_force_ratio; max_steps [1e7]}
+//   run {exactly one of steps, time_s, unbalanced_force_ratio, rest {unbalanced_force_ratio,
+//       max_particle_speed_m_per_s, max_sheet_speed_m_per_s, check_every_steps [100],
+//       hold_checks [3]}; max_steps [1e7]}
+//   stages[] (instead of run): name, actions[] (kind remove_particles: region {kind box
+//       (min_m, max_m) | vertical_cylinder (centre_m, radius_m)}, material; kind
+//       set_friction: material, friction_coefficient), damping {local_alpha},
+//       reference_positions [false], run; start_stage (with restart_from)
 //   domain {min_m, max_m [automatic], leave_policy [error] | warn | remove}
 //   neighbors {skin_m [0 = automatic], sort_every_rebuilds [50], inner_skin_fraction [0.1]}
 //   output {directory, vtu_every_steps, csv_every_steps, checkpoint_every_steps [0 = none],

@@ -18,6 +18,8 @@
 //     // Leaving the domain: the state after the step. Write it, exit 1.
 //   }
 //   std::cout << format_stage_table(stage_timings(sim));
+//   // A staged scene (def.stages) instead: run_stages(sim, def, writer) runs each
+//   // stage's actions and run, calling writer.on_stage_start / on_stage_end.
 //
 // Views (ParticleView, ClusterView) are spans into the live stores: valid until the next
 // step/run/read_checkpoint call on the same Simulation. Order of entries is internal

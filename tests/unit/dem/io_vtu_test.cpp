@@ -37,7 +37,7 @@ struct ThreeSpheres {
   std::vector<std::int64_t> id{7, 8, 9};
   std::vector<std::int32_t> cluster{-1, 0, 0}, material{0, 0, 0};
   ParticleView view() const {
-    return {x, y, z, vx, vy, vz, zero, zero, zero, zero, zero, zero, r, id, cluster, material};
+    return {x, y, z, vx, vy, vz, zero, zero, zero, zero, zero, zero, r, id, cluster, material, {}, {}, {}};
   }
 };
 
