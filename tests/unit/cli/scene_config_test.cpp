@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "calibrate_config.h"
+#include "compare_config.h"
 #include "design_config.h"
 #include "scene_config.h"
 #include "triaxial_config.h"
@@ -714,6 +715,8 @@ TEST(SceneConfig, ResolvedConfigOfEveryExampleResolvesToItself) {
       resolve = [&](const Json& d) { return read_triaxial_config(d, path.string()).resolved; };
     } else if (kind == "calibration") {
       resolve = [&](const Json& d) { return read_calibrate_config(d, path.string()).resolved; };
+    } else if (kind == "compare") {
+      resolve = [&](const Json& d) { return read_compare_config(d, path.string()).resolved; };
     } else {
       ADD_FAILURE() << "no reader for kind \"" << kind << "\" in this test: add it";
       continue;
