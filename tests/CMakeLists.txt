@@ -22,6 +22,8 @@ set(VOIDSPAN_TEST_LIBS_sheet_engine voidspan_cli)
 set(VOIDSPAN_TEST_LIBS_calibration voidspan_calibration)
 # The Delaunay strain post-processing (dem_fem/strain/, its own library: qhull).
 set(VOIDSPAN_TEST_LIBS_strain voidspan_dem_strain)
+# Staged scenes read from their JSON (the example) and run through the engine.
+set(VOIDSPAN_TEST_LIBS_stages voidspan_cli)
 
 foreach(kind ${VOIDSPAN_TEST_KINDS})
   file(GLOB parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${kind} ${CMAKE_CURRENT_SOURCE_DIR}/${kind}/*)

@@ -8,6 +8,7 @@
 #include "dem_fem/model/cundall_strack.h"
 #include "dem_fem/contacts/spring_lag.h"
 #include "dem_fem/core/simulation_state.h"
+#include "dem_fem/support/elastic_support.h"
 
 namespace voidspan::dem {
 
@@ -129,6 +130,11 @@ EnergyLedger compute_ledger(const SimulationState& s) {
   L.work_walls = s.energy.walls;
   L.work_size_change = s.energy.size_change;
   L.contact_time_centring = s.energy.centring + (s.ledger ? pending_spring_lag(s) : 0.0);
+  if (s.support.size() > 0) {  // exactly the old sums without supports
+    L.support_elastic = support_elastic_energy(s);
+    if (s.ledger) L.contact_time_centring += support_centring(s);
+  }
+  L.removed_energy = s.staging.removed_energy;
   L.initial_kinetic = s.energy.initial_kinetic;
   L.initial_elastic = s.energy.initial_elastic;
   if (s.add_sheet_ledger) s.add_sheet_ledger(s, L);
@@ -272,9 +278,13 @@ double compute_unbalanced_force_ratio(const SimulationState& s) {
   const ParticleStore& p = s.p;
   double sum_res = 0.0, sum_contact = 0.0;
   std::size_t nb = 0, nc = 0;
+  // A vertical-only sphere's lateral force is held by its constraint: only z is unbalanced.
+  const std::size_t vertical = s.ranges.first(SphereRanges::kVertical);
   for (std::size_t i = 0; i < s.ranges.last(SphereRanges::kVertical); ++i) {
     const double m = 1.0 / p.inv_mass[i];
-    const double fx = p.fx[i] + m * s.gx, fy = p.fy[i] + m * s.gy, fz = p.fz[i] + m * s.gz;
+    const bool lateral = i < vertical;
+    const double fx = lateral ? p.fx[i] + m * s.gx : 0.0, fy = lateral ? p.fy[i] + m * s.gy : 0.0,
+                 fz = p.fz[i] + m * s.gz;
     sum_res += std::sqrt(fx * fx + fy * fy + fz * fz);
     ++nb;
   }

@@ -21,7 +21,9 @@
 #include "dem_fem/neighbors/verlet_build.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/scene/particle_sources.h"
+#include "dem_fem/support/elastic_support.h"
 #include "dem_fem/scene/simulation.h"
+#include "dem_fem/scene/stage_assembly.h"
 #include "dem_fem/core/simulation_state.h"
 #include "dem_fem/core/sphere_pipeline.h"
 #include "dem_fem/def/validate_scene.h"
@@ -158,6 +160,19 @@ void fill_stores(SimulationState& s, const std::vector<BodySpec>& bodies, const 
   s.ranges.begin[SphereRanges::kCount] = s.p.size();
 }
 
+/// The source of each sphere in store order (-1 for cluster members: no support).
+std::vector<std::int32_t> sources_of_spheres(const SimulationState& s, const std::vector<BodySpec>& bodies,
+                                             const std::vector<ResolvedShape>& shapes) {
+  std::vector<std::int32_t> by_id;
+  for (const BodySpec& b : bodies) {
+    if (!b.cluster) by_id.push_back(static_cast<std::int32_t>(b.source));
+    else by_id.resize(by_id.size() + shapes[static_cast<std::size_t>(b.source)].radii.size(), -1);
+  }
+  std::vector<std::int32_t> out(s.p.size(), -1);
+  for (std::size_t i = 0; i < s.p.size(); ++i) out[i] = by_id[static_cast<std::size_t>(s.cold.id[i])];
+  return out;
+}
+
 /// The index of the material a wall names. validate_scene has already rejected unknown
 /// names; this still refuses one instead of falling back to material 0, which would give
 /// the wall another material's stiffness without a word.
@@ -256,6 +271,8 @@ void set_domain(SimulationState& s) {
   }
 }
 
+}  // namespace
+
 void build_stages(SimulationState& s) {
   StageList& L = s.stages;
   const bool has_walls = s.walls.size() > 0;
@@ -264,6 +281,7 @@ void build_stages(SimulationState& s) {
   const bool spheres = s.p.size() > 0;
   if (spheres) L.add("neighbors", &refresh_neighbors_stage);
   add_sheet_contact_stage(s);  // before "spheres": it fills their inbox
+  if (spheres) add_support_stage(s);  // the same
   if (spheres) {
     const bool integrated = s.ranges.first(SphereRanges::kFree) < s.ranges.last(SphereRanges::kVertical);
     SpherePipeline phases;
@@ -281,6 +299,8 @@ void build_stages(SimulationState& s) {
   if (has_walls && s.walls.any_movable()) L.add("walls_move", &walls_move_stage);
   if (spheres) L.add("domain", &domain_check_stage);
 }
+
+namespace {
 
 /// A given /time_step/dt_s replaces the default (or, on a restart, the checkpoint's
 /// step) once it passes the stability check.
@@ -342,6 +362,33 @@ void check_neighbor_grid(const SimulationState& s, const std::string& origin) {
     }
 }
 
+/// The spheres the scene's sources generate, by id (their material): a restart scene
+/// that has sources must have those of the checkpoint (some may have been removed
+/// since; the radii may have been scaled, scale_particle_sizes).
+struct ParticleSet {
+  std::vector<std::int32_t> material;
+};
+
+ParticleSet particle_set(const SimulationState& s) {
+  ParticleSet set;
+  set.material.assign(s.p.size(), -1);
+  for (std::size_t i = 0; i < s.p.size(); ++i) set.material[static_cast<std::size_t>(s.cold.id[i])] = s.p.material[i];
+  return set;
+}
+
+void check_particle_set(const SimulationState& s, const ParticleSet& set, const std::string& path) {
+  if (set.material.empty()) return;  // a restart scene without sources takes the checkpoint's
+  for (std::size_t i = 0; i < s.p.size(); ++i) {
+    const std::int64_t id = s.cold.id[i];
+    const bool known = id >= 0 && static_cast<std::size_t>(id) < set.material.size();
+    if (known && set.material[static_cast<std::size_t>(id)] == s.p.material[i]) continue;
+    throw SceneError("/restart_from: \"" + path + "\" holds sphere id " + std::to_string(id) +
+                     (known ? " of another material than in" : ", which is not among") +
+                     " the spheres of this scene's /sources: the checkpoint was written by another particle set; "
+                     "restart with the sources that wrote it (or with none)");
+  }
+}
+
 /// Restored state must be self-consistent before anything is derived from it.
 void check_restored_state(const SimulationState& s, const std::string& path) {
   const std::string f = "/restart_from: \"" + path + "\"";
@@ -380,7 +427,10 @@ Simulation build_simulation(const SceneDef& def) {
   std::vector<ResolvedShape> shapes(def.sources.size());
   for (std::size_t k = 0; k < def.sources.size(); ++k)
     if (def.sources[k].clusters) shapes[k] = resolve_shape(def.sources[k].cluster_shape);
-  fill_stores(s, generate_bodies(def, shapes), shapes);
+  const std::vector<BodySpec> bodies = generate_bodies(def, shapes);
+  fill_stores(s, bodies, shapes);
+  build_elastic_support(s, sources_of_spheres(s, bodies, shapes));
+  register_stage_state(s);
   build_walls(s);
   build_sheet_system(s, !def.restart_from);
   s.neighbors.sort_every_builds = def.neighbors.sort_every_rebuilds;
@@ -392,8 +442,10 @@ Simulation build_simulation(const SceneDef& def) {
     // scene's sources: a restart scene may have none. Restoring replaces the stores.
     // A dt_s given by the restart scene overrides the checkpoint's step (e.g. a bed
     // settled with a long step, then run with a short one).
+    const ParticleSet scene_set = particle_set(s);
     read_checkpoint(sim, *def.restart_from);  // restores the ledger too
     check_restored_state(s, *def.restart_from);
+    check_particle_set(s, scene_set, *def.restart_from);
     if (s.p.size() > 0) check_neighbor_grid(s, "/restart_from");
     s.dt_estimate = estimate_critical_time_step(s);
     choose_sheet_time_step(s, s.dt, s.def.time_step.safety_factor, false);  // limits only: masses are restored
