@@ -95,7 +95,9 @@ void read_fibres(ObjectReader& sheet, dem::SheetDef& def) {
   sheet.for_each_object("fibres", true, [&](ObjectReader& r, std::size_t) {
     dem::FibreGroupDef g;
     g.name = r.string("name", "");
-    g.count = r.integer32("count", NumberRule::count(1), 8);
+    // At most 180 orientations (1 deg apart over 180 deg): each is a family per element,
+    // so a count of 1e7 allocated until bad_alloc (malformed-config test).
+    g.count = r.integer32("count", NumberRule{1.0, 180.0, false, false, true}, 8);
     g.start_deg = r.number("start_deg", "deg", NumberRule::any(), 0.0);
     if (r.given("orientations_deg")) {
       const Json* v = r.raw("orientations_deg");

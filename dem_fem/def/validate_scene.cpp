@@ -329,7 +329,7 @@ void check_stages(const SceneDef& def, FieldProblems& p) {
   const auto names = material_names(def);
   if (!def.stages.empty() && (def.run.steps || def.run.time_s || def.run.unbalanced_force_ratio || def.run.rest))
     p.add("/stages", "and /run are both given: a staged scene gives each stage its own \"run\"; remove /run");
-  std::vector<std::pair<std::string, std::string>> seen;
+  std::unordered_map<std::string, std::string> seen;
   std::vector<std::string> stage_names;
   for (std::size_t k = 0; k < def.stages.size(); ++k) {
     const StageDef& st = def.stages[k];

@@ -552,6 +552,8 @@ const std::map<std::string, Command> kCommands = {
     {"scene", {{"simulate", "{config}", "--steps", "5", "--out", "{out}"}, {0, 1, 2}}},
     {"triaxial", {{"triaxial", "{config}", "--json", "--out", "{out}"}, {0, 1, 2}, 0.4, true}},
     {"calibration", {{"calibrate", "{config}", "--json", "--out", "{out}"}, {0, 1, 2, 3}, 0.4, true}},
+    // compare: no step limit either (a design and a staged scene).
+    {"compare", {{"compare", "{config}", "--json", "--out", "{out}"}, {0, 1, 2}, 0.4, true}},
 };
 
 /// An example and the mutants to derive from it.
