@@ -76,7 +76,7 @@ KindRules rules_for(const std::string& kind) {
   if (kind == "compare") {
     // The analytical side is pinned as tightly as the DEM side: both are deterministic.
     return {{"inputs", "assumptions", "formula", "voidspan_version", "preparation_wall_time_s", "collapse_wall_time_s",
-             "wall_time_s", "source", "warnings", "expansion_coefficient_note"},
+             "wall_time_s", "source", "warnings", "expansion_coefficient_note", "vtu", "output_dir"},
             "dem",
             {{"dem",
               {{"relative", 1e-12},
