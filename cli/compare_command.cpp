@@ -96,13 +96,7 @@ int run_compare(const CompareOptions& o) {
   try {
     run = run_compare_stages(sim, def, cfg.c.collapse_stage, 0, observer);
   } catch (const dem::SimulationFailure& e) {
-    std::cerr << "voidspan: simulation failed: " << e.what() << '\n';
-    try {
-      std::cerr << "voidspan: " << observer.write_last_good(sim) << '\n';
-    } catch (const std::exception& w) {
-      std::cerr << "voidspan: could not write the last good state: " << w.what() << '\n';
-    }
-    return kExitRuntime;
+    return observer.report_failure(sim, e);
   } catch (const dem::SceneError& e) {
     throw InputError(scene_path + ": " + e.what());
   }

@@ -186,13 +186,7 @@ int simulate(const SimulateOptions& opt) {
       summary = combined(sim, stages);
     }
   } catch (const dem::SimulationFailure& e) {
-    std::cerr << "voidspan: simulation failed: " << e.what() << '\n';
-    try {
-      std::cerr << "voidspan: " << observer.write_last_good(sim) << '\n';
-    } catch (const std::exception& w) {
-      std::cerr << "voidspan: could not write the last good state: " << w.what() << '\n';
-    }
-    return kExitRuntime;
+    return observer.report_failure(sim, e);
   } catch (const dem::SceneError& e) {  // e.g. a checkpoint rejected when the run starts
     throw InputError(opt.scene + ": " + e.what());
   }

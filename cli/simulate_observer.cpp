@@ -1,5 +1,7 @@
 #include "simulate_observer.h"
 
+#include "commands.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
@@ -146,6 +148,16 @@ void SimulateObserver::write_checkpoint(const dem::Simulation& s) {
   dem::write_checkpoint(s, path + ".tmp");
   fs::rename(path + ".tmp", path);
   if (std::find(files_.begin(), files_.end(), path) == files_.end()) files_.push_back(path);
+}
+
+int SimulateObserver::report_failure(const dem::Simulation& s, const dem::SimulationFailure& e) {
+  std::cerr << "voidspan: simulation failed: " << e.what() << '\n';
+  try {
+    std::cerr << "voidspan: " << write_last_good(s) << '\n';
+  } catch (const std::exception& w) {
+    std::cerr << "voidspan: could not write the last good state: " << w.what() << '\n';
+  }
+  return kExitRuntime;
 }
 
 std::string SimulateObserver::write_last_good(const dem::Simulation& s) {

@@ -32,6 +32,9 @@ class SimulateObserver final : public dem::Observer {
   /// After a SimulationFailure: the simulation holds the last good state; writes it as
   /// last_good.vtu + last_good.checkpoint and returns a sentence naming the files.
   std::string write_last_good(const dem::Simulation& s);
+  /// The report of a SimulationFailure on stderr: its message, then where the last good
+  /// state went (or why it could not be written). Returns the run-time exit code.
+  int report_failure(const dem::Simulation& s, const dem::SimulationFailure& e);
   /// Files written so far (for the summary).
   const std::vector<std::string>& files() const { return files_; }
 
