@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "calibration/errors.h"
 #include "calibration/least_squares.h"
@@ -219,23 +220,25 @@ TriaxialMetrics analyse_triaxial(const TriaxialHistory& h, const TriaxialAnalysi
 }
 
 std::map<std::string, double> to_outputs(const TriaxialMetrics& m) {
-  std::map<std::string, double> out;
-  auto put = [&out](const char* name, double v) {
-    if (std::isfinite(v)) out[name] = v;
+  // The names a calibration target may use (targets.h), each with its metric.
+  static constexpr std::pair<const char*, double TriaxialMetrics::*> kOutputs[] = {
+      {"phi_peak", &TriaxialMetrics::phi_peak},
+      {"eps_a_peak", &TriaxialMetrics::eps_a_peak},
+      {"q_peak", &TriaxialMetrics::q_peak},
+      {"phi_residual", &TriaxialMetrics::phi_residual},
+      {"phi_residual_std", &TriaxialMetrics::phi_residual_std},
+      {"E50", &TriaxialMetrics::E50},
+      {"E_initial", &TriaxialMetrics::E_initial},
+      {"nu", &TriaxialMetrics::nu},
+      {"psi_peak", &TriaxialMetrics::psi_peak},
+      {"porosity_initial", &TriaxialMetrics::porosity_initial},
+      {"porosity_peak", &TriaxialMetrics::porosity_peak},
+      {"coordination_initial", &TriaxialMetrics::coordination_initial},
+      {"coordination_peak", &TriaxialMetrics::coordination_peak},
   };
-  put("phi_peak", m.phi_peak);
-  put("eps_a_peak", m.eps_a_peak);
-  put("q_peak", m.q_peak);
-  put("phi_residual", m.phi_residual);
-  put("phi_residual_std", m.phi_residual_std);
-  put("E50", m.E50);
-  put("E_initial", m.E_initial);
-  put("nu", m.nu);
-  put("psi_peak", m.psi_peak);
-  put("porosity_initial", m.porosity_initial);
-  put("porosity_peak", m.porosity_peak);
-  put("coordination_initial", m.coordination_initial);
-  put("coordination_peak", m.coordination_peak);
+  std::map<std::string, double> out;
+  for (const auto& [name, member] : kOutputs)
+    if (std::isfinite(m.*member)) out[name] = m.*member;
   // A peak at the very end is not a peak: the test stopped before it.
   if (m.peak_at_end) {
     out.erase("phi_peak");

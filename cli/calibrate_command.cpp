@@ -7,6 +7,7 @@
 #include <memory>
 #include <numbers>
 
+#include "command_options.h"
 #include "calibrate_config.h"
 #include "calibration/errors.h"
 #include "calibration/eval_store.h"
@@ -150,9 +151,9 @@ int run_calibrate(const CalibrateOptions& o) {
 void add_calibrate_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("calibrate", "Fit DEM micro-parameters (k_n, k_t/k_n, mu) to triaxial targets");
   static CalibrateOptions o;
-  cmd->add_option("CONFIG", o.config, "JSON config of kind \"calibration\"")->required();
-  cmd->add_option("--out", o.out, "output folder (evaluation store, summary, convergence plot)");
-  cmd->add_flag("--json", o.json, "print the summary as JSON");
+  add_run_options(*cmd, o.config, o.out, o.json,
+                  {"JSON config of kind \"calibration\"", "output folder (evaluation store, summary, convergence plot)",
+                   "print the summary as JSON"});
   cmd->add_flag("--resume", o.resume, "replay the store in --out and continue");
   cmd->callback([&action] { action = [] { return run_calibrate(o); }; });
 }

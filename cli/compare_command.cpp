@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "command_options.h"
 #include "commands.h"
 #include "compare_config.h"
 #include "compare_output.h"
@@ -209,11 +210,10 @@ Exit codes: 0 success, 1 runtime failure (e.g. a stage criterion not met), 2 inv
 void add_compare_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("compare", "Analytical design and FEM-DEM model of one case, side by side");
   static CompareOptions o;
-  cmd->add_option("CONFIG", o.config, "JSON compare config")->required();
-  cmd->add_option("--out", o.out, "output directory (default ./<config stem>_out)")->type_name("DIR");
-  cmd->add_flag("--json", o.json, "print one JSON object {analytical, numerical, differences}");
-  cmd->add_option("--threads", o.threads, "threads of the FEM-DEM run (overrides numerical.threads)")
-      ->check(CLI::PositiveNumber);
+  add_run_options(*cmd, o.config, o.out, o.json,
+                  {"JSON compare config", "output directory (default ./<config stem>_out)",
+                   "print one JSON object {analytical, numerical, differences}"});
+  add_threads_option(*cmd, o.threads, "threads of the FEM-DEM run (overrides numerical.threads)");
   cmd->footer(kCompareHelp);
   cmd->callback([&action] { action = [] { return run_compare(o); }; });
 }

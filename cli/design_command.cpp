@@ -8,6 +8,7 @@
 #include <iostream>
 #include <map>
 
+#include "command_options.h"
 #include "commands.h"
 #include "design_config.h"
 #include "design_output.h"
@@ -181,10 +182,9 @@ Examples:
 void add_design_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("design", "Run an analytical design (one method or all) from a JSON config");
   static DesignOptions o;
-  cmd->add_option("CONFIG", o.config, "JSON design config")->required();
-  cmd->add_option("--out", o.out, "Write result.json, resolved_config.json, report.md, profiles and plots to DIR")
-      ->type_name("DIR");
-  cmd->add_flag("--json", o.json, "Print the full result as one JSON object instead of the summary table");
+  add_run_options(*cmd, o.config, o.out, o.json,
+                  {"JSON design config", "Write result.json, resolved_config.json, report.md, profiles and plots to DIR",
+                   "Print the full result as one JSON object instead of the summary table"});
   cmd->add_option("--sweep", o.sweeps,
                   "Design chart over a dotted config path, repeatable (grid of all combinations), "
                   "e.g. cavity.width_m=1:5:50; needs --out")

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "command_options.h"
 #include "commands.h"
 #include "dem_fem/io/atomic_file.h"
 #include "dem_fem/def/errors.h"
@@ -228,11 +229,12 @@ int simulate(const SimulateOptions& opt) {
 void add_simulate_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("simulate", "Run a DEM scene (kind \"scene\"); writes outputs and a run summary");
   static SimulateOptions opt;
-  cmd->add_option("SCENE", opt.scene, "JSON scene file")->required();
-  cmd->add_option("--out", opt.out, "output directory (default: the scene's output.directory, else ./<scene>_out)");
-  cmd->add_option("--threads", opt.threads, "threads (overrides the scene's \"threads\")")->check(CLI::Range(1, dem::kMaxThreads));
+  add_run_options(*cmd, opt.scene, opt.out, opt.json,
+                  {"JSON scene file", "output directory (default: the scene's output.directory, else ./<scene>_out)",
+                   "print one JSON summary object on stdout at the end"},
+                  "SCENE");
+  add_threads_option(*cmd, opt.threads, "threads (overrides the scene's \"threads\")");
   cmd->add_option("--steps", opt.steps, "run exactly N steps (overrides the scene's \"run\")")->check(CLI::NonNegativeNumber);
-  cmd->add_flag("--json", opt.json, "print one JSON summary object on stdout at the end");
   cmd->callback([&action] { action = [] { return simulate(opt); }; });
 }
 

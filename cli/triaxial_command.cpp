@@ -7,6 +7,7 @@
 #include <iostream>
 #include <thread>
 
+#include "command_options.h"
 #include "calibration/errors.h"
 #include "commands.h"
 #include "dem_fem/def/validate_scene.h"
@@ -114,10 +115,10 @@ int run_triaxial_command(const TriaxialOptions& o) {
 void add_triaxial_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("triaxial", "DEM drained triaxial test: REDF preparation, consolidation, shear");
   static TriaxialOptions o;
-  cmd->add_option("CONFIG", o.config, "JSON config of kind \"triaxial\"")->required();
-  cmd->add_option("--out", o.out, "output folder (history.csv, summary.json, plots, checkpoint)");
-  cmd->add_flag("--json", o.json, "print the summary as JSON");
-  cmd->add_option("--threads", o.threads, "threads (shared by the seeds)")->check(CLI::Range(1, dem::kMaxThreads));
+  add_run_options(*cmd, o.config, o.out, o.json,
+                  {"JSON config of kind \"triaxial\"", "output folder (history.csv, summary.json, plots, checkpoint)",
+                   "print the summary as JSON"});
+  add_threads_option(*cmd, o.threads, "threads (shared by the seeds)");
   cmd->add_option("--seeds", o.seeds, "independent packings: mean, std and values of each output")->check(CLI::Range(1, 1000));
   cmd->callback([&action] { action = [] { return run_triaxial_command(o); }; });
 }

@@ -11,13 +11,7 @@ void add_block(SimulationState& s, std::size_t b, std::uint32_t) {
   for (const SphereForceInbox& in : s.inboxes) {
     if (b + 1 >= in.block_begin.size()) continue;  // not filled this step: nothing to add
     for (std::uint32_t k = in.block_begin[b]; k < in.block_begin[b + 1]; ++k) {
-      const std::uint32_t i = in.sphere[k];
-      p.fx[i] += in.fx[k];
-      p.fy[i] += in.fy[k];
-      p.fz[i] += in.fz[k];
-      p.tx[i] += in.tx[k];
-      p.ty[i] += in.ty[k];
-      p.tz[i] += in.tz[k];
+      put_wrench<true>(p, in.sphere[k], in, k);
     }
   }
 }

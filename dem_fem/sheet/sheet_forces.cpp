@@ -151,33 +151,19 @@ VOIDSPAN_SIMD_CLONES std::size_t element_range(const SheetArrays A, std::size_t 
 /// slots in CSR order; f += distributed loads.
 template <bool Pressure>
 void node_range(const SheetArrays A, std::size_t q_first, std::size_t q_last) {
-  const std::int32_t* __restrict nf = A.node_first;
-  const std::int32_t* __restrict slot = A.node_slot;
-  const double* __restrict sx = A.sx;
-  const double* __restrict sy = A.sy;
-  const double* __restrict sz = A.sz;
-  const double* __restrict px = A.px;
-  const double* __restrict py = A.py;
-  const double* __restrict pz = A.pz;
-  const double* __restrict area = A.area;
-  double* __restrict fx = A.fx;
-  double* __restrict fy = A.fy;
-  double* __restrict fz = A.fz;
-  double* __restrict gx = A.gx;
-  double* __restrict gy = A.gy;
-  double* __restrict gz = A.gz;
+  // Gathers through slot indices cannot vectorise: the arrays are read through A as is.
   for (std::size_t q = q_first; q < q_last; ++q) {
     const std::size_t i = A.n_first + q;
     double ix = 0, iy = 0, iz = 0, ex = 0, ey = 0, ez = 0;
-    for (std::int32_t j = nf[i]; j < nf[i + 1]; ++j) {
-      const std::int32_t sl = slot[j];
-      ix += sx[sl], iy += sy[sl], iz += sz[sl];
-      if constexpr (Pressure) ex += px[sl / 3], ey += py[sl / 3], ez += pz[sl / 3];
+    for (std::int32_t j = A.node_first[i]; j < A.node_first[i + 1]; ++j) {
+      const std::int32_t sl = A.node_slot[j];
+      ix += A.sx[sl], iy += A.sy[sl], iz += A.sz[sl];
+      if constexpr (Pressure) ex += A.px[sl / 3], ey += A.py[sl / 3], ez += A.pz[sl / 3];
     }
-    gx[i] = ix, gy[i] = iy, gz[i] = iz;
-    fx[i] += A.qx * area[i] + ex;
-    fy[i] += A.qy * area[i] + ey;
-    fz[i] += A.qz * area[i] + ez;
+    A.gx[i] = ix, A.gy[i] = iy, A.gz[i] = iz;
+    A.fx[i] += A.qx * A.area[i] + ex;
+    A.fy[i] += A.qy * A.area[i] + ey;
+    A.fz[i] += A.qz * A.area[i] + ez;
   }
 }
 

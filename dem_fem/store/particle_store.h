@@ -37,6 +37,19 @@ struct ParticleStore {
   }
 };
 
+/// Copies row k of a force and torque source (any type with fx..tz indexable by k:
+/// chunks, inboxes, contact stores) into row i of `to` (Add = false) or adds it.
+template <bool Add, class To, class From>
+inline void put_wrench(To& to, std::size_t i, const From& from, std::size_t k) {
+  if constexpr (Add) {
+    to.fx[i] += from.fx[k], to.fy[i] += from.fy[k], to.fz[i] += from.fz[k];
+    to.tx[i] += from.tx[k], to.ty[i] += from.ty[k], to.tz[i] += from.tz[k];
+  } else {
+    to.fx[i] = from.fx[k], to.fy[i] = from.fy[k], to.fz[i] = from.fz[k];
+    to.tx[i] = from.tx[k], to.ty[i] = from.ty[k], to.tz[i] = from.tz[k];
+  }
+}
+
 struct ParticleColdStore {
   std::vector<std::int64_t> id;  // stable sphere id (scene order)
 

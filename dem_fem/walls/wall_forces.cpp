@@ -168,20 +168,9 @@ void block_wall_contacts(SimulationState& s, std::size_t k0, std::size_t k1, con
       wc.xiy[k] = c.xiy[q];
       wc.xiz[k] = c.xiz[q];
       wc.state[k] = static_cast<std::uint8_t>(c.slide[q]);
-      if (record) {  // read only by outputs, checkpoints and the unbalanced-force ratio
-        wc.fx[k] = c.fx[q];
-        wc.fy[k] = c.fy[q];
-        wc.fz[k] = c.fz[q];
-        wc.tx[k] = c.tx[q];
-        wc.ty[k] = c.ty[q];
-        wc.tz[k] = c.tz[q];
-      }
-      p.fx[i] += c.fx[q];
-      p.fy[i] += c.fy[q];
-      p.fz[i] += c.fz[q];
-      p.tx[i] += c.tx[q];
-      p.ty[i] += c.ty[q];
-      p.tz[i] += c.tz[q];
+      // The record is read only by outputs, checkpoints and the unbalanced-force ratio.
+      if (record) put_wrench<false>(wc, k, c, q);
+      put_wrench<true>(p, i, c, q);
       double* F = row + L.force(w);
       F[0] -= c.fx[q];
       F[1] -= c.fy[q];
