@@ -5,11 +5,14 @@
 //   factor: dt = f x sqrt(m_min / k_max) (the scene's "safety_factor" scale; the default
 //           is 0.2). Rows: dt, dt / guard (the guard is the stability estimate a given
 //           dt_s is checked against, time_step_estimate().critical_s), steps, wall and
-//           CPU time, the energy ledger's relative residual, contacts at the end, and the
+//           CPU time, the energy ledger's relative residual over the run after its first step
+//           (and the residual's change in that step, which books a restart's change of dt),
+//           contacts at the end, and the
 //           RMS and largest position difference against a reference run at
 //           min(f) / ref_divisor (default 10), over the spheres matched by id. A run that
 //           fails (NaN, a sphere leaving the domain) or whose ledger residual exceeds 1 is
 //           reported as blown up, with its step.
+//           Also: Verlet builds and active-sublist epochs during the run, pairs listed at the end.
 //   skin:   neighbors.skin_m in m, at the scene's dt; the difference against the first value.
 //   inner:  neighbors.inner_skin_fraction, at the scene's dt; against the first value.
 //
@@ -30,6 +33,7 @@
 #include <vector>
 
 #include "config_reader.h"
+#include "dem_fem/core/simulation_state.h"
 #include "dem_fem/def/errors.h"
 #include "scene_config.h"
 
@@ -46,7 +50,10 @@ struct RunResult {
   std::int64_t steps = 0;
   double wall_s = 0, cpu_s = 0, residual = 0, dt = 0;
   std::int64_t contacts = 0;
+  std::int64_t builds = 0, epochs = 0;  // Verlet builds and active-sublist epochs in the run
+  std::size_t listed = 0;               // pairs in the Verlet list at the end
   double kinetic = 0;
+  double start_jump_J = 0;  // change of the ledger's residual over the first step [J]
   bool blown = false;
   std::string failure;
   Positions pos;
@@ -79,6 +86,22 @@ std::pair<double, double> difference(const Positions& a, const Positions& b) {
   return {n ? std::sqrt(sum / static_cast<double>(n)) : 0.0, worst};
 }
 
+/// |residual| of the energy balance over this run only (a restart's ledger carries the
+/// earlier run's residual), relative to the energy moved in it, as relative_residual().
+double run_residual(const dem::EnergyLedger& a, const dem::EnergyLedger& b) {
+  const auto d = [](double x0, double x1) { return std::fabs(x1 - x0); };
+  const double in = d(a.work_gravity, b.work_gravity) + d(a.work_walls, b.work_walls) +
+                    d(a.work_size_change, b.work_size_change) + d(a.work_sheet_loads, b.work_sheet_loads);
+  const double out = d(a.kinetic(), b.kinetic()) + d(a.elastic_contact, b.elastic_contact) +
+                     d(a.friction_dissipation, b.friction_dissipation) + d(a.viscous_dissipation, b.viscous_dissipation) +
+                     d(a.local_damping_dissipation, b.local_damping_dissipation) +
+                     d(a.contact_time_centring, b.contact_time_centring) +
+                     d(a.sheet_stored_and_lost(), b.sheet_stored_and_lost()) + d(a.support_elastic, b.support_elastic) +
+                     d(a.removed_energy, b.removed_energy);
+  const double scale = std::max(in, out);
+  return scale > 0 ? std::fabs(b.residual() - a.residual()) / scale : 0.0;
+}
+
 /// Builds the scene and runs it for `time_s` at dt (when given; allowed above the guard).
 RunResult run_case(const dem::SceneDef& def, const std::string& source, std::optional<double> dt, double time_s) {
   dem::Simulation sim = cli::build_scene(def, source);
@@ -87,18 +110,33 @@ RunResult run_case(const dem::SceneDef& def, const std::string& source, std::opt
   r.dt = dem::time_step_s(sim);
   dem::RunDef rd;
   rd.steps = std::max<std::int64_t>(1, std::llround(time_s / r.dt));
+  const dem::EnergyLedger e0 = dem::energies(sim);
   const std::clock_t c0 = std::clock();
   const std::int64_t s0 = dem::step_count(sim);
+  const dem::NeighborState& nb = sim.state().neighbors;
+  const std::int64_t b0 = nb.builds, ep0 = nb.epochs;
+  // The ledger is read after the first step: that step books a restart's change of dt
+  // (the leapfrog start, docs/dem-engine.md), which belongs to the earlier run.
+  dem::EnergyLedger e1 = e0;
   try {
-    r.wall_s = dem::run(sim, rd).wall_seconds;
+    dem::step(sim);
+    e1 = dem::energies(sim);
+    r.start_jump_J = e1.residual() - e0.residual();
+    if (*rd.steps > 1) {
+      rd.steps = *rd.steps - 1;
+      r.wall_s = dem::run(sim, rd).wall_seconds;
+    }
   } catch (const dem::SimulationFailure& e) {
     r.blown = true;
     r.failure = e.what();
   }
   r.cpu_s = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   r.steps = dem::step_count(sim) - s0;
+  r.builds = nb.builds - b0;
+  r.epochs = nb.epochs - ep0;
+  r.listed = sim.state().pairs.size();
   const dem::EnergyLedger e = dem::energies(sim);
-  r.residual = e.relative_residual();
+  r.residual = run_residual(e1, e);
   r.kinetic = e.kinetic();
   if (!std::isfinite(r.residual) || r.residual > 1.0) r.blown = true;
   r.contacts = dem::contact_count(sim);
@@ -122,7 +160,9 @@ void print_row(const char* label, double value, const RunResult& r, double guard
                 r.failure.empty() ? "energy ledger residual > 1" : r.failure.c_str());
     return;
   }
-  std::printf("%10.3e  %8lld  %10.3e", r.residual, static_cast<long long>(r.contacts), r.kinetic);
+  std::printf("%10.3e  %10.3e  %8lld  %10.3e  %6lld  %6lld  %7zu", r.residual, r.start_jump_J,
+              static_cast<long long>(r.contacts), r.kinetic, static_cast<long long>(r.builds),
+              static_cast<long long>(r.epochs), r.listed);
   if (ref) {
     const auto [rms, worst] = difference(r.pos, ref->pos);
     std::printf("  %10.3e  %10.3e", rms, worst);
@@ -133,6 +173,7 @@ void print_row(const char* label, double value, const RunResult& r, double guard
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows appear as they are measured
   if (argc < 4) {
     std::fprintf(stderr, "usage: %s SCENE.json factor|skin|inner V1,V2,... [time_s=0.01] [threads=1] [ref_divisor=10]\n",
                  argv[0]);
@@ -171,8 +212,9 @@ int main(int argc, char** argv) {
                 "set by %s %lld (%s); default dt (f = 0.2) = %.4g s\n",
                 scale, guard.critical_s, guard.critical_s / scale, guard.limiting_is_cluster ? "cluster" : "sphere",
                 static_cast<long long>(guard.limiting_id), guard.limiting_dof.c_str(), 0.2 * scale);
-    std::printf("%-7s %9s  %10s  %7s  %7s  %8s  %8s  %10s  %8s  %10s  %10s  %10s\n", "", mode.c_str(), "dt_s", "dt/guard",
-                "steps", "wall_s", "cpu_s", "ledger_res", "contacts", "E_kin_J", "rms_dx_m", "max_dx_m");
+    std::printf("%-7s %9s  %10s  %7s  %7s  %8s  %8s  %10s  %10s  %8s  %10s  %6s  %6s  %7s  %10s  %10s\n", "",
+                mode.c_str(), "dt_s", "dt/guard", "steps", "wall_s", "cpu_s", "ledger_res", "step1_res_J", "contacts",
+                "E_kin_J", "builds", "epochs", "listed", "rms_dx_m", "max_dx_m");
 
     if (mode == "factor") {
       const double fmin = *std::min_element(values.begin(), values.end());

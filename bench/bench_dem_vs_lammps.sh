@@ -10,10 +10,7 @@
 #
 # About 45 s a round on the 2-core development VM, plus the cluster runs.
 #
-# The cluster bed is prepared, untimed, by data/examples/bench_clusters_settle.json and
-# cached in $VOIDSPAN_BENCH_CACHE (default /tmp/voidspan_bench_cache), keyed by the
-# settling scene and the voidspan version; a cached checkpoint this build cannot read
-# (e.g. another checkpoint format) is settled again.
+# The cluster bed is prepared, untimed, and cached (bench/cluster_bed.sh).
 #
 # Installs lammps, openmpi-bin and jq with apt-get when they are missing (needs root).
 set -euo pipefail
@@ -47,24 +44,9 @@ echo "voidspan: $($VOIDSPAN --version)   LAMMPS: $(lmp -h | sed -n 's/^Large-sca
 echo "case: $N_SPHERES spheres, $STEPS steps of 1e-5 s; clusters: data/examples/bench_clusters_10000.json (scratch: $WORK)"
 
 # --- cluster bed (untimed) ---------------------------------------------------------------
-# bench_clusters_10000.json restarts from the settling run's checkpoint. Its restart_from
-# is relative to data/examples; the timed runs use a copy pointing at the cached file.
-CACHE=${VOIDSPAN_BENCH_CACHE:-/tmp/voidspan_bench_cache}
-SETTLE=$ROOT/data/examples/bench_clusters_settle.json
-key=$( (cat "$SETTLE"; "$VOIDSPAN" --version) | sha256sum | cut -c1-16)
-settled=$CACHE/clusters_settled_$key.bin
-clusters_scene=$WORK/bench_clusters_10000.json
-jq --arg c "$settled" '.restart_from = $c' "$ROOT/data/examples/bench_clusters_10000.json" >"$clusters_scene"
-# --steps 0 only loads the checkpoint: exit 2 if it is missing or unreadable by this build.
-if ! "$VOIDSPAN" simulate "$clusters_scene" --steps 0 --out "$WORK/clusters_probe" >/dev/null 2>&1; then
-  echo "settling the cluster bed (untimed, cached as $settled) ..." >&2
-  mkdir -p "$CACHE"
-  "$VOIDSPAN" simulate "$SETTLE" --json --threads 2 --out "$WORK/clusters_settle" >"$WORK/clusters_settle.json" \
-    2>"$WORK/clusters_settle.err" || { echo "settling failed, see $WORK/clusters_settle.err" >&2; exit 1; }
-  cp "$WORK/clusters_settle/checkpoint.bin" "$settled.tmp" && mv "$settled.tmp" "$settled"
-  jq -r '"settled: \(.steps) steps (stop: \(.stop_reason)), \(.contacts) contacts, unbalanced-force ratio \(.unbalanced_force_ratio), \(.wall_time_s) s wall"' \
-    "$WORK/clusters_settle.json" >&2
-fi
+# shellcheck source=bench/cluster_bed.sh
+source "$ROOT/bench/cluster_bed.sh"
+prepare_cluster_bed
 echo
 
 # --- LAMMPS ---------------------------------------------------------------------------

@@ -254,24 +254,50 @@ void bank_kick_change(SimulationState& s, const LedgerStart& st, double kick) {
   const auto atc = match_ids(st.cluster_id, c.id);
   const std::size_t ns = st.sphere_id.size(), nc = st.cluster_id.size();
   const double g[3] = {s.gx, s.gy, s.gz};
-  double sum = 0.0;  // sum m g.(v^- + v^+) / 2
+  double sum = 0.0;   // sum m g.(v^- + v^+) / 2
+  double dkin = 0.0;  // the step's kinetic energy change, every body and dof
+  const auto before = [](const std::vector<double>& v, int array, std::size_t n, std::size_t j) {
+    return v[static_cast<std::size_t>(array) * n + j];
+  };
   for (std::size_t i = 0; i < s.ranges.spheres_end(); ++i) {
     if (at[i] < 0 || !(p.inv_mass[i] > 0)) continue;
     const std::size_t j = static_cast<std::size_t>(at[i]);
-    const double v1[3] = {p.vx[i], p.vy[i], p.vz[i]};
-    double e = 0.0;
-    for (int a = 0; a < 3; ++a) e += g[a] * 0.5 * (st.sphere_v[(kSpherePos + a) * ns + j] + v1[a]);
+    const double v1[3] = {p.vx[i], p.vy[i], p.vz[i]}, w1[3] = {p.wx[i], p.wy[i], p.wz[i]};
+    double e = 0.0, k = 0.0, r = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double v0 = before(st.sphere_v, kSpherePos + a, ns, j), w0 = before(st.sphere_v, kSpherePos + 3 + a, ns, j);
+      e += g[a] * 0.5 * (v0 + v1[a]);
+      k += v1[a] * v1[a] - v0 * v0;
+      r += w1[a] * w1[a] - w0 * w0;
+    }
     sum += e / p.inv_mass[i];
+    dkin += 0.5 * k / p.inv_mass[i] + (p.inv_inertia[i] > 0 ? 0.5 * r / p.inv_inertia[i] : 0.0);
   }
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (atc[k] < 0 || !(c.inv_mass[k] > 0)) continue;
     const std::size_t j = static_cast<std::size_t>(atc[k]);
     const double v1[3] = {c.vx[k], c.vy[k], c.vz[k]};
-    double e = 0.0;
-    for (int a = 0; a < 3; ++a) e += g[a] * 0.5 * (st.cluster_v[(kClusterPos + a) * nc + j] + v1[a]);
+    const double w1[3] = {c.wx[k], c.wy[k], c.wz[k]}, L1[3] = {c.Lx[k], c.Ly[k], c.Lz[k]};
+    double e = 0.0, t = 0.0, r = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double v0 = before(st.cluster_v, kClusterPos + a, nc, j);
+      const double w0 = before(st.cluster_v, kClusterPos + 3 + a, nc, j), L0 = before(st.cluster_v, kClusterPos + 6 + a, nc, j);
+      e += g[a] * 0.5 * (v0 + v1[a]);
+      t += v1[a] * v1[a] - v0 * v0;
+      r += w1[a] * L1[a] - w0 * L0;
+    }
     sum += c.mass[k] * e;
+    dkin += 0.5 * (c.mass[k] * t + r);
   }
-  s.energy.gravity_offset += (kick - s.dt) * sum;
+  // Every force did its work through vbar over the kick, dK = kick F.vbar, but the ledger
+  // books it over dt: gravity through Phi (banked here), the contacts, supports and local
+  // damping through their dt-based terms. Their share of the difference, (kick - dt) / kick
+  // dK less gravity's, goes to the time-centring term (without it a restart or a set_time_step
+  // on a loaded bed left a jump of (kick - dt) F_contact.vbar: 3.6 % of the kinetic energy
+  // on the settled cluster bench bed, dt 5e-5 -> 1e-5 s).
+  const double gravity = (kick - s.dt) * sum;
+  s.energy.gravity_offset += gravity;
+  if (s.ledger && kick > 0) s.energy.centring -= (kick - s.dt) / kick * dkin - gravity;
 }
 
 double compute_unbalanced_force_ratio(const SimulationState& s) {

@@ -28,6 +28,17 @@ struct SheetContactStore {
   std::vector<double> kn, kt;          ///< k_ni, k_ti of the contact [N/m]
   std::vector<double> fx, fy, fz;      ///< total force on the particle (F_n n + F_t) [N]
 
+ private:
+  // Defined before its first use: a deduced return type must be seen before the member
+  // bodies that call it are parsed (clang enforces this inside the class too).
+  static constexpr auto members() {
+    using S = SheetContactStore;
+    return std::make_tuple(&S::sphere, &S::sheet, &S::feature, &S::age, &S::side, &S::sliding, &S::nx, &S::ny,
+                           &S::nz, &S::ftx, &S::fty, &S::ftz, &S::qx, &S::qy, &S::qz, &S::w0, &S::w1, &S::w2,
+                           &S::un, &S::kn, &S::kt, &S::fx, &S::fy, &S::fz);
+  }
+
+ public:
   std::size_t size() const { return sphere.size(); }
 
   /// Calls f on every array, integers first, then doubles: one list for resize,
@@ -50,13 +61,6 @@ struct SheetContactStore {
     for_each_array([n](auto& v) { v.resize(n); });
   }
 
- private:
-  static constexpr auto members() {
-    using S = SheetContactStore;
-    return std::make_tuple(&S::sphere, &S::sheet, &S::feature, &S::age, &S::side, &S::sliding, &S::nx, &S::ny,
-                           &S::nz, &S::ftx, &S::fty, &S::ftz, &S::qx, &S::qy, &S::qz, &S::w0, &S::w1, &S::w2,
-                           &S::un, &S::kn, &S::kt, &S::fx, &S::fy, &S::fz);
-  }
 };
 
 /// Elastic energy stored in slot k: k_n U_n^2 / 2 + |F_t|^2 / (2 k_t) [J].

@@ -31,3 +31,4 @@ voidspan_fuzz_target(scene_config SEEDS ${examples}/*scene*.json ${examples}/ben
 voidspan_fuzz_target(triaxial_config SEEDS ${examples}/*triaxial*.json ${cli_cases}/triaxial/*.json
                      ${regressions}/triaxial_*)
 voidspan_fuzz_target(calibrate_config SEEDS ${examples}/*calibrat*.json ${regressions}/calibrate_*)
+voidspan_fuzz_target(compare_config SEEDS ${examples}/*compare*.json ${regressions}/compare_*)
