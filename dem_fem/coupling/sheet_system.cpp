@@ -201,7 +201,7 @@ void sheet_stage(SimulationState& s) {
   SheetStore& st = S.store;
   // f holds this step's reactions; without particles no contact stage cleared it.
   if (!S.contacts) clear_sheet_forces(st);
-  const SheetForceStep fs{s.step, s.time, {s.gx, s.gy, s.gz}};
+  const SheetForceStep fs{s.step, s.time, {s.gx, s.gy, s.gz}, s.dt};
   const std::size_t breaks = compute_sheet_forces(st, S.gather, fs);
   const SheetContactResult& r = S.result;
   const bool centre = s.ledger && S.contacts && !r.node.empty();

@@ -212,7 +212,19 @@ void record_breaks(SheetStore& s, const SheetInfo& info, int sheet, const SheetF
       ev.time_s = st.time_s;
       ev.stretch = s.stretch[ef];
       ev.tension_N_per_m = fibre_tension(f, ev.stretch);
-      ev.energy_J = s.area0[e] * fibre_energy_density(f, ev.stretch);
+      // The family's stretch at x^{n-1/2}: b = sum_i c_i x_i, taken back by (dt/2) sum_i c_i v_i.
+      const std::size_t nd[3] = {static_cast<std::size_t>(s.n0[e]), static_cast<std::size_t>(s.n1[e]),
+                                 static_cast<std::size_t>(s.n2[e])};
+      const double c[3] = {s.c0[ef], s.c1[ef], s.c2[ef]};
+      const double h = 0.5 * st.dt_s;
+      double b[3] = {0.0, 0.0, 0.0};
+      for (int i = 0; i < 3; ++i) {
+        b[0] += c[i] * (s.x[nd[i]] - h * s.vx[nd[i]]);
+        b[1] += c[i] * (s.y[nd[i]] - h * s.vy[nd[i]]);
+        b[2] += c[i] * (s.z[nd[i]] - h * s.vz[nd[i]]);
+      }
+      const double lambda_half = h > 0.0 ? std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]) : ev.stretch;
+      ev.energy_J = s.area0[e] * fibre_energy_density(f, lambda_half);
       s.ledger.broken_J += ev.energy_J;
       s.breaks.push_back(ev);
     }

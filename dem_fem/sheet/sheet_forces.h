@@ -19,13 +19,18 @@ struct SheetForceStep {
   std::int64_t step = 0;  ///< for the break log
   double time_s = 0.0;    ///< for the break log
   SheetVec3 gravity_m_per_s2{0.0, 0.0, 0.0};
+  /// The step, for the energy a break releases: that of x^{n-1/2} = x^n - (dt/2) v^{n-1/2},
+  /// where the ledger's time-centred work of f_int has reached (booking A0 W(lambda^n)
+  /// instead left an O(dt) residual per break). 0: the energy at x^n.
+  double dt_s = 0.0;
 };
 
 /// Overwrites f_int, stretch and tension; adds the loads to f (which holds the contact
 /// forces of the step, or zeros). A family whose strain exceeds its strain at break, or
 /// whose tension exceeds its strength, breaks at this evaluation and carries nothing from
 /// then on; each break is appended to store.breaks (in element, family order) and its
-/// released elastic energy booked in store.ledger.broken_J. Returns the number of new breaks.
+/// released elastic energy (see SheetForceStep::dt_s) booked in store.ledger.broken_J.
+/// Returns the number of new breaks.
 std::size_t compute_sheet_forces(SheetStore& store, SheetGather& gather, const SheetForceStep& step);
 
 /// Fibre tension per unit reference width T(lambda) and energy density W(lambda) with

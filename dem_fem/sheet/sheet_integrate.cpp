@@ -94,7 +94,9 @@ void integrate_sheet(SheetStore& s, SheetGather& g, const SheetIntegrateDef& d) 
 
 std::size_t sheet_step(SheetStore& s, SheetGather& g, const SheetForceStep& st, const SheetIntegrateDef& d) {
   clear_sheet_forces(s);
-  const std::size_t breaks = compute_sheet_forces(s, g, st);
+  SheetForceStep fs = st;
+  fs.dt_s = d.dt_s;  // the break energy at x^{n-1/2}, where the ledger's work reaches
+  const std::size_t breaks = compute_sheet_forces(s, g, fs);
   integrate_sheet(s, g, d);
   return breaks;
 }

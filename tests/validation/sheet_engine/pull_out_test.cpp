@@ -5,8 +5,10 @@
 // friction mobilised linearly up to U0), which is the continuum limit of the discrete
 // contacts here: each contact is an elastic-perfectly-plastic spring k_t capped at
 // mu F_n, so U0 = mu F_n / k_t, tau_max = 2 mu F_n / (s b) and k = tau_max / U0.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "analytical/anchorage.h"
 #include "validation/sheet_engine/sheet_engine_helpers.h"
@@ -66,7 +68,9 @@ double model_tension(double U) {
   return 0.5 * (lo + hi);
 }
 
-Json pull_out_scene(double dt_s) {
+/// One family along x by default: with y fixed the strip is then a pair of bars (its two
+/// rows of nodes), which a contact on the mid-line loads equally.
+Json pull_out_scene(double dt_s, const Json& fibres = Json::array({{{"count", 1}, {"stiffness_N_per_m", kJ}}})) {
   Json items = Json::array();
   const double z = kRadius + 0.5 * kThickness - kOverlap;
   for (int j = 0; j < kPairs; ++j) {
@@ -82,7 +86,7 @@ Json pull_out_scene(double dt_s) {
   Json sheet = {
       {"name", "strip"},
       {"mesh", {{"kind", "rectangle"}, {"size_m", {kLength, kWidth}}, {"counts", {kElements, 1}}}},
-      {"fibres", Json::array({{{"count", 1}, {"stiffness_N_per_m", kJ}}})},
+      {"fibres", fibres},
       {"areal_mass_kg_per_m2", 0.5},
       {"thickness_m", kThickness},
       {"initial_overlap_tolerance_m", 2 * kOverlap},
@@ -120,10 +124,11 @@ double pull_force(const dem::Simulation& sim) {
   return p / kWidth;
 }
 
+/// Every sphere is fixed, so the step must be given: half the sheet's damped limit.
+double pull_out_dt() { return 0.5 * dem::sheets(build(pull_out_scene(1e-9))).sheet_dt_limit_s; }
+
 TEST(SheetEnginePullOut, ProgressiveMobilisationAgainstTheAnchorageModel) {
-  // Every sphere is fixed, so the step must be given: half the sheet's damped limit.
-  const double limit = dem::sheets(build(pull_out_scene(1e-9))).sheet_dt_limit_s;
-  const double dt = 0.5 * limit;
+  const double dt = pull_out_dt();
   Json j = pull_out_scene(dt);
   dem::Simulation sim = build(j);
   const analytical::AnchorageParams a = model();
@@ -186,6 +191,93 @@ TEST(SheetEnginePullOut, ProgressiveMobilisationAgainstTheAnchorageModel) {
   std::size_t sliding = 0;
   for (std::uint8_t f : sim.state().sheets->slots.sliding) sliding += f;
   EXPECT_EQ(sliding, 2u * kPairs);
+}
+
+// A fibre break through the engine (the sheet part's own tests, tests/validation/sheet/
+// fibre_break_test.cpp, break a sheet alone): the pulled strip of the test above with a
+// strain at break of 3 %, reached at the pulled end at U ~ 9 mm (P = J 0.03 = 30 kN/m,
+// below the 58 kN/m capacity). The end column breaks, the run logs it (the break list of
+// the output and a run warning), the broken fibres carry nothing while their nodes keep
+// moving apart, and the coupled ledger books the released energy and still closes.
+TEST(SheetEngineBreak, PulledStripBreaksAtItsEndAndTheLedgerCloses) {
+  constexpr double kBreakStrain = 0.03;
+  const double dt = pull_out_dt();
+  // Eight families (plane strain J along x, as the pull-out): a single family along x
+  // gives the two rows no shear coupling, so once one row broke the other would shear
+  // against it under the contacts (a zero-energy mode, u_x = f(y)) instead of loading.
+  Json j = pull_out_scene(dt, Json::array({{{"count", 8}, {"stiffness_N_per_m", kJ}, {"strain_at_break", kBreakStrain}}}));
+  const std::int64_t steps = std::llround(0.02 / (kPullSpeed * dt));  // to U = 20 mm
+  j["run"] = {{"steps", steps}};
+  dem::Simulation sim = build(j);
+  const dem::RunSummary run = dem::run(sim, read_scene(j).def.run);
+  const dem::SheetOutput o = dem::sheets(sim);
+  const dem::SheetStore& st = sim.state().sheets->store;
+
+  // Where and when: families of the two triangles of the last cell, each once, at
+  // t = step dt, with the strain past the threshold. Per family, strain and tension are
+  // the family's own: J_f = J / (3N/8) = J/3 (docs/sheet.md). Once the 0 deg family of
+  // an element has gone the others take its share and follow within a few steps; the
+  // 90 deg family (family 4) is not stretched (y fixed) and never breaks.
+  ASSERT_FALSE(o.breaks.empty());
+  EXPECT_LE(o.breaks.size(), 14u);
+  EXPECT_EQ(o.breaks[0].family, 0);
+  double released = 0.0;
+  std::vector<int> seen;
+  for (std::size_t k = 0; k < o.breaks.size(); ++k) {
+    const dem::SheetBreakRecord& b = o.breaks[k];
+    EXPECT_EQ(b.sheet, 0);
+    EXPECT_NE(b.family, 4);
+    for (int v : o.triangles[static_cast<std::size_t>(b.element)])
+      EXPECT_GT(st.x_ref[static_cast<std::size_t>(v)], kLength - kLength / kElements - 1e-9) << "element " << b.element;
+    const int key = 8 * b.element + b.family;
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), key), 0) << "broke twice";
+    seen.push_back(key);
+    EXPECT_NEAR(b.time_s, static_cast<double>(b.step) * dt, 1e-12 * b.time_s);
+    EXPECT_GT(b.strain, kBreakStrain);
+    EXPECT_LT(b.strain, kBreakStrain * 1.1);
+    EXPECT_NEAR(b.tension_N_per_m, kJ / 3 * b.strain, 1e-9 * kJ * b.strain);
+    const std::string expected = "fibre family " + std::to_string(b.family) + " of element " +
+                                 std::to_string(b.element) + " broke at step " + std::to_string(b.step);
+    bool warned = false;
+    for (const std::string& w : run.warnings) warned = warned || w.find(expected) != std::string::npos;
+    EXPECT_TRUE(warned) << expected;
+    released += st.breaks[k].energy_J;
+    std::printf("[ break ] element %d family %d at step %lld (t = %.6f s, U = %.2f mm), strain %.5f, T %.1f N/m, "
+                "released %.4f J\n",
+                b.element, b.family, static_cast<long long>(b.step), b.time_s, kPullSpeed * b.time_s * 1e3, b.strain,
+                b.tension_N_per_m, st.breaks[k].energy_J);
+  }
+  // The broken fibres carry nothing, though their nodes went on moving apart.
+  for (const dem::SheetBreakRecord& b : o.breaks) {
+    const std::size_t e = static_cast<std::size_t>(b.element) * o.families + static_cast<std::size_t>(b.family);
+    EXPECT_EQ(o.broken[e], 1);
+    EXPECT_EQ(o.tension_N_per_m[e], 0.0);
+    EXPECT_GT(o.strain[e], kBreakStrain);
+  }
+  // The pulled nodes now feel only the friction of the spheres over the torn-off end
+  // (the last pair, at x = 0.975 m, 2 mu F_n), instead of ~30 kN/m before.
+  EXPECT_LE(pull_force(sim), 2.0 * mu() * normal_force() / kWidth * (1 + 1e-9));
+
+  // Ledger: the released energy is booked with the sheet's dissipation, and the balance
+  // closes. The contacts start pressed in (U_n = 1 mm); the ledger takes the sheet's
+  // contacts to start unloaded (no initial term), so their constant normal energy
+  // 2 n k_n U_n^2 / 2 is added back here.
+  const dem::EnergyLedger e = run.energies;
+  EXPECT_NEAR(st.ledger.broken_J, released, 1e-12 * released);
+  EXPECT_GT(released, 0.0);
+  EXPECT_GE(e.sheet_dissipation, released);
+  const double initial_contacts = 2.0 * kPairs * 0.5 * normal_force() * kOverlap;
+  const double residual = e.residual() + initial_contacts;
+  const double moved = e.work_sheet_loads;
+  std::printf("[ break ] supports' work %.4f J, sheet K %.2e, E_el %.4f, D %.4f (broken %.4f), contact E %.4f, "
+              "friction %.4f J; residual %.2e of the work\n",
+              e.work_sheet_loads, e.sheet_kinetic, e.sheet_elastic, e.sheet_dissipation, released,
+              e.sheet_contact_elastic, e.sheet_contact_friction, residual / moved);
+  // Measured 1.25e-3 (4.1e-4 at dt/2). The released energy is ~27 % of the work, so a
+  // ledger that missed it fails; booking A0 W(lambda^n) at x^n instead of x^{n-1/2} gave
+  // -8.2e-3 (first order, -4.0e-3 at dt/2) and fails too.
+  EXPECT_LT(std::fabs(residual) / moved, 5e-3);
+  EXPECT_GT(released / moved, 0.1);
 }
 
 }  // namespace
