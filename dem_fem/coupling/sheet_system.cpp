@@ -115,20 +115,36 @@ void add_sheet_ledger(const SimulationState& s, EnergyLedger& L) {
 
 // ---------------------------------------------------------------- stages
 
-/// A particle whose centre is past the mid-surface of the face it touches has gone
-/// through the sheet (the held side keeps pushing it the wrong way): stop the run.
+const char* feature_kind_name(SheetFeatureKind k) {
+  return k == SheetFeatureKind::kFace ? "face" : (k == SheetFeatureKind::kEdge ? "edge" : "node");
+}
+
+[[noreturn]] void throw_pass_through(const SimulationState& s, const SheetSystem& S, std::uint32_t sphere,
+                                     std::uint32_t sheet, std::uint32_t feature, const std::string& why) {
+  std::ostringstream os;
+  os << "particle id " << s.cold.id[sphere] << " passed through sheet " << sheet_name(S, sheet) << " at element "
+     << sheet_feature_element(S.topo, feature) << " (" << feature_kind_name(S.topo.kind(feature)) << " contact) at step "
+     << s.step << " (" << why << "): reduce dt, raise the interface stiffness E_ni or thicken the sheet";
+  throw SimulationFailure(os.str());
+}
+
+/// A particle has gone through the sheet when its centre is past the mid-surface of the
+/// face it touches (the held side keeps pushing it the wrong way), or, at an edge or
+/// node (unsigned distance), when its contact's normal reversed since the previous step
+/// (SheetContactFlip): stop the run.
 void check_pass_through(const SimulationState& s, const SheetSystem& S) {
+  for (const SheetContactFlip& f : S.result.flips)
+    throw_pass_through(s, S, f.sphere, f.sheet, f.feature,
+                       "its contact went to the other side of the sheet between two steps, with the centre inside "
+                       "the sheet or its normal turned by more than 90 degrees");
   const SheetContactStore& c = S.slots;
   for (std::size_t k = 0; k < c.size(); ++k) {
     const std::uint32_t i = c.sphere[k];
     const double reach = s.p.radius[i] + 0.5 * S.props[c.sheet[k]].thickness;
     if (c.un[k] <= reach) continue;
-    std::ostringstream os;
-    os << "particle id " << s.cold.id[i] << " passed through sheet " << sheet_name(S, c.sheet[k]) << " at element "
-       << sheet_feature_element(S.topo, c.feature[k]) << " at step " << s.step << " (overlap " << c.un[k]
-       << " m > radius + thickness/2 = " << reach
-       << " m): reduce dt, raise the interface stiffness E_ni or thicken the sheet";
-    throw SimulationFailure(os.str());
+    std::ostringstream why;
+    why << "overlap " << c.un[k] << " m > radius + thickness/2 = " << reach << " m";
+    throw_pass_through(s, S, i, c.sheet[k], c.feature[k], why.str());
   }
 }
 

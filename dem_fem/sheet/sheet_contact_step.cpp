@@ -92,6 +92,17 @@ void write_slot(SheetContactStore& st, std::size_t k, const SheetCandidate& c, s
   st.fz[k] = r.f.z;
 }
 
+/// The centre crossed the sheet near the feature of candidate cd since the step of its
+/// previous slot o (SheetContactFlip): the normal turned by more than 90 degrees in one
+/// step, or, at an edge or node (unsigned distance), the side changed while the centre
+/// was inside the sheet's material (d < e/2: overlap > R). A sphere rolling round a free
+/// border or over a ridge keeps d ~ R + e/2 and turns its normal a little per step.
+bool passed_through(const SheetCandidate& cd, const SheetContactStore& old, std::uint32_t o,
+                    const SheetTopology& topo, double half_thickness) {
+  if (cd.n.x * old.nx[o] + cd.n.y * old.ny[o] + cd.n.z * old.nz[o] < 0.0) return true;
+  return topo.kind(cd.feature) != SheetFeatureKind::kFace && cd.side != old.side[o] && cd.d < half_thickness;
+}
+
 /// Everything of broad-phase sphere k: writes only its own ranges of the work buffers
 /// (candidates and staging at its pair offset, `handled` of its old slots, sums[k]).
 void process_sphere(const StepContext& x, std::size_t k) {
@@ -120,6 +131,7 @@ void process_sphere(const StepContext& x, std::size_t k) {
                     &w.by_feature[b]);  // §2.6
 
   SheetSphereSums sum{};
+  sum.flip = kNoFlip;
   const double area = kPi * R * R;  // S = pi D^2 / 4 of the member sphere (physics.md decision 5)
   for (std::uint32_t j = 0; j < m; ++j) {
     const SheetCandidate& cd = cand[j];
@@ -135,6 +147,7 @@ void process_sphere(const StepContext& x, std::size_t k) {
     double kt_old = kt;
     std::uint32_t age = 0;
     if (o != kNoSlot) {
+      if (sum.flip == kNoFlip && passed_through(cd, old, o, x.topo, 0.5 * sp.thickness)) sum.flip = j;
       age = old.age[o] + 1;
       kt_old = old.kt[o];
       if (x.params.reset_tangential_on_feature_change && !w.by_feature[b + j]) {
@@ -278,6 +291,12 @@ void sheet_contact_step(const SheetTopology& topo, const SheetNodesView& nodes, 
     en.centring_normal += 0.5 * dt * sheet_slot_normal_spring_power(slots, o, topo, nodes, spheres.vel(slots.sphere[o]));
   }
   cnt.contacts = w.out_begin[nw];
+  out.flips.clear();
+  for (std::size_t k = 0; k < nw; ++k)
+    if (w.sums[k].flip != kNoFlip) {
+      const SheetCandidate& cd = w.cand[bp.begin[k] + w.sums[k].flip];
+      out.flips.push_back({bp.sphere[k], cd.sheet, cd.feature});
+    }
 
   // Compaction: the staging ranges, in sphere order, become the new slot store.
   SheetContactStore::for_each_array_pair(slots, w.staging, [&](auto& dst, const auto& src) {

@@ -35,6 +35,16 @@ struct SheetContactCounts {
   std::uint32_t lost = 0;     ///< deleted slots
 };
 
+/// A contact whose normal turned by more than 90 degrees since the previous step (the
+/// new candidate against the slot it continues): the sphere's centre crossed the
+/// mid-surface near that feature. Edge and node contacts have an unsigned distance, so
+/// this is how a particle passing through the sheet there shows (a face contact keeps
+/// its held side instead, and shows by U_n > R + e/2). A sphere going round a free
+/// border turns its normal gradually and does not trip it.
+struct SheetContactFlip {
+  std::uint32_t sphere = 0, sheet = 0, feature = 0;
+};
+
 struct SheetContactResult {
   /// Per sphere in contact, ascending sphere index: the sum of its contacts' forces and
   /// torques about the sphere centre, (x_c - c) x F (§2.7), in slot order.
@@ -45,6 +55,7 @@ struct SheetContactResult {
   std::vector<double> nfx, nfy, nfz;
   SheetContactEnergy energy;
   SheetContactCounts counts;
+  std::vector<SheetContactFlip> flips;  ///< ascending sphere; empty in a sound run
 };
 
 /// Per-sphere sums of one step (internal, kept in SheetContactWork).
@@ -52,7 +63,9 @@ struct SheetSphereSums {
   double f[3], t[3];
   double friction, centring_t, centring_n;
   std::uint32_t count, face, edge, node, sliding, created, lost;
+  std::uint32_t flip;  ///< slot (in the step's order) whose normal reversed, or kNoFlip
 };
+inline constexpr std::uint32_t kNoFlip = 0xffffffffu;
 
 /// Scratch of the step; keep one per contact stage and pass it every step.
 struct SheetContactWork {

@@ -89,6 +89,9 @@ voidspan_scene_test(fail_runaway EXIT 1 ARGS simulate ${s}/fail_runaway.json --o
                     ERR "simulation failed: .*step" "last good state")
 voidspan_scene_test(fail_coincident_nan EXIT 1 ARGS simulate ${s}/fail_coincident_nan.json --out ${VOIDSPAN_SCENE_OUT}/fail_coincident_nan
                     ERR "simulation failed: .*step")
+voidspan_scene_test(fail_sheet_pass_through_node EXIT 1
+                    ARGS simulate ${s}/fail_sheet_pass_through_node.json --out ${VOIDSPAN_SCENE_OUT}/fail_sheet_pass_through_node
+                    ERR "particle id 0 passed through sheet /sheets/0 .*at element [0-9]+ \\(node contact\\) at step [0-9]+")
 
 add_test(NAME scene_checkpoint_round_trip
          COMMAND ${CMAKE_COMMAND} -DEXE=${VOIDSPAN_EXE} -DSCENE=${s}/good_two_spheres.json

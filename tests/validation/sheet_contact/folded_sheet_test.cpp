@@ -112,6 +112,7 @@ struct RidgeRun {
   std::uint32_t max_contacts = 0;
   double ft_min = 1e9, ft_max = 0;  // |F_t| over the crossing
   bool saw_face_left = false, saw_edge = false, saw_face_right = false;
+  bool flipped = false;  // a pass-through reported (SheetContactFlip): must not be, round a ridge
 };
 
 /// Pre-load: slide by `preload` with w = 0 (spring k_t preload, opposite to the motion);
@@ -142,6 +143,7 @@ RidgeRun cross_ridge(bool rolling, double preload, bool broken) {
     sp.wy[0] = wy;
     const SheetContactResult& r = H.step(sp, dt);
     out.max_contacts = std::max(out.max_contacts, r.counts.contacts);
+    out.flipped = out.flipped || !r.flips.empty();
     if (!crossing || H.slots.size() != 1) continue;
     const double ft = std::sqrt(H.slots.ftx[0] * H.slots.ftx[0] + H.slots.fty[0] * H.slots.fty[0] +
                                 H.slots.ftz[0] * H.slots.ftz[0]);
@@ -160,6 +162,7 @@ TEST(SheetContactFoldedSheet, RollingOverRidgeCarriesTheSpring) {
   const RidgeRun r = cross_ridge(true, 0.5 * s_star, false);
   EXPECT_EQ(r.max_contacts, 1u);
   EXPECT_TRUE(r.saw_face_left && r.saw_edge && r.saw_face_right);
+  EXPECT_FALSE(r.flipped);
   // Rolling adds no tangential displacement but O(dtheta^2) per step: the spring keeps its
   // preload ~k_t s*/2 = 2.887 N (29 steps of 2 um: 2.9 N) through face -> ridge edge -> face.
   const double f0 = kKt * 0.5 * s_star;
@@ -176,6 +179,7 @@ TEST(SheetContactFoldedSheet, SlidingOverRidgeStaysAtTheCap) {
   const RidgeRun r = cross_ridge(false, 3.0 * s_star, false);
   EXPECT_EQ(r.max_contacts, 1u);
   EXPECT_TRUE(r.saw_face_left && r.saw_edge && r.saw_face_right);
+  EXPECT_FALSE(r.flipped);
   // Slid 3 s* before the window: fully mobilised, |F_t| = tan(delta) F_n throughout.
   EXPECT_NEAR(r.ft_min, cap, 1e-12 * cap);
   EXPECT_NEAR(r.ft_max, cap, 1e-12 * cap);

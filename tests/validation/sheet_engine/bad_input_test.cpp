@@ -1,5 +1,7 @@
 // Bad sheet input through the scene reader and the engine (issue 12 §6): every case is
 // an InputError (exit 2) whose message names the JSON pointer of the field.
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -111,13 +113,16 @@ TEST(SheetEngineInput, AutoMassScalingLetsTheParticlesSetTheStep) {
 namespace voidspan::test {
 namespace {
 
-// A fast sphere on a sheet whose interface is far too soft to stop it: it goes through
-// a face (inside a triangle: the held side of §2.8 makes the overlap exceed R + e/2),
-// and the run must stop naming the step, the particle and the element (issue 12 §6).
-TEST(SheetEngineFaults, ParticlePassingThroughStopsTheRun) {
-  Json j = gap_scene(0.01);
+// A fast sphere on a sheet whose interface is far too soft to stop it must stop the run
+// naming the step, the particle and the element (issue 12 §6), wherever it goes through:
+// inside a triangle (the held side of §2.8 makes the overlap exceed R + e/2), across a
+// shared edge or a shared node (unsigned distance there: the contact's normal reverses
+// from one step to the next). The gap example's mesh has h = 0.025 m, nodes on its
+// multiples, and the sheet at z = 0; on its flat interior a centre over an edge projects
+// into a triangle (a face contact), so the edge case uses the free border.
+void expect_pass_through_stops(Json j, const std::array<double, 2>& xy, const std::string& kind) {
   j["sources"] = Json::array({{{"kind", "list"},
-                               {"items", Json::array({{{"position_m", {0.3085, 0.0815, 0.013}},
+                               {"items", Json::array({{{"position_m", {xy[0], xy[1], 0.013}},
                                                        {"diameter_m", 0.02},
                                                        {"velocity_m_per_s", {0, 0, -5}}}})}}});
   j["sheets"][0]["interface"]["E_ni_N_per_m3"] = 1e3;
@@ -125,13 +130,42 @@ TEST(SheetEngineFaults, ParticlePassingThroughStopsTheRun) {
   dem::Simulation sim = build(j);
   try {
     dem::run(sim, read_scene(j).def.run);
-    FAIL() << "the sphere went through the sheet unnoticed";
+    FAIL() << "the sphere went through the sheet unnoticed (" << kind << ")";
   } catch (const dem::SimulationFailure& e) {
     const std::string m = e.what();
+    std::printf("[ pass-through ] %s: %s\n", kind.c_str(), m.c_str());
+    if (!kind.empty()) {
+      EXPECT_NE(m.find("(" + kind + " contact)"), std::string::npos) << m;
+    }
     EXPECT_NE(m.find("particle id 0 passed through sheet /sheets/0"), std::string::npos) << m;
     EXPECT_NE(m.find("at element"), std::string::npos) << m;
     EXPECT_NE(m.find("at step"), std::string::npos) << m;
   }
+}
+
+TEST(SheetEngineFaults, ParticlePassingThroughAFaceStopsTheRun) {
+  expect_pass_through_stops(gap_scene(0.01), {0.3085, 0.0815}, "face");
+}
+
+TEST(SheetEngineFaults, ParticlePassingThroughASharedEdgeStopsTheRun) {
+  // The midpoint of an interior edge along x: the centre projects into a triangle (tie)
+  // and the face rule catches it; whichever feature wins, the run must stop.
+  expect_pass_through_stops(gap_scene(0.01), {0.3125, 0.075}, "");
+}
+
+TEST(SheetEngineFaults, ParticlePassingThroughASharedNodeStopsTheRun) {
+  expect_pass_through_stops(gap_scene(0.01), {0.3, 0.075}, "node");  // an interior node of the flat sheet
+}
+
+TEST(SheetEngineFaults, ParticlePassingThroughAnEdgeStopsTheRun) {
+  // On the sheet's free border y = 0 (walls removed), 1 mm outside it, inside the
+  // sheet's material (e/2 = 2 mm): the closest point is on the border edge before and
+  // after the centre crosses the sheet's plane, its normal turns gradually (< 90 deg a
+  // step) and the side changes there. (Over a convex ridge the crossing shows as the
+  // face beyond it, past its mid-plane.)
+  Json j = gap_scene(0.01);
+  j["walls"] = Json::array();
+  expect_pass_through_stops(j, {0.3125, -0.001}, "edge");
 }
 
 }  // namespace
