@@ -31,6 +31,7 @@ constexpr double kDelta = 30.0;        // friction angle of both faces [deg]
 constexpr double kPullSpeed = 0.2;     // [m/s]
 constexpr double kAlpha = 0.7;     // Cundall damping of a quasi-static pull (0 and 0.2 give the same to 0.3 %)
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kSafety = 0.5;        // of the sheet's damped limit (the spheres are fixed)
 
 // Tolerances. The discrete contacts against the continuum model: lambda s = 0.17, an
 // O((lambda s)^2 / 12) = 0.3 % difference; the sheet point under a sphere is Eulerian
@@ -70,6 +71,7 @@ double model_tension(double U) {
 
 /// One family along x by default: with y fixed the strip is then a pair of bars (its two
 /// rows of nodes), which a contact on the mid-line loads equally.
+/// dt_s 0: the build chooses the step.
 Json pull_out_scene(double dt_s, const Json& fibres = Json::array({{{"count", 1}, {"stiffness_N_per_m", kJ}}})) {
   Json items = Json::array();
   const double z = kRadius + 0.5 * kThickness - kOverlap;
@@ -110,7 +112,7 @@ Json pull_out_scene(double dt_s, const Json& fibres = Json::array({{{"count", 1}
               {"sources", Json::array({{{"kind", "list"}, {"mobility", "fixed"}, {"items", items}}})},
               {"sheets", Json::array({sheet})},
               {"gravity_m_per_s2", {0, 0, 0}},
-              {"time_step", {{"dt_s", dt_s}}},
+              {"time_step", dt_s > 0.0 ? Json{{"dt_s", dt_s}} : Json{{"safety_factor", kSafety}}},
               {"damping", {{"local_alpha", kAlpha}}},
               {"run", {{"steps", 1}}}};
 }
@@ -124,8 +126,14 @@ double pull_force(const dem::Simulation& sim) {
   return p / kWidth;
 }
 
-/// Every sphere is fixed, so the step must be given: half the sheet's damped limit.
-double pull_out_dt() { return 0.5 * dem::sheets(build(pull_out_scene(1e-9))).sheet_dt_limit_s; }
+/// The step the build chooses: every sphere is fixed, so the sheets' limits set it
+/// (safety x the damped membrane limit).
+double pull_out_dt() {
+  const dem::Simulation sim = build(pull_out_scene(0.0));
+  const double dt = dem::time_step_s(sim);
+  EXPECT_DOUBLE_EQ(dt, kSafety * dem::sheets(sim).sheet_dt_limit_s);
+  return dt;
+}
 
 TEST(SheetEnginePullOut, ProgressiveMobilisationAgainstTheAnchorageModel) {
   const double dt = pull_out_dt();
