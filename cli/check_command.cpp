@@ -1,13 +1,20 @@
 // `voidspan check CONFIG.json`: validate a config of any kind, print it resolved.
 #include <iostream>
 
+#include <filesystem>
+
 #include "commands.h"
+#include "compare_config.h"
+#include "scene_config.h"
+#include "time_step_report.h"
 #include "dem_fem/model/cpu_target.h"
 #include "calibrate_config.h"
 #include "triaxial_config.h"
 #include "version.h"
 
 namespace voidspan::cli {
+
+namespace fs = std::filesystem;
 
 // The version and what the build assumed about the CPU (a bug report then says both).
 std::string version_string() { return std::string("voidspan ") + kVersion + " (" + dem::cpu_target_summary() + ")"; }
@@ -37,6 +44,15 @@ void add_check_command(CLI::App& app, Action& action) {
       const Json doc = load_json_file(path);
       const Json resolved = resolve_any_config(doc, path);
       std::cout << resolved.dump(2) << '\n';
+      // A compare config's run is long: say on stderr which part sets its time step
+      // (the scene is built, not run; building costs well under a second).
+      if (doc.value("kind", "") == "compare") {
+        CompareConfig cfg = read_compare_config(doc, path);
+        const std::string scene_path = (fs::path(path).parent_path() / "scene.json").string();
+        SceneConfig scfg = read_scene_config(cfg.scene_doc, scene_path);
+        const dem::Simulation sim = build_scene(scfg.def, scene_path);
+        std::cerr << "voidspan check: " << time_step_text(sim) << '\n';
+      }
       return kExitOk;
     };
   });

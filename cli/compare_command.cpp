@@ -23,6 +23,7 @@
 #include "profile_writer.h"
 #include "scene_config.h"
 #include "simulate_observer.h"
+#include "time_step_report.h"
 
 namespace voidspan::cli {
 namespace {
@@ -39,17 +40,19 @@ struct CompareOptions {
 
 std::string dump(const Json& j) { return j.dump(2) + "\n"; }
 
-/// Fill height and porosity as deposited: the mean over bins along x of the highest
-/// cluster centre plus a quarter of the mean diameter, above the sheet's upper face.
-void deposited_fill(const dem::Simulation& sim, const CompareCase& c, double sheet_top, NumericalExtras& x) {
+/// Fill height and porosity as deposited (the fill bodies at the collapse's start, before
+/// the settlement over the cavity lowers the top): the mean over bins along x of the
+/// highest cluster centre plus a quarter of the mean diameter, above the sheet's upper face.
+void deposited_fill(const dem::Simulation& sim, const CompareCase& c, const CompareRun& run, double sheet_top,
+                    NumericalExtras& x) {
   const dem::ClusterView cl = dem::clusters(sim);
   const auto bins = static_cast<std::size_t>(std::max(1.0, std::floor(c.length_m / c.profile_bin_m)));
   std::vector<double> top(bins, -1e300);
   double solid = 0;
-  for (std::size_t k = 0; k < cl.size(); ++k) {
-    const auto b = std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, cl.x[k] / c.length_m * static_cast<double>(bins))));
-    top[b] = std::max(top[b], cl.z[k]);
-    solid += cl.mass[k] / c.grain_density_kg_per_m3;
+  for (std::size_t k = 0; k < cl.size(); ++k) solid += cl.mass[k] / c.grain_density_kg_per_m3;
+  for (const auto& [id, r] : run.fill_reference) {
+    const auto b = std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, r[0] / c.length_m * static_cast<double>(bins))));
+    top[b] = std::max(top[b], r[2]);
   }
   double sum = 0, n = 0;
   for (double t : top)
@@ -132,12 +135,15 @@ int run_compare(const CompareOptions& o) {
     x.expansion_coefficient = std::nan("");
     x.expansion_note = std::string("no Delaunay strain: ") + e.what();
   }
-  deposited_fill(sim, c, 0.0, x);
+  deposited_fill(sim, c, run, 0.0, x);
+  if (const std::string w = porosity_warning(c, x.porosity, c.deposition_friction); !w.empty()) run.warnings.push_back(w);
   x.dt_s = dem::time_step_s(sim);
   x.sheet_mass_scaling = sheet.mass_scaling.empty() ? 1.0 : sheet.mass_scaling.front();
   x.particles = dem::particles(sim).size();
   x.clusters = dem::clusters(sim).size();
   Json numerical = numerical_json(c, profile, run, x);
+  numerical["time_step"] = time_step_json(sim);
+  if (!c.prepared_from.empty()) numerical["prepared_from"] = c.prepared_from;
   if (!strain_json.is_null()) numerical["delaunay_strain"] = strain_json;
   Json given = primary;  // C_e is an input of the design, measured in the model
   given["expansion_coefficient"] = c.expansion_coefficient;

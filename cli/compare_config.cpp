@@ -135,7 +135,13 @@ StageSettings read_stage(ObjectReader r, double alpha_default, bool rest, long l
     Json crit = Json::object();
     crit["unbalanced_force_ratio"] = q.number("unbalanced_force_ratio", "", kFraction, 0.01);
     crit["max_particle_speed_m_per_s"] = q.number("max_particle_speed_m_per_s", "m/s", NumberRule::positive(), 0.01);
-    crit["max_sheet_speed_m_per_s"] = q.number("max_sheet_speed_m_per_s", "m/s", NumberRule::positive(), 0.001);
+    // null leaves the sheet out of the rest criterion: a tension-only sheet can keep a
+    // high-frequency ringing of micrometres (docs/compare.md "Rest of the collapse").
+    if (const Json* v = q.raw("max_sheet_speed_m_per_s"); v && v->is_null()) {
+      q.resolved()["max_sheet_speed_m_per_s"] = nullptr;
+    } else {
+      crit["max_sheet_speed_m_per_s"] = q.number("max_sheet_speed_m_per_s", "m/s", NumberRule::positive(), 0.001);
+    }
     crit["check_every_steps"] = q.integer("check_every_steps", NumberRule::count(1), 100);
     crit["hold_checks"] = q.integer("hold_checks", NumberRule::count(1), 3);
     q.finish();
@@ -360,9 +366,17 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   c.profile_bin_m = num.number("profile_bin_m", "m", NumberRule::positive(), 0.1);
   double mu_deposition = 0;
   const StageSettings deposition = read_stage(num.object("deposition", false), 0.3, false, 500000, &mu_deposition);
+  c.deposition_friction = mu_deposition;
   const StageSettings equilibrium = read_stage(num.object("equilibrium", false), 0.3, false, 500000);
   const StageSettings collapse = read_stage(num.object("collapse", false), 0.05, true, 500000);
   cfg.threads = static_cast<int>(num.integer("threads", NumberRule::closed(1, 1024), 1));
+  // A prepared embankment (the deposition and equilibrium of an earlier run of this
+  // case, DIR/simulation/stage_equilibrium.checkpoint): the scene restarts from it at the
+  // collapse, so collapse settings, trapdoor and sheet parameters can be rerun cheaply.
+  if (num.given("prepared_from")) {
+    const std::string p = resolve_path(errors, num.child_pointer("prepared_from"), base_dir, num.string("prepared_from"), true);
+    if (!p.empty()) c.prepared_from = std::filesystem::absolute(p).lexically_normal().string();
+  }
   ObjectReader out = num.object("output", false);
   const long long vtu_every = out.integer("vtu_every_steps", NumberRule::count(0), 0);
   const long long csv_every = out.integer("csv_every_steps", NumberRule::count(0), 0);
@@ -535,6 +549,10 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
       stage_json("collapse", Json::array({{{"kind", "remove_particles"}, {"material", "subsoil"}, {"region", region}}}),
                  collapse, true)});
   sc["threads"] = cfg.threads;
+  if (!c.prepared_from.empty()) {
+    sc["restart_from"] = c.prepared_from;
+    sc["start_stage"] = "collapse";
+  }
   sc["output"] = {{"directory", "simulation"}, {"vtu_every_steps", vtu_every}, {"csv_every_steps", csv_every}};
 
   if (validate_scene) {
@@ -550,6 +568,7 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
                                      {"/sheets/0/interface", "/interfaces"},
                                      {"/sheets/0/mesh", "/numerical/sheet_element_size_m"},
                                      {"/time_step", "/numerical/time_step_safety_factor"},
+                                     {"/restart_from", "/numerical/prepared_from"},
                                      {"/stages/0", "/numerical/deposition"},
                                      {"/stages/1", "/numerical/equilibrium"},
                                      {"/stages/2", "/numerical/collapse"}}));

@@ -55,6 +55,10 @@ struct CompareCase {
   std::vector<double> stage_damping;       ///< local alpha per stage
   double collapse_damping = 0;
   std::string collapse_stage;
+  /// numerical.prepared_from: the checkpoint of a prepared embankment (absolute path;
+  /// empty = prepare here). The run then starts at the collapse stage.
+  std::string prepared_from;
+  double deposition_friction = 0;          ///< the fill's friction while it deposits
 
   double cavity_right_m() const { return cavity_left_m + cavity_width_m; }
   double cavity_centre_m() const { return cavity_left_m + 0.5 * cavity_width_m; }

@@ -51,6 +51,18 @@ std::string fixed(double v, int digits) {
 
 }  // namespace
 
+std::string porosity_warning(const CompareCase& c, double porosity, double deposition_friction) {
+  if (!std::isfinite(porosity) || porosity <= c.porosity + kPorosityTolerance) return "";
+  std::ostringstream o;
+  o << "the fill reached porosity " << fixed(porosity, 3) << " as deposited, not the " << format_number(c.porosity)
+    << " asked at /fill/porosity (more than " << format_number(kPorosityTolerance)
+    << " above it): deposition under gravity at friction " << format_number(deposition_friction)
+    << " (/numerical/deposition/friction_coefficient) packs the clusters no denser, and no preparation to a target "
+       "porosity exists yet; the model's layer is taller than fill_height_m at the same weight per unit area, and "
+       "looser (a lower peak friction angle than the design's)";
+  return o.str();
+}
+
 Json numerical_json(const CompareCase& c, const SheetProfile& p, const CompareRun& run, const NumericalExtras& x) {
   Json j = Json::object();
   double sag = 0;
@@ -200,7 +212,10 @@ std::string compare_report_md(const CompareConfig& cfg, const std::string& sourc
     << "Wall time: preparation " << fixed(nval("preparation_wall_time_s"), 1) << " s, collapse "
     << fixed(nval("collapse_wall_time_s"), 1) << " s.\n";
 
-  o << "\n## Why they differ (the assumptions)\n\n"
+  o << "\n## Why they differ (the assumptions)\n\n";
+  if (const std::string w = porosity_warning(c, nval("porosity"), c.deposition_friction); !w.empty())
+    o << "- **Porosity**: " << w << ".\n";
+  o
     << "- **No friction over the cavity in the analytical method** (physics.md decision 8): the Briançon-Villard "
        "method loads the sheet over the cavity with the Terzaghi q and no shear; the model has the particles' "
        "friction on the sheet there (see compare_shear_stress.*), which carries part of the load to the edges.\n"
@@ -244,7 +259,18 @@ std::string compare_report_md(const CompareConfig& cfg, const std::string& sourc
     << "- subsoil: spheres of " << format_number(c.subsoil_diameter_m) << " m, vertical only, on "
     << format_number(c.subsoil_modulus_Pa) << " Pa over " << format_number(c.subsoil_thickness_m) << " m\n"
     << "- sheet elements " << format_number(c.element_size_m) << " m; stresses averaged over " << format_number(c.profile_bin_m)
-    << " m windows across the width\n- stages:";
+    << " m windows across the width\n";
+  if (numerical.contains("time_step") && numerical["time_step"].contains("limited_by")) {
+    const Json& t = numerical["time_step"];
+    o << "- time step " << format_number(t["dt_s"].get<double>()) << " s, limited by "
+      << t["limited_by"].get<std::string>();
+    if (t["particle_body"].is_string() && t["limited_by"] == "particles") o << " (" << t["particle_body"].get<std::string>() << ")";
+    o << " (`numerical.time_step` in result.json has every part's limit)\n";
+  }
+  if (!c.prepared_from.empty())
+    o << "- preparation: reused from `" << c.prepared_from
+      << "` (the deposition and equilibrium are that run's; preparation_wall_time_s here is 0)\n";
+  o << "- stages:";
   if (numerical.contains("stages"))
     for (const auto& s : numerical["stages"])
       o << " " << s["name"].get<std::string>() << " (" << s["steps"].dump() << " steps, " << s["stop_reason"].get<std::string>()

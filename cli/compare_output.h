@@ -25,6 +25,12 @@ struct NumericalExtras {
   std::size_t particles = 0, clusters = 0;
 };
 
+/// A fill deposited looser than asked (issue 13 §5): more than kPorosityTolerance above
+/// fill.porosity (the deposition under gravity has no target; REDF is not implemented).
+/// "" when it is within the tolerance or not measured.
+inline constexpr double kPorosityTolerance = 0.02;
+std::string porosity_warning(const CompareCase& c, double porosity, double deposition_friction);
+
 /// The "numerical" object: the quantities named like the design's keys, in its units.
 Json numerical_json(const CompareCase& c, const SheetProfile& p, const CompareRun& run, const NumericalExtras& x);
 

@@ -45,8 +45,12 @@ void Progress::update(std::int64_t steps_done, double time_s, const std::string&
 void Progress::draw(std::int64_t done, double time_s, const std::string& extra, double elapsed) {
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
   char stats[160];
-  std::snprintf(stats, sizeof stats, "step %lld%s%lld  t = %.4g s  %.0f steps/s", static_cast<long long>(done),
-                total_ > 0 ? "/" : "", static_cast<long long>(total_ > 0 ? total_ : 0), time_s, rate);
+  // Without a planned total (staged runs) only the step count: "step N", not "step N0".
+  if (total_ > 0)
+    std::snprintf(stats, sizeof stats, "step %lld/%lld  t = %.4g s  %.0f steps/s", static_cast<long long>(done),
+                  static_cast<long long>(total_), time_s, rate);
+  else
+    std::snprintf(stats, sizeof stats, "step %lld  t = %.4g s  %.0f steps/s", static_cast<long long>(done), time_s, rate);
   std::string eta;
   if (total_ > 0 && rate > 0) eta = clock_text(static_cast<double>(total_ - done) / rate).insert(0, "  ETA ");
   if (!terminal_) {

@@ -16,6 +16,7 @@
 #include "scene_config.h"
 #include "scene_memory.h"
 #include "simulate_observer.h"
+#include "time_step_report.h"
 
 namespace voidspan::cli {
 
@@ -112,6 +113,7 @@ Json summary_json(const dem::Simulation& sim, const dem::RunSummary& s, int thre
   j["steps_run"] = s.steps_run;
   j["time_s"] = s.simulated_time_s;
   j["dt_s"] = dem::time_step_s(sim);
+  j["time_step"] = time_step_json(sim);
   j["particles"] = p.size();
   j["clusters"] = dem::clusters(sim).size();
   j["contacts"] = dem::contact_count(sim);

@@ -93,6 +93,7 @@ struct SimulationState {
   double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
   DomainDef::LeavePolicy leave_policy = DomainDef::LeavePolicy::error;
   TimeStepEstimate dt_estimate;
+  TimeStepLimits dt_limits;  // what set dt (build, restart); reports only
   bool left_domain = false;  // set by the integrators, handled by the domain stage
   bool nonfinite = false;    // a force/torque read this step was NaN/Inf (sphere integration, cluster reduction)
   /// Whether the contact kernels store each touching contact's force this step

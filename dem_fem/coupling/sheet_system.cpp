@@ -78,6 +78,14 @@ void describe_sheets(Archive& a, SimulationState& s) {
     if (!same)
       throw SceneError(a.what() + ": the checkpoint's sheet mesh (reference node positions or triangles) is not the "
                                   "scene's; restart with the same /sheets/*/mesh");
+    // The masses come back scaled; the factor is not stored: read it off them (a restart
+    // reported 1 for an auto-scaled sheet otherwise).
+    for (SheetInfo& info : S.store.sheets)
+      for (std::int32_t i = info.node_first; i < info.node_first + info.node_count; ++i)
+        if (S.store.area[i] > 0 && info.areal_mass_kg_per_m2 > 0) {
+          info.mass_scaling = S.store.mass[i] / (info.areal_mass_kg_per_m2 * S.store.area[i]);
+          break;
+        }
   }
   a.vec(S.store.breaks);
   a.value(S.store.ledger);
@@ -375,7 +383,11 @@ double choose_sheet_time_step(SimulationState& s, double target_dt_s, double mar
   S.limits.sheet_s = ts.critical_s * damp;
   S.limits.sheet_node = ts.node;
   S.limits.contact_s = S.contacts ? contact_time_step(s, S) : std::numeric_limits<double>::infinity();
-  return s.def.time_step.safety_factor * std::min(S.limits.sheet_s, S.limits.contact_s);
+  const double safety = s.def.time_step.safety_factor;
+  s.dt_limits.sheet_s = safety * S.limits.sheet_s;
+  s.dt_limits.sheet_node = S.limits.sheet_node;
+  s.dt_limits.sheet_contact_s = safety * S.limits.contact_s;
+  return safety * std::min(S.limits.sheet_s, S.limits.contact_s);
 }
 
 void check_sheet_time_step(const SimulationState& s, double dt) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace voidspan::dem {
@@ -62,6 +63,27 @@ struct TimeStepEstimate {
   bool limiting_is_cluster = false;
   std::string limiting_material;
   std::string limiting_dof;         ///< "translation" or "rotation"
+};
+
+/// Which part of the scene sets the step (physics.md decision 6): each part's stable
+/// bound times the scene's safety factor; the step is the smallest, unless dt_s is given
+/// (or a restart keeps its checkpoint's). An engineer reads here why a run is slow.
+struct TimeStepLimits {
+  double safety = 0.0;
+  /// safety * min over bodies of sqrt(m / k_max) (and the rotation bound of clusters),
+  /// k_max the stiffest pair k_n of the scene, + k_s on an elastic support (the default step)
+  double particles_s = std::numeric_limits<double>::infinity();
+  std::int64_t particle_id = -1;  ///< the body that sets it
+  bool particle_is_cluster = false;
+  std::string particle_material;
+  std::string particle_term;  ///< "translation", "translation + elastic support" or "rotation"
+  /// safety * the sheets' bound at their mass scaling, damped (sheet_time_step.h)
+  double sheet_s = std::numeric_limits<double>::infinity();
+  std::int32_t sheet_node = -1;
+  /// safety * one particle on the lightest sheet node through the stiffest interface
+  double sheet_contact_s = std::numeric_limits<double>::infinity();
+  /// "particles", "sheet", "sheet_contact", "dt_s" (given) or "checkpoint" (a restart's step)
+  std::string limited_by;
 };
 
 /// Wall-clock seconds of one stage (or one phase of the fused sphere stage) and its calls.

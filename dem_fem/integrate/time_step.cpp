@@ -119,27 +119,47 @@ TimeStepEstimate estimate_critical_time_step(const SimulationState& s) {
   return est;
 }
 
-double default_time_step(const SimulationState& s, double safety) {
+TimeStepLimits particle_time_step_limit(const SimulationState& s, double safety) {
   double kmax = 0.0;
   for (const PairParams& pp : s.materials.pairs) kmax = std::max(kmax, pp.kn);
   double t = std::numeric_limits<double>::infinity();
+  TimeStepLimits L;
+  L.safety = safety;
+  // Strictly smaller only: the first body in store order names the limit (deterministic).
+  auto consider = [&](double dt, std::int64_t id, bool cluster, std::int32_t mat, const char* term) {
+    if (!(dt < t)) return;
+    t = dt;
+    L.particle_id = id;
+    L.particle_is_cluster = cluster;
+    L.particle_material = s.def.materials[static_cast<std::size_t>(mat)].name;
+    L.particle_term = term;
+  };
   const ParticleStore& p = s.p;
   for (std::size_t i = 0; i < s.ranges.spheres_end(); ++i)
-    if (p.inv_mass[i] > 0) t = std::min(t, std::sqrt(1.0 / (p.inv_mass[i] * kmax)));
+    if (p.inv_mass[i] > 0) consider(std::sqrt(1.0 / (p.inv_mass[i] * kmax)), s.cold.id[i], false, p.material[i], "translation");
   for (std::size_t k = 0; k < s.support.size(); ++k) {  // a supported sphere: contact + support
     const std::uint32_t i = s.support.sphere[k];
-    if (p.inv_mass[i] > 0) t = std::min(t, std::sqrt(1.0 / (p.inv_mass[i] * (kmax + s.support.k[k]))));
+    if (p.inv_mass[i] > 0)
+      consider(std::sqrt(1.0 / (p.inv_mass[i] * (kmax + s.support.k[k]))), s.cold.id[i], false, p.material[i],
+               "translation + elastic support");
   }
   const ClusterStore& cs = s.clusters;
   for (std::size_t c = 0; c < cs.size(); ++c) {
-    t = std::min(t, std::sqrt(cs.mass[c] / kmax));
+    const std::int32_t mat = p.material[cs.member_begin[c]];
+    consider(std::sqrt(cs.mass[c] / kmax), cs.id[c], true, mat, "translation");
     double rmax = 0.0;
     for (std::size_t m = cs.member_begin[c]; m < cs.member_begin[c + 1]; ++m) {
       const std::size_t o = m - cs.member_begin[0];
       rmax = std::max(rmax, std::sqrt(cs.ox[o] * cs.ox[o] + cs.oy[o] * cs.oy[o] + cs.oz[o] * cs.oz[o]) + p.radius[m]);
     }
-    t = std::min(t, std::sqrt(cs.i_min[c] / (kmax * rmax * rmax)));
+    consider(std::sqrt(cs.i_min[c] / (kmax * rmax * rmax)), cs.id[c], true, mat, "rotation");
   }
+  L.particles_s = safety * t;  // +inf when no body can move
+  return L;
+}
+
+double default_time_step(const SimulationState& s, double safety) {
+  const double t = particle_time_step_limit(s, safety).particles_s;
   if (!std::isfinite(t)) {
     // No body limits the step (every sphere is fixed and there is no cluster, or there
     // is no particle), so none can be derived. A made-up one would still set how far
@@ -151,7 +171,7 @@ double default_time_step(const SimulationState& s, double safety) {
         "or there is no particle): no contact stiffness limits the step, so none can be derived; give dt_s in s "
         "(it sets how far moving walls go per step and the times of the outputs)");
   }
-  return safety * t;
+  return t;
 }
 
 }  // namespace voidspan::dem

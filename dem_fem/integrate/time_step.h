@@ -23,6 +23,9 @@ namespace voidspan::dem {
 struct SimulationState;
 
 TimeStepEstimate estimate_critical_time_step(const SimulationState& s);
+/// The default step and the body that sets it (TimeStepLimits' particle fields, times
+/// `safety`); throws when no body can move and dt_s is not given.
+TimeStepLimits particle_time_step_limit(const SimulationState& s, double safety);
 double default_time_step(const SimulationState& s, double safety);
 
 }  // namespace voidspan::dem

@@ -319,6 +319,18 @@ void apply_given_time_step(SimulationState& s) {
   s.dt = dt;
 }
 
+/// Names the part whose limit is the step in use (TimeStepLimits::limited_by).
+void name_time_step_limit(SimulationState& s, bool restarted) {
+  TimeStepLimits& L = s.dt_limits;
+  // An auto mass-scaled sheet is made to follow the particles' step and may come out a
+  // rounding below it: the particles set the step then.
+  if (s.def.time_step.dt_s) L.limited_by = "dt_s";
+  else if (std::fabs(s.dt - L.particles_s) <= 1e-9 * L.particles_s) L.limited_by = "particles";
+  else if (s.dt == L.sheet_s) L.limited_by = "sheet";
+  else if (s.dt == L.sheet_contact_s) L.limited_by = "sheet_contact";
+  else L.limited_by = restarted ? "checkpoint" : "default";
+}
+
 /// dt = min of the particles', the sheets' and the sheet contacts' limits times the
 /// safety factor (physics.md decision 6), or the given dt_s once it passes all three.
 void choose_time_step(SimulationState& s) {
@@ -326,6 +338,8 @@ void choose_time_step(SimulationState& s) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const bool particles = s.p.size() > 0;
   double dt = particles ? default_time_step(s, safety) : kInf;
+  s.dt_limits = particles ? particle_time_step_limit(s, safety) : TimeStepLimits{};
+  s.dt_limits.safety = safety;
   if (particles) s.dt_estimate = estimate_critical_time_step(s);
   else s.dt_estimate.critical_s = kInf;
   if (s.sheets) {
@@ -337,6 +351,7 @@ void choose_time_step(SimulationState& s) {
   s.dt = dt;
   apply_given_time_step(s);
   s.dt_estimate.chosen_s = s.dt;
+  name_time_step_limit(s, false);
 }
 
 /// Neighbour grid sanity: a skin or cell size of 0, NaN or Inf would make the cell grid
@@ -448,9 +463,11 @@ Simulation build_simulation(const SceneDef& def) {
     check_particle_set(s, scene_set, *def.restart_from);
     if (s.p.size() > 0) check_neighbor_grid(s, "/restart_from");
     s.dt_estimate = estimate_critical_time_step(s);
+    s.dt_limits = particle_time_step_limit(s, s.def.time_step.safety_factor);
     choose_sheet_time_step(s, s.dt, s.def.time_step.safety_factor, false);  // limits only: masses are restored
     apply_given_time_step(s);
     s.dt_estimate.chosen_s = s.dt;
+    name_time_step_limit(s, true);
     set_servo_speed_caps(s);
     build_stages(s);
     return sim;

@@ -236,6 +236,8 @@ TimeStepEstimate time_step_estimate(const Simulation& sim) {
   return e;
 }
 
+TimeStepLimits time_step_limits(const Simulation& sim) { return sim.state().dt_limits; }
+
 void set_time_step(Simulation& sim, double dt, bool allow_unstable) {
   if (!(dt > 0)) throw SceneError("/time_step/dt_s: must be > 0");
   if (!allow_unstable) {
@@ -255,6 +257,7 @@ void set_time_step(Simulation& sim, double dt, bool allow_unstable) {
   const double before = gravity_potential_term(s);
   s.dt = dt;
   s.energy.gravity_offset += before - gravity_potential_term(s);
+  s.dt_limits.limited_by = "set_time_step";
 }
 
 

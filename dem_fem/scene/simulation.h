@@ -225,6 +225,8 @@ double time_s(const Simulation& sim);
 double time_step_s(const Simulation& sim);
 
 TimeStepEstimate time_step_estimate(const Simulation& sim);
+/// Each part's limit on the step and the one that set it, as at build or restart.
+TimeStepLimits time_step_limits(const Simulation& sim);
 /// Changes dt. Above the stable limit: SceneError unless allow_unstable (stability tests).
 void set_time_step(Simulation& sim, double dt_s, bool allow_unstable = false);
 

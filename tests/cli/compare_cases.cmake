@@ -42,3 +42,32 @@ set(o ${VOIDSPAN_COMPARE_OUT}/fail_collapse)
 voidspan_cli_test(compare_fail_collapse_not_at_rest EXIT 1 CLEAN ${o} ARGS compare ${c}/fail_collapse_not_at_rest.json --out ${o}
                   ERR "stage \"collapse\": its criterion was not met within max_steps = 200"
                   FILES ${o}/design_input.json ${o}/scene.json ${o}/simulation/last_good.checkpoint)
+
+# A prepared embankment reused (numerical.prepared_from, issue 13 §4): the collapse rerun
+# from the golden run's stage_equilibrium.checkpoint skips the preparation and gives that
+# run's numbers: the golden values (tests/regression/golden/trapdoor_small_compare.json)
+# within 0.1 %. Measured: 5e-6 to 2e-4 apart, not bit for bit (docs/compare.md, "A
+# prepared embankment"); the porosity, taken at the collapse's start, is the same. Update
+# the bounds with the golden file. The fill deposited looser than asked is reported
+# (issue 13 §5).
+set(stem trapdoor_small_compare)
+set(o ${VOIDSPAN_COMPARE_OUT}/golden_${stem})
+set(r ${VOIDSPAN_COMPARE_OUT}/prepared_${stem})
+file(READ ${PROJECT_SOURCE_DIR}/data/examples/${stem}.json doc)
+string(JSON doc SET "${doc}" numerical prepared_from "\"${o}/simulation/stage_equilibrium.checkpoint\"")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json "${doc}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/${stem}.json)
+voidspan_cli_test(compare_prepared_embankment_reused EXIT 0 CLEAN ${r}
+                  ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json --out ${r} --json
+                  RANGE numerical/sag_m=0.029581:0.02964022 numerical/strain_max=0.005749695:0.005761206
+                        numerical/T_max_kN_per_m=0.6051595:0.606371
+                        numerical/edge_displacement_left_m=0.001864728:0.001868461
+                        numerical/surface_settlement_m=0.02272443:0.02276992
+                        numerical/expansion_coefficient=1.023127:1.025175
+                        numerical/porosity=0.4527063:0.4527064 numerical/preparation_wall_time_s=0:0
+                        numerical/sheet_mass_scaling=44.3:44.31
+                  EQUAL numerical/stages/0/name=collapse numerical/time_step/limited_by=checkpoint
+                  KEYS numerical/prepared_from
+                  ERR "warning: the fill reached porosity 0.[0-9]+ as deposited, not the 0.342 asked at /fill/porosity"
+                  FILE_REGEX "${r}/report.md=Porosity.*time step [0-9.e-]+ s, limited by checkpoint.*preparation: reused from")
+set_tests_properties(compare_prepared_embankment_reused PROPERTIES DEPENDS golden_${stem})
