@@ -145,5 +145,27 @@ TEST(CompareConfig, BadInputNamesTheField) {
   EXPECT_NE(errors_of(doc).find("/numerical/micro_parameters/source: is required"), std::string::npos) << errors_of(doc);
 }
 
+TEST(CompareConfig, PreparedEmbankmentRestartsTheSceneAtTheCollapse) {
+  Json doc = example("trapdoor_small_compare.json");
+  EXPECT_FALSE(derive(doc).scene_doc.contains("restart_from"));
+  // Any existing file passes the reader (the scene's restart checks it is a checkpoint of this case).
+  doc["numerical"]["prepared_from"] = std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/trapdoor_small_compare.json";
+  const CompareConfig cfg = derive(doc);
+  EXPECT_EQ(cfg.scene_doc["restart_from"], cfg.c.prepared_from);
+  EXPECT_EQ(cfg.scene_doc["start_stage"], "collapse");
+  doc["numerical"]["prepared_from"] = "no_such_prepared.checkpoint";
+  EXPECT_NE(errors_of(doc).find("/numerical/prepared_from: file not found: \"no_such_prepared.checkpoint\""), std::string::npos)
+      << errors_of(doc);
+}
+
+TEST(CompareConfig, NullSheetSpeedLeavesTheSheetOutOfTheRestCriterion) {
+  Json doc = example("trapdoor_small_compare.json");
+  EXPECT_DOUBLE_EQ(derive(doc).scene_doc["stages"][2]["run"]["rest"]["max_sheet_speed_m_per_s"].get<double>(), 0.001);
+  doc["numerical"]["collapse"]["rest"]["max_sheet_speed_m_per_s"] = nullptr;
+  const CompareConfig cfg = derive(doc);
+  EXPECT_FALSE(cfg.scene_doc["stages"][2]["run"]["rest"].contains("max_sheet_speed_m_per_s"));
+  EXPECT_TRUE(cfg.resolved["numerical"]["collapse"]["rest"]["max_sheet_speed_m_per_s"].is_null());
+}
+
 }  // namespace
 }  // namespace voidspan::cli
