@@ -66,8 +66,8 @@ voidspan_cli_test(compare_prepared_embankment_reused EXIT 0 CLEAN ${r}
                         numerical/expansion_coefficient=1.023127:1.025175
                         numerical/porosity=0.4527063:0.4527064 numerical/preparation_wall_time_s=0:0
                         numerical/sheet_mass_scaling=44.3:44.31
-                  EQUAL numerical/stages/0/name=collapse numerical/time_step/limited_by=checkpoint
+                  EQUAL numerical/stages/0/name=collapse numerical/time_step/limited_by=particles
                   KEYS numerical/prepared_from
                   ERR "warning: the fill reached porosity 0.[0-9]+ as deposited, not the 0.342 asked at /fill/porosity"
-                  FILE_REGEX "${r}/report.md=Porosity.*time step [0-9.e-]+ s, limited by checkpoint.*preparation: reused from")
+                  FILE_REGEX "${r}/report.md=Porosity.*time step [0-9.e-]+ s, limited by particles.*preparation: reused from")
 set_tests_properties(compare_prepared_embankment_reused PROPERTIES DEPENDS golden_${stem})
