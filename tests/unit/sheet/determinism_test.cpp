@@ -24,16 +24,11 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; 
 /// possible, deformed randomly (large rotation, slack and taut fibres), pressure and
 /// dead load, left edge clamped.
 TestSheet scene(int threads) {
-  RectangularMeshDef md;
-  md.length_u_m = 3.0;
-  md.length_v_m = 2.0;
-  md.cells_u = 40;
-  md.cells_v = 30;
   SheetDef d = sheet_def({group(8, 25e3), group(1, 1.1e6)});
   d.fibres[1].strain_at_break = 0.021;  // just above the imposed stretch: breaks within the run
   d.loads.follower_pressure_Pa = -5e3;
   d.loads.dead_load_Pa = {0, 0, -100};
-  TestSheet t = make_sheet(rectangular_sheet_mesh(md), d, threads);
+  TestSheet t = make_sheet(rectangle(3.0, 2.0, 40, 30), d, threads);
   t.gather.parallel_min = 1;  // every loop in parallel, however small
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmin));
   affine(t.store, matmul(rotation({0.2, 0.1, 1}, 0.7), diag(1.02, 0.99)));

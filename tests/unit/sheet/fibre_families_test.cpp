@@ -6,31 +6,14 @@
 #include <cmath>
 #include <string>
 
-#include "dem_fem/sheet/sheet_error.h"
+#include "validation/sheet/sheet_test_helpers.h"
 
 namespace voidspan::dem {
 namespace {
 
+using namespace test;
+
 constexpr double kRoundOff = 1e-12;  // relative, a few flops on O(1) numbers
-
-FibreGroupDef group(int n, double j, StiffnessMeaning m = StiffnessMeaning::plane_strain) {
-  FibreGroupDef g;
-  g.count = n;
-  g.stiffness_N_per_m = j;
-  g.meaning = m;
-  return g;
-}
-
-/// The SheetError message of f(), or "" when it does not throw.
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const SheetError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(FibreFamilies, PlaneStrainMappingIsIsotropicForThreeOrMoreOrientations) {
   for (int n = 3; n <= 12; ++n) {
@@ -73,7 +56,7 @@ TEST(FibreFamilies, OrientationsAreTakenModulo180) {
 TEST(FibreFamilies, DirectionsSpreadOver360AreAnInputError) {
   FibreGroupDef g = group(0, 25e3);
   for (int k = 0; k < 8; ++k) g.orientations_deg.push_back(45.0 * k);  // 0..315: 4 orientations twice
-  const std::string msg = error_of([&] { resolve_fibre_families({group(1, 1e6), g}); });
+  const std::string msg = sheet_error([&] { resolve_fibre_families({group(1, 1e6), g}); });
   EXPECT_NE(msg.find("fibres[1].orientations_deg[4]"), std::string::npos) << msg;
   EXPECT_NE(msg.find("modulo 180"), std::string::npos) << msg;
   // Across groups a shared orientation is fine (yarns along the 0 deg family).
@@ -81,21 +64,21 @@ TEST(FibreFamilies, DirectionsSpreadOver360AreAnInputError) {
 }
 
 TEST(FibreFamilies, FieldErrorsNameTheField) {
-  EXPECT_NE(error_of([] { resolve_fibre_families({}); }).find("fibres"), std::string::npos);
-  EXPECT_NE(error_of([] { resolve_fibre_families({group(0, 1e3)}); }).find("fibres[0].count"), std::string::npos);
-  EXPECT_NE(error_of([] {
+  EXPECT_NE(sheet_error([] { resolve_fibre_families({}); }).find("fibres"), std::string::npos);
+  EXPECT_NE(sheet_error([] { resolve_fibre_families({group(0, 1e3)}); }).find("fibres[0].count"), std::string::npos);
+  EXPECT_NE(sheet_error([] {
               resolve_fibre_families({group(8, 1e3), group(1, -5)});
             }).find("fibres[1].stiffness_N_per_m"),
             std::string::npos);
   FibreGroupDef c = group(8, 1e3);
   c.compression_ratio = 2;
-  EXPECT_NE(error_of([&] { resolve_fibre_families({c}); }).find("fibres[0].compression_ratio"), std::string::npos);
+  EXPECT_NE(sheet_error([&] { resolve_fibre_families({c}); }).find("fibres[0].compression_ratio"), std::string::npos);
   FibreGroupDef b = group(8, 1e3);
   b.strength_N_per_m = 0.0;
-  EXPECT_NE(error_of([&] { resolve_fibre_families({b}); }).find("fibres[0].strength_N_per_m"), std::string::npos);
+  EXPECT_NE(sheet_error([&] { resolve_fibre_families({b}); }).find("fibres[0].strength_N_per_m"), std::string::npos);
   b.strength_N_per_m.reset();
   b.strain_at_break = -0.1;
-  EXPECT_NE(error_of([&] { resolve_fibre_families({b}); }).find("fibres[0].strain_at_break"), std::string::npos);
+  EXPECT_NE(sheet_error([&] { resolve_fibre_families({b}); }).find("fibres[0].strain_at_break"), std::string::npos);
 }
 
 TEST(FibreFamilies, LawParametersAreCarried) {

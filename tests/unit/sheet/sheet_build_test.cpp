@@ -17,23 +17,7 @@ using namespace test;
 constexpr double kRoundOff = 1e-12;
 
 SheetMesh plate(int nu = 4, int nv = 3, DiagonalPattern p = DiagonalPattern::alternating) {
-  RectangularMeshDef d;
-  d.length_u_m = 2.0;
-  d.length_v_m = 1.5;
-  d.cells_u = nu;
-  d.cells_v = nv;
-  d.pattern = p;
-  return rectangular_sheet_mesh(d);
-}
-
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const SheetError& e) {
-    return e.what();
-  }
-  return "";
+  return rectangle(2.0, 1.5, nu, nv, p);
 }
 
 TEST(SheetBuild, ReferenceDataAndLumpedMasses) {
@@ -76,19 +60,20 @@ TEST(SheetBuild, FibreAxisAndTiltedSheet) {
   EXPECT_NEAR(a[1], c, kRoundOff);
   EXPECT_NEAR(a[2], sn, kRoundOff);
   d.fibre_axis = {0, -sn, c};
-  EXPECT_NE(error_of([&] { make_sheet(rectangular_sheet_mesh(md), d); }).find("sheet.fibre_axis"), std::string::npos);
+  EXPECT_NE(sheet_error([&] { make_sheet(rectangular_sheet_mesh(md), d); }).find("sheet.fibre_axis"),
+            std::string::npos);
 }
 
 TEST(SheetBuild, DefErrorsNameTheField) {
   SheetDef d = sheet_def({group(8, 25e3)});
   d.areal_mass_kg_per_m2 = 0;
-  EXPECT_NE(error_of([&] { make_sheet(plate(), d); }).find("sheet.areal_mass_kg_per_m2"), std::string::npos);
+  EXPECT_NE(sheet_error([&] { make_sheet(plate(), d); }).find("sheet.areal_mass_kg_per_m2"), std::string::npos);
   d = sheet_def({group(8, -1)});
-  EXPECT_NE(error_of([&] { make_sheet(plate(), d); }).find("sheet.fibres[0].stiffness_N_per_m"), std::string::npos);
+  EXPECT_NE(sheet_error([&] { make_sheet(plate(), d); }).find("sheet.fibres[0].stiffness_N_per_m"), std::string::npos);
   d = sheet_def({group(8, 1)});
   SheetMesh m = plate();
   std::swap(m.triangles[0][0], m.triangles[0][1]);
-  EXPECT_NE(error_of([&] { make_sheet(m, d); }).find("sheet.mesh.triangles[0]"), std::string::npos);
+  EXPECT_NE(sheet_error([&] { make_sheet(m, d); }).find("sheet.mesh.triangles[0]"), std::string::npos);
 }
 
 TEST(SheetBuild, TwoSheetsInOneStore) {
@@ -144,9 +129,9 @@ TEST(SheetSupports, EdgesBoxesAndDofs) {
   none.nodes.box_min = {5, 5, 5};
   none.nodes.box_max = {6, 6, 6};
   EXPECT_NE(
-      error_of([&] { apply_sheet_support(s, 0, none, "supports[3]"); }).find("supports[3].nodes: selects no node"),
+      sheet_error([&] { apply_sheet_support(s, 0, none, "supports[3]"); }).find("supports[3].nodes: selects no node"),
       std::string::npos);
-  EXPECT_NE(error_of([&] {
+  EXPECT_NE(sheet_error([&] {
               apply_sheet_support(s, 0, support(K::all, {false, false, false}));
             }).find("dofs"),
             std::string::npos);
@@ -165,13 +150,7 @@ TEST(SheetSupports, BoundaryOfADisc) {
 TEST(SheetTimeStep, NodalBoundAndMassScaling) {
   // fem-dem §1.8's example element family: right-isosceles h = 0.05, fibre along a leg:
   // |c|^2 = 2/h^2. On a uniform strip the interior nodes are chains: K_i = 4 (J/2).
-  RectangularMeshDef md;
-  md.length_u_m = 1.0;
-  md.length_v_m = 0.05;
-  md.cells_u = 20;
-  md.cells_v = 1;
-  md.pattern = DiagonalPattern::uniform;
-  TestSheet t = make_sheet(rectangular_sheet_mesh(md), sheet_def({group(1, 1125e3)}, 0.5));
+  TestSheet t = make_sheet(rectangle(1.0, 0.05, 20, 1, DiagonalPattern::uniform), sheet_def({group(1, 1125e3)}, 0.5));
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmin));
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmax));
   const SheetTimeStep ts = sheet_critical_time_step(t.store);

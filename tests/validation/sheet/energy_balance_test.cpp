@@ -63,14 +63,9 @@ TEST(SheetEnergyBalance, UndampedVibrationClosesToSecondOrder) {
 }
 
 TEST(SheetEnergyBalance, DampedRelaxationUnderFollowerPressure) {
-  RectangularMeshDef md;
-  md.length_u_m = kStripSpan;
-  md.length_v_m = kStripSpan / 20;
-  md.cells_u = 20;
-  md.cells_v = 1;
   SheetDef d = sheet_def({group(1, kStripStiffness)}, kStripArealMass);
   d.loads.follower_pressure_Pa = -kStripPressure;
-  TestSheet t = make_sheet(rectangular_sheet_mesh(md), d);
+  TestSheet t = make_sheet(rectangle(kStripSpan, kStripSpan / 20, 20, 1), d);
   apply_sheet_support(t.store, 0, support(NodeSelectorDef::Kind::all, {false, true, false}));
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmin));
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmax));

@@ -72,16 +72,10 @@ TEST(SheetBreak, StrengthBreaksOnlyTheOverloadedFamily) {
 /// concentrates the strain in the one element holding that node, and along the pull
 /// the stiff yarn family carries it: that element's yarns must break first.
 TEST(SheetBreak, StripPulledAtACornerBreaksTheYarnsOfTheCornerElementFirst) {
-  RectangularMeshDef md;
-  md.length_u_m = 0.5;
-  md.length_v_m = 0.2;
-  md.cells_u = 10;
-  md.cells_v = 4;
-  md.pattern = DiagonalPattern::uniform;
   SheetDef d = sheet_def({group(8, 25e3), group(1, 1.1e6)});
   d.fibres[0].strain_at_break = 0.5;
   d.fibres[1].strain_at_break = 0.02;
-  TestSheet t = make_sheet(rectangular_sheet_mesh(md), d);
+  TestSheet t = make_sheet(rectangle(0.5, 0.2, 10, 4, DiagonalPattern::uniform), d);
   SheetStore& s = t.store;
   apply_sheet_support(s, 0, support(NodeSelectorDef::Kind::all, {false, false, true}));
   apply_sheet_support(s, 0, edge_support(NodeSelectorDef::Edge::xmin));

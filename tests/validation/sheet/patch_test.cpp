@@ -156,12 +156,7 @@ TEST(SheetPatch, CompositeOfNonwovenAndYarns) {
 }
 
 TEST(SheetPatch, MomentumIsConservedOnRandomDeformations) {
-  RectangularMeshDef md;
-  md.length_u_m = 1.0;
-  md.length_v_m = 0.6;
-  md.cells_u = 5;
-  md.cells_v = 3;
-  TestSheet t = make_sheet(rectangular_sheet_mesh(md), sheet_def({group(8, 25e3), group(1, 1.1e6)}));
+  TestSheet t = make_sheet(rectangle(1.0, 0.6, 5, 3), sheet_def({group(8, 25e3), group(1, 1.1e6)}));
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> u(-0.05, 0.05);
   for (int trial = 0; trial < 20; ++trial) {

@@ -1,5 +1,6 @@
 // Small builders shared by the sheet tests: a sheet made from a mesh and fibre groups,
-// affine deformations, edge resultants and a damped relaxation loop.
+// affine deformations, edge resultants, a damped relaxation loop and the message of a
+// SheetError.
 #pragma once
 
 #include <cmath>
@@ -7,18 +8,27 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dem_fem/sheet/sheet_build.h"
 #include "dem_fem/sheet/sheet_energy.h"
+#include "dem_fem/sheet/sheet_error.h"
 #include "dem_fem/sheet/sheet_forces.h"
 #include "dem_fem/sheet/sheet_gather.h"
 #include "dem_fem/sheet/sheet_integrate.h"
 #include "dem_fem/sheet/sheet_mesh_generate.h"
 #include "dem_fem/sheet/sheet_supports.h"
 #include "dem_fem/sheet/sheet_time_step.h"
+#include "thrown_error.h"
 
 namespace voidspan::dem::test {
+
+/// The message of the SheetError f() throws ("" and a test failure when it returns).
+template <class F>
+std::string sheet_error(F&& f) {
+  return voidspan::test::thrown_message<SheetError>(std::forward<F>(f));
+}
 
 struct TestSheet {
   SheetStore store;
@@ -48,6 +58,18 @@ inline TestSheet make_sheet(const SheetMesh& mesh, const SheetDef& def, int thre
   add_sheet(t.store, mesh, def);
   t.gather = build_sheet_gather(t.store, threads);
   return t;
+}
+
+/// A length_u x length_v rectangle from the origin along x and y, cells_u x cells_v cells.
+inline SheetMesh rectangle(double length_u, double length_v, int cells_u, int cells_v,
+                           DiagonalPattern pattern = DiagonalPattern::alternating) {
+  RectangularMeshDef d;
+  d.length_u_m = length_u;
+  d.length_v_m = length_v;
+  d.cells_u = cells_u;
+  d.cells_v = cells_v;
+  d.pattern = pattern;
+  return rectangular_sheet_mesh(d);
 }
 
 /// The unit square split along (0,0)-(1,1): the 2-triangle patch of fem-dem §4.1.

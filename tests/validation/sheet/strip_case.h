@@ -44,14 +44,9 @@ struct StripRun {
 /// (plane strain along x: J_eff = J), y fixed everywhere, both ends anchored; pressure
 /// pushes along -z. Relaxed to `residual`.
 inline StripRun run_strip(int cells, double residual, std::int64_t max_steps = 2'000'000) {
-  RectangularMeshDef md;
-  md.length_u_m = kStripSpan;
-  md.length_v_m = kStripSpan / cells;
-  md.cells_u = cells;
-  md.cells_v = 1;
   SheetDef d = sheet_def({group(1, kStripStiffness)}, kStripArealMass);
   d.loads.follower_pressure_Pa = -kStripPressure;  // normal +z: the strip sags along -z
-  TestSheet t = make_sheet(rectangular_sheet_mesh(md), d);
+  TestSheet t = make_sheet(rectangle(kStripSpan, kStripSpan / cells, cells, 1), d);
   apply_sheet_support(t.store, 0, support(NodeSelectorDef::Kind::all, {false, true, false}));
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmin));
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmax));

@@ -33,13 +33,8 @@ constexpr double kBoundedFactor = 1.5;
 constexpr double kMinTightness = 0.5;
 
 TestSheet chain_strip() {
-  RectangularMeshDef md;
-  md.length_u_m = 2.0;
-  md.length_v_m = 2.0 / kCells;
-  md.cells_u = kCells;
-  md.cells_v = 1;
-  md.pattern = DiagonalPattern::uniform;
-  TestSheet t = make_sheet(rectangular_sheet_mesh(md), sheet_def({group(1, kJ)}, kRho));
+  TestSheet t =
+      make_sheet(rectangle(2.0, 2.0 / kCells, kCells, 1, DiagonalPattern::uniform), sheet_def({group(1, kJ)}, kRho));
   apply_sheet_support(t.store, 0, support(NodeSelectorDef::Kind::all, {false, true, true}));
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmin));
   apply_sheet_support(t.store, 0, edge_support(NodeSelectorDef::Edge::xmax));
@@ -140,15 +135,9 @@ TestSheet sheet2d(const SheetMesh& mesh, unsigned seed) {
 }
 
 std::vector<SheetMesh> sheets2d() {
-  RectangularMeshDef r;
-  r.length_u_m = 0.5;
-  r.length_v_m = 0.4;
-  r.cells_u = 5;
-  r.cells_v = 4;
   std::vector<SheetMesh> m;
-  m.push_back(rectangular_sheet_mesh(r));
-  r.pattern = DiagonalPattern::crossed;
-  m.push_back(rectangular_sheet_mesh(r));
+  m.push_back(rectangle(0.5, 0.4, 5, 4));
+  m.push_back(rectangle(0.5, 0.4, 5, 4, DiagonalPattern::crossed));
   DiscMeshDef d;
   d.radius_m = 0.3;
   d.rings = 4;
