@@ -35,14 +35,20 @@ void steps(Simulation& sim, int n) {
   for (int k = 0; k < n; ++k) step(sim);
 }
 
+/// The mixed scene on one thread after `n` steps, its checkpoint written to `path`.
+Simulation checkpointed(const std::string& path, int n) {
+  Simulation sim = build_simulation(mixed_scene(1));
+  steps(sim, n);
+  write_checkpoint(sim, path);
+  return sim;
+}
+
 TEST(Restart, CheckpointRestartIsBitwiseIdentical) {
   const std::string path = temp_path("voidspan_dem_restart.ckpt");
   Simulation full = build_simulation(mixed_scene(1));
   steps(full, 2 * kSteps);
 
-  Simulation first = build_simulation(mixed_scene(1));
-  steps(first, kSteps);
-  write_checkpoint(first, path);
+  checkpointed(path, kSteps);
   SceneDef again = mixed_scene(1);
   again.restart_from = path;
   Simulation resumed = build_simulation(again);
@@ -56,9 +62,7 @@ TEST(Restart, CheckpointRestartIsBitwiseIdentical) {
 
 TEST(Restart, AGivenTimeStepOverridesTheCheckpointsAndIsChecked) {
   const std::string path = temp_path("voidspan_dem_restart_dt.ckpt");
-  Simulation first = build_simulation(mixed_scene(1));
-  steps(first, 50);
-  write_checkpoint(first, path);
+  const Simulation first = checkpointed(path, 50);
   const double dt0 = time_step_s(first);
   SceneDef keep = mixed_scene(1);
   keep.restart_from = path;
@@ -71,20 +75,13 @@ TEST(Restart, AGivenTimeStepOverridesTheCheckpointsAndIsChecked) {
   EXPECT_EQ(step_count(resumed), 70);
   SceneDef unstable = keep;
   unstable.time_step.dt_s = 100.0 * dt0;
-  try {
-    build_simulation(unstable);
-    ADD_FAILURE() << "expected SceneError for a dt above the stable limit";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("/time_step/dt_s"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(scene_error(unstable), {"/time_step/dt_s"})) << "a dt above the stable limit";
   std::remove(path.c_str());
 }
 
 TEST(Restart, TruncatedOrForeignFilesAreInputErrors) {
   const std::string path = temp_path("voidspan_dem_bad.ckpt");
-  Simulation sim = build_simulation(mixed_scene(1));
-  steps(sim, 10);
-  write_checkpoint(sim, path);
+  Simulation sim = checkpointed(path, 10);
   std::string bytes;
   {
     std::ifstream in(path, std::ios::binary);
@@ -92,12 +89,7 @@ TEST(Restart, TruncatedOrForeignFilesAreInputErrors) {
   }
   auto expect_error = [&](const std::string& content, const char* what) {
     { std::ofstream(path, std::ios::binary | std::ios::trunc) << content; }
-    try {
-      read_checkpoint(sim, path);
-      ADD_FAILURE() << "expected SceneError for " << what;
-    } catch (const SceneError& e) {
-      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-    }
+    EXPECT_TRUE(contains_all(thrown_message<SceneError>([&] { read_checkpoint(sim, path); }), {what}));
   };
   expect_error(bytes.substr(0, bytes.size() / 2), "truncated");
   expect_error("P3\n2 2\n255\n", "not a voidspan DEM checkpoint");
@@ -111,26 +103,14 @@ TEST(Restart, SectionsAreMatchedByNameAndAMissingOrForeignOneIsNamed) {
   // A body type adds its own checkpoint section (core/state_registry.h): a checkpoint
   // of a scene without it, or with one this scene lacks, must say which.
   const std::string path = temp_path("voidspan_dem_sections.ckpt");
-  Simulation sim = build_simulation(mixed_scene(1));
-  steps(sim, 10);
-  write_checkpoint(sim, path);
+  checkpointed(path, 10);
   Simulation more = build_simulation(mixed_scene(1));
   more.state().sections.push_back({"sheet", [](Archive&, SimulationState&) {}});
-  try {
-    read_checkpoint(more, path);
-    ADD_FAILURE() << "expected SceneError for the missing section";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("no \"sheet\" section"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(thrown_message<SceneError>([&] { read_checkpoint(more, path); }), {"no \"sheet\" section"}));
   Simulation fewer = build_simulation(mixed_scene(1));
   fewer.state().sections.pop_back();  // "domain"
-  try {
-    read_checkpoint(fewer, path);
-    ADD_FAILURE() << "expected SceneError for the foreign section";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("\"domain\" section that this scene has no part for"), std::string::npos)
-        << e.what();
-  }
+  EXPECT_TRUE(contains_all(thrown_message<SceneError>([&] { read_checkpoint(fewer, path); }),
+                           {"\"domain\" section that this scene has no part for"}));
   std::remove(path.c_str());
 }
 

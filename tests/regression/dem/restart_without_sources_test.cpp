@@ -101,23 +101,13 @@ TEST(RestartWithoutSources, SameResultAsRestartWithSources) {
 TEST(RestartWithoutSources, ZeroParticlesWithoutRestartNamesSources) {
   SceneDef d = two_spheres();
   d.sources.clear();
-  try {
-    (void)build_simulation(d);
-    ADD_FAILURE() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("/sources"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(scene_error(d), {"/sources"}));
 }
 
 TEST(RestartWithoutSources, InfiniteSkinIsASceneError) {
   SceneDef d = two_spheres();
   d.neighbors.skin_m = std::numeric_limits<double>::infinity();
-  try {
-    (void)build_simulation(d);
-    ADD_FAILURE() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("/neighbors/skin_m"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(scene_error(d), {"/neighbors/skin_m"}));
 }
 
 TEST(NeighbourGrid, DegenerateCellSizeFailsInsteadOfHanging) {

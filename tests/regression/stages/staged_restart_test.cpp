@@ -13,12 +13,15 @@
 
 #include "dem_fem/scene/simulation.h"
 #include "scene_config.h"
+#include "thrown_error.h"
 
 namespace voidspan::dem {
 namespace {
 
 namespace fs = std::filesystem;
 using cli::Json;
+using voidspan::test::contains_all;
+using voidspan::test::thrown_message;
 
 const std::string kExample = std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/trapdoor_small_scene.json";
 
@@ -44,6 +47,14 @@ struct StageCheckpoints : Observer {
   }
 };
 
+/// The stages of `d` run on `sim`, their checkpoints written to `dir` (created).
+std::vector<StageSummary> run_stages_into(Simulation& sim, const SceneDef& d, const fs::path& dir) {
+  fs::create_directories(dir);
+  StageCheckpoints obs;
+  obs.dir = dir;
+  return run_stages(sim, d, obs);
+}
+
 /// Positions by particle id, then the sheet nodes.
 std::vector<double> final_state(const Simulation& sim) {
   const ParticleView p = particles(sim);
@@ -65,21 +76,15 @@ struct Runs {
 Runs straight_and_restarted(int threads) {
   Runs r;
   r.dir = fs::temp_directory_path() / ("voidspan_staged_restart_" + std::to_string(threads));
-  fs::create_directories(r.dir);
-  StageCheckpoints obs;
-  obs.dir = r.dir;
   const Json j = shortened();
   Simulation sim = build_simulation(scene_of(j, threads));
-  r.stages = run_stages(sim, scene_of(j, threads), obs);
+  r.stages = run_stages_into(sim, scene_of(j, threads), r.dir);
   r.straight = final_state(sim);
   SceneDef again = scene_of(j, threads);
   again.restart_from = (r.dir / "stage_fill.checkpoint").string();
   again.start_stage = "trapdoor";
   Simulation resumed = build_simulation(again);
-  StageCheckpoints none;
-  none.dir = r.dir / "resumed";
-  fs::create_directories(none.dir);
-  const auto rest = run_stages(resumed, again, none);
+  const auto rest = run_stages_into(resumed, again, r.dir / "resumed");
   EXPECT_EQ(rest.size(), 1u);
   r.restarted = final_state(resumed);
   return r;
@@ -111,10 +116,7 @@ TEST(StagedRun, APreparedEmbankmentTakesOtherParametersButNotAnotherMeshOrPartic
   other["sheets"][0]["interface"]["upper_friction_angle_deg"] = 20.0;
   const SceneDef d = restart(other);
   Simulation sim = build_simulation(d);
-  StageCheckpoints obs;
-  obs.dir = base.dir / "other";
-  fs::create_directories(obs.dir);
-  const auto stages = run_stages(sim, d, obs);
+  const auto stages = run_stages_into(sim, d, base.dir / "other");
   ASSERT_EQ(stages.size(), 1u);
   EXPECT_GT(stages[0].removed_particles, 0);
   EXPECT_NE(stages[0].removed_particles, base.stages[1].removed_particles) << "the cylinder is another trapdoor";
@@ -122,20 +124,11 @@ TEST(StagedRun, APreparedEmbankmentTakesOtherParametersButNotAnotherMeshOrPartic
 
   Json moved = shortened();
   moved["sheets"][0]["mesh"]["origin_m"] = {0.0, 0.0, 0.023};  // same node and element counts
-  try {
-    build_simulation(restart(moved));
-    ADD_FAILURE() << "a checkpoint of another mesh was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("sheet mesh"), std::string::npos) << e.what();
-  }
+  auto refusal = [&](const Json& j) { return thrown_message<SceneError>([&] { build_simulation(restart(j)); }); };
+  EXPECT_TRUE(contains_all(refusal(moved), {"sheet mesh"})) << "a checkpoint of another mesh";
   Json fewer = shortened();
   fewer["sources"][1]["count"] = 200;
-  try {
-    build_simulation(restart(fewer));
-    ADD_FAILURE() << "a checkpoint of another particle set was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("another particle set"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(refusal(fewer), {"another particle set"})) << "a checkpoint of another particle set";
 }
 
 }  // namespace

@@ -24,16 +24,7 @@ TEST(Robustness, CoincidentCentresAreANonFiniteFailureKeepingTheState) {
   SceneDef d = scene(material(1e6, 5e5, 0.5), {list_source({item({0, 0, 0}, 0.02), item({0, 0, 0}, 0.02)})});
   d.time_step.dt_s = 1e-6;
   Simulation sim = build_simulation(d);
-  RunDef r;
-  r.steps = 5;
-  try {
-    run(sim, r);
-    FAIL() << "expected NonFiniteFailure";
-  } catch (const NonFiniteFailure& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("step 0"), std::string::npos) << msg;
-    EXPECT_NE(msg.find(" 0 1"), std::string::npos) << msg;
-  }
+  EXPECT_TRUE(contains_all(thrown_message<NonFiniteFailure>([&] { run_for_steps(sim, 5); }), {"step 0", " 0 1"}));
   const ParticleView p = particles(sim);
   EXPECT_EQ(p.x[0], 0.0);
   EXPECT_EQ(p.vx[0], 0.0);
@@ -64,14 +55,7 @@ SceneDef late_failure() {
 
 TEST(Robustness, ANonFiniteFailureInRunGivesBackTheExactStateBeforeTheFailingStep) {
   Simulation failed = build_simulation(late_failure());
-  RunDef r;
-  r.steps = 1000;
-  try {
-    run(failed, r);
-    FAIL() << "expected NonFiniteFailure";
-  } catch (const NonFiniteFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("step 128"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(thrown_message<NonFiniteFailure>([&] { run_for_steps(failed, 1000); }), {"step 128"}));
   Simulation reference = build_simulation(late_failure());
   for (int k = 0; k < 128; ++k) step(reference);
   const SimulationState& a = failed.state();
@@ -95,12 +79,7 @@ TEST(Robustness, ANonFiniteWallForceIsCaughtInItsStep) {
   Simulation sim = build_simulation(d);
   for (int k = 0; k < 10; ++k) step(sim);
   sim.state().p.vx[0] = std::nan("");
-  try {
-    step(sim);
-    FAIL() << "expected NonFiniteFailure";
-  } catch (const NonFiniteFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("step 10"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(thrown_message<NonFiniteFailure>([&] { step(sim); }), {"step 10"}));
 }
 
 TEST(Robustness, ANonFiniteClusterMemberForceIsCaughtInItsStep) {
@@ -112,12 +91,7 @@ TEST(Robustness, ANonFiniteClusterMemberForceIsCaughtInItsStep) {
   ASSERT_EQ(sim.state().clusters.size(), 1u);
   for (int k = 0; k < 5; ++k) step(sim);
   sim.state().p.vx[sim.state().p.size() - 1] = std::nan("");
-  try {
-    step(sim);
-    FAIL() << "expected NonFiniteFailure";
-  } catch (const NonFiniteFailure& e) {
-    EXPECT_NE(std::string(e.what()).find("step 5"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(thrown_message<NonFiniteFailure>([&] { step(sim); }), {"step 5"}));
 }
 
 /// A scene with a force inbox (core/added_forces.h) filled by a stage that runs before
@@ -170,16 +144,9 @@ SceneDef leaving(DomainDef::LeavePolicy policy) {
 
 TEST(Robustness, LeavingTheDomainIsAnErrorByDefault) {
   Simulation sim = build_simulation(leaving(DomainDef::LeavePolicy::error));
-  RunDef r;
-  r.steps = 1000;
-  try {
-    run(sim, r);
-    FAIL() << "expected SimulationFailure";
-  } catch (const SimulationFailure& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("step 499:"), std::string::npos) << msg;  // z = 10 m/s * 500 * 0.1 ms > 0.5 m
-    EXPECT_NE(msg.find("id(s) 0 left"), std::string::npos) << msg;
-  }
+  // z = 10 m/s * 500 * 0.1 ms > 0.5 m
+  EXPECT_TRUE(contains_all(thrown_message<SimulationFailure>([&] { run_for_steps(sim, 1000); }),
+                           {"step 499:", "id(s) 0 left"}));
 }
 
 TEST(Robustness, LeavePolicyWarnAndRemove) {

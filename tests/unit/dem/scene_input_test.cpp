@@ -16,12 +16,7 @@ namespace {
 using namespace test;
 
 void expect_scene_error(const SceneDef& d, const std::string& field) {
-  try {
-    build_simulation(d);
-    ADD_FAILURE() << "expected SceneError naming " << field;
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(scene_error(d), {field}));
 }
 
 SceneDef one_sphere() { return scene(material(1e6, 5e5, 0.5), {list_source({item({0, 0, 0}, 0.02)})}); }

@@ -1,13 +1,21 @@
-// Small scene builders shared by the DEM tests (explicit sphere/cluster lists, no files).
+// Small scene builders shared by the DEM tests (explicit sphere/cluster lists, no files),
+// and the message of the SceneError a bad scene is refused with.
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <string>
 #include <vector>
 
+#include "dem_fem/def/errors.h"
 #include "dem_fem/def/scene_def.h"
 #include "dem_fem/scene/simulation.h"
+#include "thrown_error.h"
 
 namespace voidspan::dem::test {
+
+using voidspan::test::contains_all;
+using voidspan::test::thrown_message;
 
 inline MaterialDef material(double kn, double kt, double mu, double density = 2650.0) {
   MaterialDef m;
@@ -35,6 +43,19 @@ inline ParticleSourceDef list_source(std::vector<ParticleSourceDef::Item> items,
   s.items = std::move(items);
   s.clusters = clusters;
   s.mobility = mob;
+  return s;
+}
+
+/// A seeded random cloud of `count` spheres, diameters in [d_min, d_max], in the box lo..hi.
+inline ParticleSourceDef random_cloud(std::uint64_t seed, int count, Vec3d lo, Vec3d hi, double d_min, double d_max) {
+  ParticleSourceDef s;
+  s.kind = ParticleSourceDef::Kind::random_cloud;
+  s.seed = seed;
+  s.count = count;
+  s.box_min = lo;
+  s.box_max = hi;
+  s.diameter_min_m = d_min;
+  s.diameter_max_m = d_max;
   return s;
 }
 
@@ -74,15 +95,8 @@ inline SceneDef settling_bed(int count, std::uint64_t seed, double alpha, bool v
     m.viscous.normal = 0.3;
     m.viscous.tangential = 0.1;
   }
-  ParticleSourceDef s;
-  s.kind = ParticleSourceDef::Kind::random_cloud;
-  s.seed = seed;
-  s.count = count;
-  s.box_min = {0, 0, 0};
-  s.box_max = {0.12, 0.12, 0.3};
-  s.diameter_min_m = 0.012;
-  s.diameter_max_m = 0.02;
-  SceneDef d = scene(m, {s}, {box({0, 0, 0}, {0.12, 0.12, 0.3})});
+  SceneDef d = scene(m, {random_cloud(seed, count, {0, 0, 0}, {0.12, 0.12, 0.3}, 0.012, 0.02)},
+                     {box({0, 0, 0}, {0.12, 0.12, 0.3})});
   d.gravity_m_per_s2 = {0, 0, -9.81};
   d.damping.local_alpha = alpha;
   return d;
@@ -98,6 +112,18 @@ inline SceneDef spheres_and_clusters(int spheres, std::uint64_t seed, int cluste
   c.seed = cluster_seed;
   d.sources.push_back(c);
   return d;
+}
+
+/// `steps` steps through run() (its checks, observers and stop rules, unlike step()).
+inline RunSummary run_for_steps(Simulation& sim, std::int64_t steps) {
+  RunDef r;
+  r.steps = steps;
+  return run(sim, r);
+}
+
+/// The message of the SceneError that building `d` throws ("" and a test failure when it builds).
+inline std::string scene_error(const SceneDef& d) {
+  return thrown_message<SceneError>([&] { (void)build_simulation(d); });
 }
 
 inline double norm(const Vec3d& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }

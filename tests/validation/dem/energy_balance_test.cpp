@@ -28,9 +28,7 @@ constexpr double kOrderRatio = 3.0;
 double residual_at(SceneDef d, double dt, double time_s) {
   d.time_step.dt_s = dt;
   Simulation sim = build_simulation(d);
-  RunDef r;
-  r.steps = static_cast<std::int64_t>(std::llround(time_s / dt));
-  run(sim, r);
+  run_for_steps(sim, std::llround(time_s / dt));
   return energies(sim).relative_residual();
 }
 
@@ -54,15 +52,8 @@ SceneDef bouncing_sphere() {
 }
 
 TEST(EnergyBalance, UndampedFrictionlessGasConserves) {
-  ParticleSourceDef s;
-  s.kind = ParticleSourceDef::Kind::random_cloud;
-  s.seed = 7;
-  s.count = 60;
-  s.box_min = {0, 0, 0};
-  s.box_max = {0.15, 0.15, 0.15};
-  s.diameter_min_m = 0.015;
-  s.diameter_max_m = 0.02;
-  SceneDef d = scene(material(1e5, 0.0, 0.0), {s}, {box({0, 0, 0}, {0.15, 0.15, 0.15})});
+  SceneDef d = scene(material(1e5, 0.0, 0.0), {random_cloud(7, 60, {0, 0, 0}, {0.15, 0.15, 0.15}, 0.015, 0.02)},
+                     {box({0, 0, 0}, {0.15, 0.15, 0.15})});
   d.time_step.safety_factor = 0.05;
   Simulation sim = build_simulation(d);
   // Give every sphere a deterministic velocity.
@@ -88,9 +79,7 @@ TEST(EnergyBalance, UndampedFrictionlessGasConserves) {
 TEST(EnergyBalance, DampedSettlingLedgerCloses) {
   SceneDef d = settling_bed(150, 3, 0.2, true);
   Simulation sim = build_simulation(d);
-  RunDef r;
-  r.steps = 6000;
-  run(sim, r);
+  run_for_steps(sim, 6000);
   const EnergyLedger e = energies(sim);
   EXPECT_GT(e.work_gravity, 0.0);
   EXPECT_GT(e.friction_dissipation, 0.0);
@@ -150,9 +139,7 @@ double initial_overlap_residual(double dt_factor, double& kinetic_over_elastic) 
   Simulation sim = build_simulation(s);
   const EnergyLedger e0 = energies(sim);
   EXPECT_NEAR(e0.initial_elastic, 0.5 * kn * overlap * overlap, 1e-3 * 0.5 * kn * overlap * overlap);
-  RunDef r;
-  r.steps = static_cast<std::int64_t>(2000 / dt_factor);  // well past separation
-  run(sim, r);
+  run_for_steps(sim, static_cast<std::int64_t>(2000 / dt_factor));  // well past separation
   const EnergyLedger e = energies(sim);
   EXPECT_EQ(e.elastic_contact, 0.0);
   kinetic_over_elastic = e.kinetic() / e0.initial_elastic;
@@ -176,9 +163,7 @@ TEST(EnergyBalance, MovingWallWorkEntersTheLedger) {
   d.walls.push_back(plane({0, 0, 0.05}, {0, 0, -1}, "piston"));
   d.walls.back().velocity_m_per_s = {0, 0, -0.2};
   Simulation sim = build_simulation(d);
-  RunDef r;
-  r.steps = 4000;
-  run(sim, r);
+  run_for_steps(sim, 4000);
   const EnergyLedger e = energies(sim);
   EXPECT_GT(e.work_walls, 0.0);
   EXPECT_LT(e.relative_residual(), kLedgerTol);

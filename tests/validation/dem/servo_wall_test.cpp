@@ -24,14 +24,6 @@ constexpr double kOvershootTolerance = 0.02;
 
 SceneDef servo_box(double gain) {
   MaterialDef m = material(2e5, 1e5, 0.3);
-  ParticleSourceDef s;
-  s.kind = ParticleSourceDef::Kind::random_cloud;
-  s.seed = 3;
-  s.count = 400;
-  s.box_min = {0.0, 0.0, 0.0};
-  s.box_max = {0.12, 0.12, 0.12};
-  s.diameter_min_m = 0.01;
-  s.diameter_max_m = 0.014;
   WallDef b = box({0, 0, 0}, {0.12, 0.12, 0.12});
   for (auto& f : b.face_control) {
     f.mode = WallControlDef::Mode::stress;
@@ -39,7 +31,7 @@ SceneDef servo_box(double gain) {
     f.gain = gain;
     f.max_speed_m_per_s = 0.5;
   }
-  SceneDef d = scene(m, {s}, {b});
+  SceneDef d = scene(m, {random_cloud(3, 400, {0.0, 0.0, 0.0}, {0.12, 0.12, 0.12}, 0.01, 0.014)}, {b});
   d.damping.local_alpha = 0.7;
   return d;
 }
@@ -73,21 +65,11 @@ TEST(ServoWalls, AFixedWallCannotBeSetInMotionAndBadControlsAreNamed) {
   Simulation sim = build_simulation(d);
   EXPECT_THROW(set_wall_velocity(sim, 0, {0, 0, 0.1}), SceneError);
   SceneDef bad = servo_box(1.5);
-  try {
-    build_simulation(bad);
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("/walls/0/faces/xmin/gain"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(scene_error(bad), {"/walls/0/faces/xmin/gain"}));
   SceneDef plane_servo = settling_bed(50, 1, 0.1, false);
   plane_servo.walls.push_back(plane({0, 0, 0.3}, {0, 0, -1}, "lid"));
   plane_servo.walls.back().control.mode = WallControlDef::Mode::stress;
-  try {
-    build_simulation(plane_servo);
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("/walls/1/control/area_m2"), std::string::npos) << e.what();
-  }
+  EXPECT_TRUE(contains_all(scene_error(plane_servo), {"/walls/1/control/area_m2"}));
 }
 
 }  // namespace

@@ -82,15 +82,7 @@ TEST(TimeStepGuard, BelowCriticalStaysBounded) {
 TEST(TimeStepGuard, UserDtAboveLimitIsAnInputErrorNamingTheSphere) {
   SceneDef d = chain();
   d.time_step.dt_s = 1.0;
-  try {
-    build_simulation(d);
-    FAIL() << "expected SceneError";
-  } catch (const SceneError& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("/time_step/dt_s"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("sphere id"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("default"), std::string::npos) << msg;
-  }
+  EXPECT_TRUE(contains_all(scene_error(d), {"/time_step/dt_s", "sphere id", "default"}));
 }
 
 }  // namespace

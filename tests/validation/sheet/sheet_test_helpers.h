@@ -24,10 +24,13 @@
 
 namespace voidspan::dem::test {
 
+using voidspan::test::contains_all;
+using voidspan::test::thrown_message;
+
 /// The message of the SheetError f() throws ("" and a test failure when it returns).
 template <class F>
 std::string sheet_error(F&& f) {
-  return voidspan::test::thrown_message<SheetError>(std::forward<F>(f));
+  return thrown_message<SheetError>(std::forward<F>(f));
 }
 
 struct TestSheet {

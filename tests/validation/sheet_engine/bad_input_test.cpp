@@ -4,19 +4,16 @@
 #include <fstream>
 
 #include "dem_fem/def/errors.h"
+#include "thrown_error.h"
 #include "validation/sheet_engine/sheet_engine_helpers.h"
 
 namespace voidspan::test {
 namespace {
 
-/// The message of the InputError that reading + building `j` throws ("" if none).
+/// The message of the InputError that reading + building `j` throws ("" and a test
+/// failure if none).
 std::string input_error(const Json& j) {
-  try {
-    build(j);
-  } catch (const cli::InputError& e) {
-    return e.what();
-  }
-  return "";
+  return thrown_message<cli::InputError>([&] { build(j); });
 }
 
 std::string mesh_file(const std::string& name, const std::string& text) {
@@ -123,15 +120,9 @@ TEST(SheetEngineFaults, ParticlePassingThroughStopsTheRun) {
   j["sheets"][0]["interface"]["E_ni_N_per_m3"] = 1e3;
   j["sheets"][0]["interface"]["E_ti_N_per_m3"] = 1e3;
   dem::Simulation sim = build(j);
-  try {
-    dem::run(sim, read_scene(j).def.run);
-    FAIL() << "the sphere went through the sheet unnoticed";
-  } catch (const dem::SimulationFailure& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("particle id 0 passed through sheet /sheets/0"), std::string::npos) << m;
-    EXPECT_NE(m.find("at element"), std::string::npos) << m;
-    EXPECT_NE(m.find("at step"), std::string::npos) << m;
-  }
+  // The sphere must not go through the sheet unnoticed.
+  EXPECT_TRUE(contains_all(thrown_message<dem::SimulationFailure>([&] { dem::run(sim, read_scene(j).def.run); }),
+                           {"particle id 0 passed through sheet /sheets/0", "at element", "at step"}));
 }
 
 }  // namespace
