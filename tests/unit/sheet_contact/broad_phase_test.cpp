@@ -15,16 +15,17 @@ namespace {
 
 using scv::V3;
 
+/// A sheet and spheres with the sheet's topology and a broad phase built at `skin`.
 struct Scene {
   test::TestSheet sheet;
   test::TestSpheres sp;
+  SheetTopology topo;
+  SheetBroadPhase bp;
 };
 
-Scene random_scene(std::uint64_t seed, int n_spheres) {
+Scene random_scene(std::uint64_t seed, int n_spheres, double skin) {
   Scene s;
-  SheetProps p;
-  p.thickness = 0.004;
-  s.sheet.props = {p};
+  s.sheet.props = {{.thickness = 0.004}};
   test::add_grid_sheet(s.sheet, 30, 20, 0.02, 0, 0, test::Diagonals::kUnionJack,
                        [](double x, double y) { return 0.01 * std::sin(10 * x) * std::cos(7 * y); });
   std::mt19937_64 rng(seed);
@@ -35,6 +36,8 @@ Scene random_scene(std::uint64_t seed, int n_spheres) {
   }
   std::uniform_real_distribution<double> ux(-0.05, 0.65), uy(-0.05, 0.45), uz(-0.05, 0.05), ur(0.005, 0.02);
   for (int k = 0; k < n_spheres; ++k) s.sp.add(ux(rng), uy(rng), uz(rng), ur(rng));
+  s.topo = build_sheet_topology(s.sheet.tri, s.sheet.tri_sheet, s.sheet.n_nodes());
+  build_sheet_broad_phase(s.bp, s.topo, s.sheet.view(), s.sheet.props, s.sp.view(), skin);
   return s;
 }
 
@@ -52,27 +55,24 @@ double distance_to_triangle(const test::TestSheet& sh, const SheetTopology& topo
 }
 
 TEST(SheetBroadPhase, GridEqualsAllPairs) {
-  Scene s = random_scene(1, 3000);
-  const SheetTopology topo = build_sheet_topology(s.sheet.tri, s.sheet.tri_sheet, s.sheet.n_nodes());
   const double skin = 0.003;
-  SheetBroadPhase bp;
-  build_sheet_broad_phase(bp, topo, s.sheet.view(), s.sheet.props, s.sp.view(), skin);
+  Scene s = random_scene(1, 3000, skin);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> brute;
   std::size_t near = 0;
   for (std::uint32_t q = 0; q < s.sp.size(); ++q)
-    for (std::uint32_t t = 0; t < topo.n_tris(); ++t) {
+    for (std::uint32_t t = 0; t < s.topo.n_tris(); ++t) {
       double box[6];
-      sheet_triangle_box(topo, s.sheet.view(), s.sheet.props, t, skin, box);
+      sheet_triangle_box(s.topo, s.sheet.view(), s.sheet.props, t, skin, box);
       if (sphere_in_sheet_box(box, s.sp.view().pos(q), s.sp.r[q])) brute.emplace_back(q, t);
     }
-  const auto got = listed(bp);
+  const auto got = listed(s.bp);
   EXPECT_EQ(got, brute);  // same pairs, same (sphere, triangle) order
   EXPECT_GT(got.size(), 1000u);
   // Every pair within reach + skin is listed (the guarantee the criterion relies on).
   const std::set<std::pair<std::uint32_t, std::uint32_t>> in(got.begin(), got.end());
   for (std::uint32_t q = 0; q < s.sp.size(); ++q)
-    for (std::uint32_t t = 0; t < topo.n_tris(); ++t)
-      if (distance_to_triangle(s.sheet, topo, t, s.sp.view().pos(q)) < s.sp.r[q] + 0.002 + skin) {
+    for (std::uint32_t t = 0; t < s.topo.n_tris(); ++t)
+      if (distance_to_triangle(s.sheet, s.topo, t, s.sp.view().pos(q)) < s.sp.r[q] + 0.002 + skin) {
         ++near;
         EXPECT_TRUE(in.count({q, t})) << q << " " << t;
       }
@@ -80,11 +80,8 @@ TEST(SheetBroadPhase, GridEqualsAllPairs) {
 }
 
 TEST(SheetBroadPhase, RebuildCriterionKeepsTouchingPairs) {
-  Scene s = random_scene(2, 1500);
-  const SheetTopology topo = build_sheet_topology(s.sheet.tri, s.sheet.tri_sheet, s.sheet.n_nodes());
   const double skin = 0.004;
-  SheetBroadPhase bp;
-  build_sheet_broad_phase(bp, topo, s.sheet.view(), s.sheet.props, s.sp.view(), skin);
+  Scene s = random_scene(2, 1500, skin);
   // Spheres move up to 0.55 skin, nodes up to 0.4 skin (in random directions): still valid.
   std::mt19937_64 rng(9);
   std::normal_distribution<double> g(0.0, 1.0);
@@ -97,26 +94,26 @@ TEST(SheetBroadPhase, RebuildCriterionKeepsTouchingPairs) {
   };
   for (std::size_t q = 0; q < s.sp.size(); ++q) move(s.sp.x[q], s.sp.y[q], s.sp.z[q], 0.55 * skin);
   for (std::size_t i = 0; i < s.sheet.x.size(); ++i) move(s.sheet.x[i], s.sheet.y[i], s.sheet.z[i], 0.4 * skin);
-  ASSERT_TRUE(sheet_broad_phase_valid(bp, s.sheet.view(), s.sp.view()));
-  const auto got = listed(bp);
+  ASSERT_TRUE(sheet_broad_phase_valid(s.bp, s.sheet.view(), s.sp.view()));
+  const auto got = listed(s.bp);
   const std::set<std::pair<std::uint32_t, std::uint32_t>> in(got.begin(), got.end());
   std::size_t touching = 0;
   for (std::uint32_t q = 0; q < s.sp.size(); ++q)
-    for (std::uint32_t t = 0; t < topo.n_tris(); ++t)
-      if (distance_to_triangle(s.sheet, topo, t, s.sp.view().pos(q)) < s.sp.r[q] + 0.002) {
+    for (std::uint32_t t = 0; t < s.topo.n_tris(); ++t)
+      if (distance_to_triangle(s.sheet, s.topo, t, s.sp.view().pos(q)) < s.sp.r[q] + 0.002) {
         ++touching;
         EXPECT_TRUE(in.count({q, t}));
       }
   EXPECT_GT(touching, 50u);
   // A radius growth counts against the skin; so does one sphere moving too far.
   s.sp.r[7] += 0.1 * skin;
-  EXPECT_FALSE(sheet_broad_phase_valid(bp, s.sheet.view(), s.sp.view()));
+  EXPECT_FALSE(sheet_broad_phase_valid(s.bp, s.sheet.view(), s.sp.view()));
   s.sp.r[7] -= 0.1 * skin;
   s.sp.x[3] += 1.01 * skin;
-  EXPECT_FALSE(sheet_broad_phase_valid(bp, s.sheet.view(), s.sp.view()));
-  EXPECT_TRUE(refresh_sheet_broad_phase(bp, topo, s.sheet.view(), s.sheet.props, s.sp.view(), skin));
-  EXPECT_FALSE(refresh_sheet_broad_phase(bp, topo, s.sheet.view(), s.sheet.props, s.sp.view(), skin));
-  EXPECT_EQ(bp.builds, 2u);
+  EXPECT_FALSE(sheet_broad_phase_valid(s.bp, s.sheet.view(), s.sp.view()));
+  EXPECT_TRUE(refresh_sheet_broad_phase(s.bp, s.topo, s.sheet.view(), s.sheet.props, s.sp.view(), skin));
+  EXPECT_FALSE(refresh_sheet_broad_phase(s.bp, s.topo, s.sheet.view(), s.sheet.props, s.sp.view(), skin));
+  EXPECT_EQ(s.bp.builds, 2u);
 }
 
 }  // namespace

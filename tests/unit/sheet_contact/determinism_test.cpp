@@ -63,14 +63,8 @@ struct MovingScene {
     H.skin = 0.002;
   }
   static test::TestSheet make_sheet() {
-    SheetProps p;
-    p.thickness = 0.004;
-    p.e_ni = 1e8;
-    p.e_ti = 5e7;
-    p.delta_upper = 0.5;
-    p.delta_lower = 0.4;
     test::TestSheet s;
-    s.props = {p};
+    s.props = {{.thickness = 0.004, .delta_upper = 0.5, .delta_lower = 0.4, .e_ni = 1e8, .e_ti = 5e7}};
     test::add_grid_sheet(s, 30, 20, 0.02, 0, 0, test::Diagonals::kSame,
                          [](double x, double y) { return 0.01 * std::sin(10 * x) * std::cos(7 * y); });
     return s;
@@ -138,10 +132,7 @@ TEST(SheetContactDeterminism, RestartFromSlotCopyContinuesBitwise) {
 }
 
 TEST(SheetContactDeterminism, RemapFollowsSphereRenumbering) {
-  SheetProps p;
-  p.thickness = 0.002;
-  p.e_ni = test::modulus_for(1e5, 0.01);
-  p.e_ti = test::modulus_for(5e4, 0.01);
+  const SheetProps p = test::sphere_props(0.002, 1e5, 5e4, 0.01);
   test::Harness a(test::flat_sheet(10, 10, 0.01, 0, 0, test::Diagonals::kSame, p));
   test::Harness b(a.sheet);
   test::TestSpheres sp;

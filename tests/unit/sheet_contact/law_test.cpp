@@ -71,10 +71,7 @@ TEST(SheetContactLaw, NormalCentringIsTheSumByParts) {
   // step's centring_normal, summed over the episode including the lost slot's lag, must
   // equal k_n dt/2 sum_n U_n^n (v^{n+1/2} - v^{n-1/2}) computed directly.
   const double R = 0.01, kn = 1e5, m = 0.01, dt = 1e-5;
-  SheetProps p;
-  p.thickness = 0.002;
-  p.e_ni = test::modulus_for(kn, R);
-  p.e_ti = test::modulus_for(kn, R);
+  const SheetProps p = test::sphere_props(0.002, kn, kn, R);
   test::Harness H(test::flat_sheet(4, 4, 0.01, -2, -2, test::Diagonals::kSame, p));
   test::TestSpheres sp;
   sp.add(0.003, 0.001, R + 0.001 + 1e-5, R);
@@ -104,10 +101,7 @@ TEST(SheetContactDt, SingleAndGershgorinBounds) {
   EXPECT_DOUBLE_EQ(sheet_contact_dt_single(k, ip, in), 2.0 / std::sqrt(k * (ip + in)));
   EXPECT_TRUE(std::isinf(sheet_contact_dt_single(k, 0.0, 0.0)));
   // One node contact (weight 1): rank-one, Gershgorin is within (1 + sqrt(in/ip)) of exact.
-  SheetProps p;
-  p.thickness = 0.002;
-  p.e_ni = test::modulus_for(k, 0.01);
-  p.e_ti = test::modulus_for(0.5 * k, 0.01);
+  const SheetProps p = test::sphere_props(0.002, k, 0.5 * k, 0.01);
   test::Harness H(test::flat_sheet(2, 2, 0.01, 0, 0, test::Diagonals::kSame, p));
   test::TestSpheres sp;
   sp.add(0.01, 0.01, 0.0109, 0.01);  // over the centre node

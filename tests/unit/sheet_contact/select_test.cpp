@@ -19,10 +19,7 @@ constexpr double kLateralRel = 1e-12;
 
 void check_flat(Diagonals pattern) {
   const double R = 0.01, h = 0.01, U = 1e-4, kn = 1e5;
-  SheetProps p;
-  p.thickness = 0.002;
-  p.e_ni = test::modulus_for(kn, R);
-  p.e_ti = test::modulus_for(5e4, R);
+  const SheetProps p = test::sphere_props(0.002, kn, 5e4, R);
   test::Harness H(test::flat_sheet(10, 10, h, 0, 0, pattern, p));
   const double z = R + 0.5 * p.thickness - U;
   test::TestSpheres sp;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "dem_fem/sheet/sheet_contact_broad_phase.h"
@@ -17,6 +18,14 @@ inline constexpr double kPi = 3.14159265358979323846;
 
 /// Interface modulus giving stiffness k for a sphere of radius R (k = E pi R^2).
 inline double modulus_for(double k, double R) { return k / (kPi * R * R); }
+
+/// A sheet of `thickness` whose contact with a sphere of radius R has stiffnesses kn and
+/// kt, and friction angle `delta` [rad] on both faces (the defaults when not given).
+inline SheetProps sphere_props(double thickness, double kn, double kt, double R, std::optional<double> delta = {}) {
+  SheetProps p{.thickness = thickness, .e_ni = modulus_for(kn, R), .e_ti = modulus_for(kt, R)};
+  if (delta) p.delta_upper = p.delta_lower = *delta;
+  return p;
+}
 
 struct TestSheet {
   std::vector<double> x, y, z, vx, vy, vz;

@@ -18,22 +18,15 @@ using voidspan::test::contains_all;
 using voidspan::test::thrown_message;
 
 inline MaterialDef material(double kn, double kt, double mu, double density = 2650.0) {
-  MaterialDef m;
-  m.normal_stiffness_N_per_m = kn;
-  m.tangential_stiffness_N_per_m = kt;
-  m.friction_coefficient = mu;
-  m.density_kg_per_m3 = density;
-  return m;
+  return {.density_kg_per_m3 = density,
+          .normal_stiffness_N_per_m = kn,
+          .tangential_stiffness_N_per_m = kt,
+          .friction_coefficient = mu,
+          .viscous = {}};
 }
 
 inline ParticleSourceDef::Item item(Vec3d pos, double d, Vec3d v = {0, 0, 0}, Vec3d w = {0, 0, 0}, Vec3d axis = {0, 0, 1}) {
-  ParticleSourceDef::Item it;
-  it.position = pos;
-  it.diameter_m = d;
-  it.velocity = v;
-  it.angular_velocity = w;
-  it.axis = axis;
-  return it;
+  return {.position = pos, .diameter_m = d, .velocity = v, .angular_velocity = w, .axis = axis};
 }
 
 inline ParticleSourceDef list_source(std::vector<ParticleSourceDef::Item> items, bool clusters = false,

@@ -32,14 +32,7 @@ constexpr double kCapTol = 1e-12;
 /// stepping (ds = 3.8 um a step at the ends of the major axis).
 constexpr double kLagRel = 0.05;
 
-SheetProps interface_props() {
-  SheetProps p;
-  p.thickness = 0.002;
-  p.delta_upper = p.delta_lower = kDelta;
-  p.e_ni = test::modulus_for(kKn, kR);
-  p.e_ti = test::modulus_for(kKt, kR);
-  return p;
-}
+SheetProps interface_props() { return test::sphere_props(0.002, kKn, kKt, kR, kDelta); }
 
 struct PathStats {
   long steps = 0, single_contact = 0, face_changes = 0, node_steps = 0, edge_steps = 0;

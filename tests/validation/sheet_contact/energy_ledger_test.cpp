@@ -24,11 +24,7 @@ struct Ledger {
 /// integrators' centring -F.(v+ - v-) dt/2 - T.(w+ - w-) dt/2.
 Ledger run(double alpha_deg, double dt, double drop_height) {
   const double R = 0.01, kn = 1e5, kt = 5e4, mu = 0.3, g = 9.81, T = 0.2;
-  SheetProps p;
-  p.thickness = 0.002;
-  p.delta_upper = p.delta_lower = std::atan(mu);
-  p.e_ni = test::modulus_for(kn, R);
-  p.e_ti = test::modulus_for(kt, R);
+  const SheetProps p = test::sphere_props(0.002, kn, kt, R, std::atan(mu));
   test::Harness H(test::flat_sheet(60, 6, 0.01, -5, -3, test::Diagonals::kSame, p));
   const double m = 2650.0 * 4.0 / 3.0 * kPi * R * R * R, I = 0.4 * m * R * R, a = alpha_deg * kPi / 180.0;
   const double G[3] = {g * std::sin(a), 0.0, -g * std::cos(a)};

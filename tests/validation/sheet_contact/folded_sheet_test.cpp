@@ -22,14 +22,7 @@ const double kBeta = 20.0 * kPi / 180.0;  // valley / ridge slope
 /// spring wanders by a few 1e-7 of itself over the crossing.
 constexpr double kRollingSpread = 2e-6;
 
-SheetProps props(double delta) {
-  SheetProps p;
-  p.thickness = kE;
-  p.delta_upper = p.delta_lower = delta;
-  p.e_ni = test::modulus_for(kKn, kR);
-  p.e_ti = test::modulus_for(kKt, kR);
-  return p;
-}
+SheetProps props(double delta) { return test::sphere_props(kE, kKn, kKt, kR, delta); }
 
 /// Sheet over x in [-5h, 5h] with the fold line x = 0 a mesh line; z = sign * |x| tan(beta).
 test::Harness folded(double sign, double delta) {

@@ -36,11 +36,7 @@ struct Fit {
 };
 
 Fit run(double alpha_deg, bool rotation_locked) {
-  SheetProps p;
-  p.thickness = 0.002;
-  p.delta_upper = p.delta_lower = std::atan(kMu);
-  p.e_ni = test::modulus_for(kKn, kR);
-  p.e_ti = test::modulus_for(kKt, kR);
+  const SheetProps p = test::sphere_props(0.002, kKn, kKt, kR, std::atan(kMu));
   test::Harness H(test::flat_sheet(40, 6, 0.01, -5, -3, test::Diagonals::kSame, p));
   const double m = kRho * 4.0 / 3.0 * kPi * kR * kR * kR, I = 0.4 * m * kR * kR;
   const double a = alpha_deg * kPi / 180.0, gx = kG * std::sin(a), gz = -kG * std::cos(a);

@@ -18,13 +18,7 @@ constexpr double kR = 0.01, kH = 0.01, kKn = 1e5, kE = 0.002;
 /// F = k_n (reach - z): z carries ~1e-18 m of round-off against U = 1e-4 m.
 constexpr double kForceRel = 1e-11;
 
-SheetProps props() {
-  SheetProps p;
-  p.thickness = kE;
-  p.e_ni = test::modulus_for(kKn, kR);
-  p.e_ti = test::modulus_for(0.5 * kKn, kR);
-  return p;
-}
+SheetProps props() { return test::sphere_props(kE, kKn, 0.5 * kKn, kR); }
 
 struct Spot {
   const char* what;
