@@ -32,6 +32,14 @@ std::string thrown_message(F&& f) {
   return e ? e->what() : "";
 }
 
+/// The field() of the E that f() throws (a calibration input error's "targets.nu.weight");
+/// "" (and a test failure) when f() returns.
+template <class E, class F>
+std::string thrown_field(F&& f) {
+  const std::optional<E> e = thrown<E>(std::forward<F>(f));
+  return e ? e->field() : "";
+}
+
 /// Success when `text` holds every one of `parts`; else a failure naming the first
 /// part missing, with the text. Use as EXPECT_TRUE(contains_all(message, {...})).
 inline ::testing::AssertionResult contains_all(const std::string& text, std::initializer_list<std::string_view> parts) {

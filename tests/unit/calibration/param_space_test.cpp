@@ -5,6 +5,7 @@
 
 #include "calibration/errors.h"
 #include "calibration/param_space.h"
+#include "thrown_error.h"
 #include "unit/calibration/synthetic_triaxial.h"
 
 namespace voidspan::calib {
@@ -57,12 +58,7 @@ TEST(ParamSpace, KappaBoundsScaleWithDiameterAndPressure) {
 }
 
 std::string field_of(const std::vector<ParamDef>& defs) {
-  try {
-    ParamSpace s(defs);
-  } catch (const CalibInputError& e) {
-    return e.field();
-  }
-  return "";
+  return voidspan::test::thrown_field<CalibInputError>([&] { ParamSpace s(defs); });
 }
 
 TEST(ParamSpace, InvalidDefinitionsNameTheField) {

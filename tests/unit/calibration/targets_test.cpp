@@ -3,6 +3,7 @@
 
 #include "calibration/errors.h"
 #include "calibration/targets.h"
+#include "thrown_error.h"
 
 namespace voidspan::calib {
 namespace {
@@ -27,12 +28,7 @@ TEST(Targets, ExtractNeedsEveryTarget) {
 }
 
 std::string field_of(const std::vector<TargetDef>& defs) {
-  try {
-    TargetSet t(defs);
-  } catch (const CalibInputError& e) {
-    return e.field();
-  }
-  return "";
+  return voidspan::test::thrown_field<CalibInputError>([&] { TargetSet t(defs); });
 }
 
 TEST(Targets, InvalidTargetsNameTheField) {

@@ -34,6 +34,17 @@ CalibratorOptions options(std::uint64_t seed = 1) {
   return o;
 }
 
+/// A calibration of `space` to `targets` on the model within `budget` runs (2 workers,
+/// the store in memory).
+CalibrationSummary calibrate(const SyntheticTriaxial& model, const ParamSpace& space,
+                             const std::vector<TargetDef>& targets, int budget = kBudget) {
+  LocalEvaluator ev(model, 2);
+  EvalStore store;
+  CalibratorOptions o = options();
+  o.budget = budget;
+  return Calibrator(space, TargetSet(targets), o, ev, store).run();
+}
+
 /// Forwards to another evaluator and throws ("killed") after `runs` runs, the runs
 /// before the kill reported (hence stored) as a real kill would leave them.
 class KillAfter final : public BatchEvaluator {
@@ -60,9 +71,7 @@ TEST(Calibrator, RecoversKnownParametersWithinTheBudget) {
   const SyntheticTriaxial model;
   const ParamSpace space = model.space();
   const std::vector<double> truth = model.true_theta();
-  LocalEvaluator ev(model, 2);
-  EvalStore store;
-  const CalibrationSummary s = Calibrator(space, TargetSet(model.targets_at(truth)), options(), ev, store).run();
+  const CalibrationSummary s = calibrate(model, space, model.targets_at(truth));
 
   EXPECT_EQ(s.status, "met");
   EXPECT_LE(s.triaxial_runs, kBudget);
@@ -133,11 +142,7 @@ TEST(Calibrator, OneFittedParameterIsPolishedByCobyla) {
   defs[1].fixed = truth[1];
   auto targets = model.targets_at(truth);
   targets.resize(2);  // the friction angles
-  LocalEvaluator ev(model, 2);
-  EvalStore store;
-  CalibratorOptions o = options();
-  o.budget = 50;
-  const CalibrationSummary s = Calibrator(ParamSpace(defs), TargetSet(targets), o, ev, store).run();
+  const CalibrationSummary s = calibrate(model, ParamSpace(defs), targets, 50);
   EXPECT_EQ(s.optimizer, "LN_COBYLA");
   EXPECT_EQ(s.status, "met");
   EXPECT_LE(s.parameters[2].ci_low, truth[2]);
@@ -154,11 +159,7 @@ TEST(Calibrator, UnreachableTargetEndsNotMetOnTheBound) {
   targets.resize(1);
   auto defs = default_dem_params(model.diameter_m, model.pressure_Pa);
   defs[0].fixed = model.true_theta()[0];
-  LocalEvaluator ev(model, 2);
-  EvalStore store;
-  CalibratorOptions o = options();
-  o.budget = 70;
-  const CalibrationSummary s = Calibrator(ParamSpace(defs), TargetSet(targets), o, ev, store).run();
+  const CalibrationSummary s = calibrate(model, ParamSpace(defs), targets, 70);
   EXPECT_EQ(s.status, "not_met");
   EXPECT_FALSE(s.targets[0].met);
   const ParameterResult& mu = s.parameters[2];
