@@ -133,8 +133,7 @@ TEST(RunDesign, InvalidInputThrows) {
 }
 
 TEST(RunDesign, GiroudTooSoftIsReportedNotThrown) {
-  DesignInput in = test::worked_case();
-  in.method = Method::giroud;
+  DesignInput in = test::worked_case(Method::giroud);
   in.sheet.stiffness_N_per_m = 1e3;  // J (pi/2 - 1) < p b / 2: not even a semicircle holds
   const DesignResult r = run_design(in);
   EXPECT_FALSE(r.converged);

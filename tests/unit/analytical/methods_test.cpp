@@ -68,8 +68,7 @@ TEST(Giroud, SelfConsistentStripAndCircle) {
 }
 
 TEST(Bs8006, CircularSettlementUsesSquaredWidthRatio) {
-  DesignInput in = test::worked_case();
-  in.method = Method::bs8006;
+  DesignInput in = test::worked_case(Method::bs8006);
   in.cavity.shape = CavityShape::circular;
   in.checks.draw_angle_rad = test::deg(20.0);
   const DesignResult r = run_design(in);
@@ -95,8 +94,7 @@ namespace {
 // Cohesion can carry the whole column (q = 0): every method returns a flat sheet.
 TEST(ZeroLoad, FlatSheetNotAFailure) {
   for (Method m : {Method::briancon_villard, Method::fixed_ends, Method::giroud}) {
-    DesignInput in = test::worked_case();
-    in.method = m;
+    DesignInput in = test::worked_case(m);
     in.fill.cohesion_Pa = 20e3;
     const DesignResult r = run_design(in);
     EXPECT_EQ(r.q_Pa, 0.0);

@@ -44,8 +44,7 @@ TEST(Profile, EdgePointsTwiceAndContinuity) {
 // Giroud's strain is the exact arc strain of the circle, so the fixed-end material
 // coordinate closes on the right edge: u(b/2) = b - S/(1 + eps) = 0.
 TEST(Profile, GiroudArcClosesAndBs8006Parabola) {
-  DesignInput in = test::worked_case();
-  in.method = Method::giroud;
+  DesignInput in = test::worked_case(Method::giroud);
   const DesignResult g = run_design(in);
   ASSERT_FALSE(g.profile.x_m.empty());
   EXPECT_NEAR(g.profile.horizontal_displacement_m.back(), 0.0, kSolved);  // through eps(Omega) of the root

@@ -28,8 +28,7 @@ bool mentions(const DesignResult& r, const std::string& words) {
 
 /// The worked case as run by `method` (RAFAEL needs an allowed settlement).
 DesignInput case_for(Method method) {
-  DesignInput in = test::worked_case();
-  in.method = method;
+  DesignInput in = test::worked_case(method);
   in.checks.allowed_settlement_m = 0.05;
   return in;
 }

@@ -17,10 +17,11 @@ constexpr double kSolved = 1e-12;
 
 inline double deg(double d) { return d * std::numbers::pi / 180.0; }
 
-/// The worked case of analytical-methods.md §8-§9 (Villard et al. 2009, §3.4).
-inline DesignInput worked_case() {
+/// The worked case of analytical-methods.md §8-§9 (Villard et al. 2009, §3.4), designed
+/// by `method`.
+inline DesignInput worked_case(Method method = Method::briancon_villard) {
   DesignInput in;
-  in.method = Method::briancon_villard;
+  in.method = method;
   in.cavity = {2.0, CavityShape::strip};
   in.fill.height_m = 0.5;
   in.fill.unit_weight_N_per_m3 = 17e3;

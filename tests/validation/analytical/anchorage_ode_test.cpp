@@ -12,9 +12,7 @@
 namespace voidspan::analytical {
 namespace {
 
-// physics.md: closed forms to ~1e-9 relative against an independent numerical route.
-// The ODE runs at 1e-14 local tolerance; the kink of tau(u) at U0 costs a few digits.
-constexpr double kOdeTol = 1e-9;
+using numerical::kOdeTol;
 
 struct Case {
   const char* name;

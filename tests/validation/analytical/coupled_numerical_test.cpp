@@ -11,9 +11,8 @@
 namespace voidspan::analytical {
 namespace {
 
-// physics.md: ~1e-9 relative between the closed-form route and the numerical one; the
-// anchorage ODE (kOdeTol of anchorage_ode_test.cpp) dominates.
-constexpr double kCoupledTol = 1e-9;
+// The anchorage ODE's accuracy (numerical_routes.h) bounds the whole route's.
+using numerical::kOdeTol;
 
 struct Case {
   const char* name;
@@ -72,12 +71,12 @@ TEST_P(CoupledVsNumerical, SagTensionsAndDisplacements) {
   const BVResult r = solve_briancon_villard(in);
   ASSERT_EQ(r.status, Status::ok);
   const double f = numerical_sag(in, r.sag_m);
-  EXPECT_NEAR(r.sag_m / f, 1.0, kCoupledTol);
+  EXPECT_NEAR(r.sag_m / f, 1.0, kOdeTol);
   const double T_A = bv_anchor_tension(in.span_m, in.load_Pa, in.edge_friction, f);
-  EXPECT_NEAR(r.T_A / T_A, 1.0, kCoupledTol);
+  EXPECT_NEAR(r.T_A / T_A, 1.0, kOdeTol);
   const numerical::FrictionLaw law{in.stiffness_N_per_m, in.left.tau_max_Pa, in.left.mobilisation_m};
-  EXPECT_NEAR(r.left.U / numerical::shoot(law, T_A, in.left.length_m).U, 1.0, kCoupledTol);
-  EXPECT_NEAR(r.right.U / numerical::shoot(law, T_A, in.right.length_m).U, 1.0, kCoupledTol);
+  EXPECT_NEAR(r.left.U / numerical::shoot(law, T_A, in.left.length_m).U, 1.0, kOdeTol);
+  EXPECT_NEAR(r.right.U / numerical::shoot(law, T_A, in.right.length_m).U, 1.0, kOdeTol);
 }
 
 Case make(const char* name, void (*edit)(BVInput&)) {

@@ -17,6 +17,11 @@
 
 namespace voidspan::analytical::numerical {
 
+// physics.md: closed forms to ~1e-9 relative against these routes. The ODE runs at 1e-14
+// local tolerance; the kink of tau(u) at U0 costs a few digits. The anchorages dominate
+// the whole Briançon-Villard route too (coupled_numerical_test.cpp).
+inline constexpr double kOdeTol = 1e-9;
+
 struct FrictionLaw {
   double J, tau_max, U0;
   double tau(double u) const { return tau_max * std::min(u / U0, 1.0); }  // §6.3 item 4

@@ -72,8 +72,7 @@ class Bs8006Table : public ::testing::TestWithParam<BsRow> {};
 // that the load factor is applied to gamma as ChecksDef prescribes.
 TEST_P(Bs8006Table, MatchesSection3) {
   const BsRow row = GetParam();
-  DesignInput in = test::worked_case();
-  in.method = Method::bs8006;
+  DesignInput in = test::worked_case(Method::bs8006);
   in.checks.load_factor_fill = row.factor;
   const DesignResult r = run_design(in);
   EXPECT_DIGITS(r.q_Pa / 1e3, row.w_T_kPa, 4);
@@ -102,8 +101,7 @@ class RafaelTable : public ::testing::TestWithParam<RafaelRow> {};
 // §5 table: D = 2, H = 0.5, gamma = 17, Ce = 1.05, d_s = 0.05 m, q = gamma H.
 TEST_P(RafaelTable, MatchesSection5) {
   const RafaelRow row = GetParam();
-  DesignInput in = test::worked_case();
-  in.method = Method::rafael_inverse;
+  DesignInput in = test::worked_case(Method::rafael_inverse);
   in.cavity.shape = row.shape;
   in.checks.allowed_settlement_m = 0.05;
   const DesignResult r = run_design(in);

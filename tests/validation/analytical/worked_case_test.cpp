@@ -78,8 +78,7 @@ TEST_F(WorkedCase, Settlements) {
 // §2.2: the self-consistent circular arc gives y = 0.16814 m, the fixed-end parabola
 // f = 0.16823 m; §12: fixed-end T_max = 21.1 kN/m.
 TEST(WorkedCaseOtherMethods, GiroudAndFixedEnds) {
-  DesignInput in = test::worked_case();
-  in.method = Method::giroud;
+  DesignInput in = test::worked_case(Method::giroud);
   const DesignResult g = run_design(in);
   expect_digits(g.sag_m, 0.16814, 5, "Giroud y");
   in.method = Method::fixed_ends;
