@@ -14,10 +14,6 @@ namespace {
 using namespace test;
 
 constexpr double kJ = 1e6;
-// Energy balance of the pull, relative to the supports' work: 2e-8 up to the break; the
-// released energy then sets the strip ringing with fibres going slack and taut, where
-// the leapfrog's O(dt^2) terms are largest (sheet_time_step.h): measured -8.5e-4 at the end.
-constexpr double kBalance = 5e-3;
 
 TEST(SheetBreak, StrainAtBreakOnThePatch) {
   SheetDef d = sheet_def({group(1, kJ)});
@@ -124,10 +120,13 @@ TEST(SheetBreak, StripPulledAtACornerBreaksTheYarnsOfTheCornerElementFirst) {
   const SheetEnergy end = sheet_energy(s, t.gather);
   EXPECT_GT(end.ledger.broken_J, 0.0);
   RecordProperty("break_step", std::to_string(break_step));
-  RecordProperty("balance_residual_rel",
-                 sci(end.balance_residual(start) / (end.ledger.work_supports_J - start.ledger.work_supports_J)));
-  EXPECT_LT(std::fabs(end.balance_residual(start)),
-            kBalance * (end.ledger.work_supports_J - start.ledger.work_supports_J));
+  // The balance relative to the supports' work: 2e-8 up to the break; the released
+  // energy then sets the strip ringing with fibres going slack and taut, where the
+  // leapfrog's O(dt^2) terms are largest (sheet_time_step.h): measured -8.5e-4 at the end.
+  constexpr double kBalance = 5e-3;
+  const double work = end.ledger.work_supports_J - start.ledger.work_supports_J;
+  RecordProperty("balance_residual_rel", sci(end.balance_residual(start) / work));
+  EXPECT_LT(std::fabs(end.balance_residual(start)), kBalance * work);
 }
 
 }  // namespace
