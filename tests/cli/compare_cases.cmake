@@ -28,16 +28,21 @@ function(voidspan_example_compare stem file)
   set_tests_properties(compare_design_input_reruns_${stem} PROPERTIES DEPENDS golden_${stem})
 endfunction()
 
+# voidspan_bad_compare(name command err ...): `voidspan <command> compare/<name>.json` is
+# refused with exit 2, stderr matching every err (the field's JSON pointer).
+function(voidspan_bad_compare name command)
+  voidspan_cli_test(compare_${name} EXIT 2 ARGS ${command} ${VOIDSPAN_COMPARE_CASES}/${name}.json ERR ${ARGN})
+endfunction()
+
 set(c ${VOIDSPAN_COMPARE_CASES})
 voidspan_cli_test(compare_bad_cavity_outside_box EXIT 2 ARGS compare ${c}/bad_cavity_outside_box.json --out ${VOIDSPAN_COMPARE_OUT}/bad
                   ERR "/geometry/cavity/left_edge_m: the cavity \\[0.8, 1.1\\] m must lie inside the box \\[0, 1\\] m"
                   ABSENT ${VOIDSPAN_COMPARE_OUT}/bad/scene.json)
-voidspan_cli_test(compare_bad_sheet_shorter_than_cavity EXIT 2 ARGS compare ${c}/bad_sheet_shorter_than_cavity.json
-                  ERR "/geometry/sheet_length_m: the sheet \\(0.2 m\\) must be longer than the cavity \\(0.3 m\\)")
-voidspan_cli_test(compare_bad_cavity_outside_sheet EXIT 2 ARGS check ${c}/bad_cavity_outside_sheet.json
-                  ERR "/geometry/cavity/left_edge_m: the cavity \\[0.35, 0.65\\] m must lie on the sheet \\[0.4, 1\\] m")
-voidspan_cli_test(compare_bad_unknown_key EXIT 2 ARGS compare ${c}/bad_unknown_key.json
-                  ERR "/subsoil/modulus_pa: unknown key \\(did you mean \"modulus_Pa\"\\?\\)")
+voidspan_bad_compare(bad_sheet_shorter_than_cavity compare
+                     "/geometry/sheet_length_m: the sheet \\(0.2 m\\) must be longer than the cavity \\(0.3 m\\)")
+voidspan_bad_compare(bad_cavity_outside_sheet check
+                     "/geometry/cavity/left_edge_m: the cavity \\[0.35, 0.65\\] m must lie on the sheet \\[0.4, 1\\] m")
+voidspan_bad_compare(bad_unknown_key compare "/subsoil/modulus_pa: unknown key \\(did you mean \"modulus_Pa\"\\?\\)")
 set(o ${VOIDSPAN_COMPARE_OUT}/fail_collapse)
 voidspan_cli_test(compare_fail_collapse_not_at_rest EXIT 1 CLEAN ${o} ARGS compare ${c}/fail_collapse_not_at_rest.json --out ${o}
                   ERR "stage \"collapse\": its criterion was not met within max_steps = 200"

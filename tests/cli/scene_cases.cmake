@@ -11,6 +11,12 @@ function(voidspan_scene_test name)
   voidspan_cli_test(scene_${name} CLEAN ${VOIDSPAN_SCENE_OUT}/${name} ${ARGN})
 endfunction()
 
+# voidspan_bad_scene(name command err ...): `voidspan <command> scenes/<name>.json` is
+# refused with exit 2, stderr matching every err (the field's JSON pointer).
+function(voidspan_bad_scene name command)
+  voidspan_scene_test(${name} EXIT 2 ARGS ${command} ${VOIDSPAN_SCENE_CASES}/${name}.json ERR ${ARGN})
+endfunction()
+
 # The runner of "kind": "scene" examples (examples.cmake calls it for every one): the
 # example validates with `check` and runs (the small ones to the end, the 10,000-particle
 # benchmarks for 10 steps on 2 threads: their full runs belong to bench/), its --json
@@ -61,26 +67,24 @@ voidspan_scene_test(outputs_written EXIT 0 ARGS simulate ${PROJECT_SOURCE_DIR}/d
                                "${o}/resolved_config.json=\"voidspan_version\": \"[0-9]")
 
 # Bad input: exit 2, the message names the field.
-voidspan_scene_test(bad_unknown_key EXIT 2 ARGS simulate ${s}/bad_unknown_key.json ERR "/time_step/dt: unknown key \\(did you mean \"dt_s\"\\?\\)")
-voidspan_scene_test(bad_negative_stiffness EXIT 2 ARGS simulate ${s}/bad_negative_stiffness.json ERR "/materials/0/normal_stiffness_N_per_m: .*> 0 N/m, got -1")
-voidspan_scene_test(bad_negative_friction EXIT 2 ARGS simulate ${s}/bad_negative_friction.json ERR "/materials/0/friction_coefficient: .*>= 0, got -0.1")
-voidspan_scene_test(bad_inner_skin_fraction EXIT 2 ARGS simulate ${s}/bad_inner_skin_fraction.json ERR "/neighbors/inner_skin_fraction: must be in \\[0, 1\\], got 1.5")
-voidspan_scene_test(bad_servo_gain EXIT 2 ARGS simulate ${s}/bad_servo_gain.json ERR "/walls/0/faces/zmax/gain: must be in \\(0, 1\\], got 1.5")
+voidspan_bad_scene(bad_unknown_key simulate "/time_step/dt: unknown key \\(did you mean \"dt_s\"\\?\\)")
+voidspan_bad_scene(bad_negative_stiffness simulate "/materials/0/normal_stiffness_N_per_m: .*> 0 N/m, got -1")
+voidspan_bad_scene(bad_negative_friction simulate "/materials/0/friction_coefficient: .*>= 0, got -0.1")
+voidspan_bad_scene(bad_inner_skin_fraction simulate "/neighbors/inner_skin_fraction: must be in \\[0, 1\\], got 1.5")
+voidspan_bad_scene(bad_servo_gain simulate "/walls/0/faces/zmax/gain: must be in \\(0, 1\\], got 1.5")
 voidspan_scene_test(servo_box_runs EXIT 0 ARGS simulate ${s}/servo_box.json --json KEYS steps contacts EQUAL steps=3000)
-voidspan_scene_test(bad_zero_radius EXIT 2 ARGS simulate ${s}/bad_zero_radius.json ERR "/sources/0/items/0/diameter_m: .*> 0 m, got 0")
-voidspan_scene_test(bad_dt_too_large EXIT 2 ARGS simulate ${s}/bad_dt_too_large.json ERR "/time_step/dt_s")
+voidspan_bad_scene(bad_zero_radius simulate "/sources/0/items/0/diameter_m: .*> 0 m, got 0")
+voidspan_bad_scene(bad_dt_too_large simulate "/time_step/dt_s")
 voidspan_scene_test(check_runs_engine_checks EXIT 2 ARGS check ${s}/bad_dt_too_large.json ERR "/time_step/dt_s = 0.01 s is above the stable limit")
-voidspan_scene_test(bad_unknown_material EXIT 2 ARGS simulate ${s}/bad_unknown_material.json ERR "/walls/0/material: .*did you mean \"sand\"")
-voidspan_scene_test(bad_all_fixed_without_dt EXIT 2 ARGS check ${s}/bad_all_fixed_without_dt.json
-                    ERR "/time_step/dt_s: is required when no particle can move")
-voidspan_scene_test(bad_inverted_box EXIT 2 ARGS simulate ${s}/bad_inverted_box.json ERR "/domain/max_m/0: must be > 0.5 m, the value of /domain/min_m/0 \\(a box needs min < max on every axis\\), got -0.5 m")
-voidspan_scene_test(bad_two_run_criteria EXIT 2 ARGS simulate ${s}/bad_two_run_criteria.json ERR "/run: must give at most one run-length criterion, got 2")
-voidspan_scene_test(bad_several_errors EXIT 2 ARGS check ${s}/bad_several_errors.json
-                    ERR "4 errors" "/materials/0/density: unknown key" "/sources/0/items/1/diameter_m" "/damping/local_alpha" "/run:")
-voidspan_scene_test(bad_unsatisfiable_cloud EXIT 2 ARGS simulate ${s}/bad_unsatisfiable_cloud.json ERR "/sources/0/count: cannot be satisfied")
-voidspan_scene_test(bad_jammed_cloud EXIT 2 ARGS simulate ${s}/bad_jammed_cloud.json ERR "/sources/0")
-voidspan_scene_test(bad_malformed EXIT 2 ARGS simulate ${s}/bad_malformed.json ERR "bad_malformed.json:1:[0-9]+: malformed JSON")
-voidspan_scene_test(bad_missing_checkpoint EXIT 2 ARGS simulate ${s}/bad_missing_checkpoint.json ERR "/restart_from: file not found")
+voidspan_bad_scene(bad_unknown_material simulate "/walls/0/material: .*did you mean \"sand\"")
+voidspan_bad_scene(bad_all_fixed_without_dt check "/time_step/dt_s: is required when no particle can move")
+voidspan_bad_scene(bad_inverted_box simulate "/domain/max_m/0: must be > 0.5 m, the value of /domain/min_m/0 \\(a box needs min < max on every axis\\), got -0.5 m")
+voidspan_bad_scene(bad_two_run_criteria simulate "/run: must give at most one run-length criterion, got 2")
+voidspan_bad_scene(bad_several_errors check "4 errors" "/materials/0/density: unknown key" "/sources/0/items/1/diameter_m" "/damping/local_alpha" "/run:")
+voidspan_bad_scene(bad_unsatisfiable_cloud simulate "/sources/0/count: cannot be satisfied")
+voidspan_bad_scene(bad_jammed_cloud simulate "/sources/0")
+voidspan_bad_scene(bad_malformed simulate "bad_malformed.json:1:[0-9]+: malformed JSON")
+voidspan_bad_scene(bad_missing_checkpoint simulate "/restart_from: file not found")
 voidspan_scene_test(bad_foreign_checkpoint EXIT 2 ARGS simulate ${s}/bad_foreign_checkpoint.json --out ${VOIDSPAN_SCENE_OUT}/bad_foreign_checkpoint ERR "/restart_from")
 voidspan_scene_test(bad_threads_option EXIT 2 ARGS simulate ${s}/good_two_spheres.json --threads 0)
 
@@ -115,18 +119,12 @@ add_test(NAME scene_memory_estimate_bench_packed
 set_tests_properties(scene_memory_estimate_bench_packed PROPERTIES LABELS cli TIMEOUT 120)
 
 # Staged scenes (stages, actions, regions, rest, elastic supports, start_stage).
-voidspan_scene_test(bad_stage_duplicate_name EXIT 2 ARGS simulate ${s}/bad_stage_duplicate_name.json
-                    ERR "/stages/1/name: duplicate stage name \"drop\"")
-voidspan_scene_test(bad_stage_unknown_action EXIT 2 ARGS simulate ${s}/bad_stage_unknown_action.json
-                    ERR "/stages/0/actions/0/kind: .*explode")
-voidspan_scene_test(bad_stage_inverted_region EXIT 2 ARGS simulate ${s}/bad_stage_inverted_region.json
-                    ERR "/stages/0/actions/0/region/max_m/0: must be > 0 m")
-voidspan_scene_test(bad_support_without_vertical_only EXIT 2 ARGS simulate ${s}/bad_support_without_vertical_only.json
-                    ERR "/sources/0/elastic_support: needs spheres with \"mobility\": \"vertical_only\"")
-voidspan_scene_test(bad_start_stage_unknown EXIT 2 ARGS simulate ${s}/bad_start_stage_unknown.json
-                    ERR "/start_stage: .*\"trapdoor\"")
-voidspan_scene_test(bad_stages_and_run EXIT 2 ARGS simulate ${s}/bad_stages_and_run.json
-                    ERR "/stages: and /run are both given")
+voidspan_bad_scene(bad_stage_duplicate_name simulate "/stages/1/name: duplicate stage name \"drop\"")
+voidspan_bad_scene(bad_stage_unknown_action simulate "/stages/0/actions/0/kind: .*explode")
+voidspan_bad_scene(bad_stage_inverted_region simulate "/stages/0/actions/0/region/max_m/0: must be > 0 m")
+voidspan_bad_scene(bad_support_without_vertical_only simulate "/sources/0/elastic_support: needs spheres with \"mobility\": \"vertical_only\"")
+voidspan_bad_scene(bad_start_stage_unknown simulate "/start_stage: .*\"trapdoor\"")
+voidspan_bad_scene(bad_stages_and_run simulate "/stages: and /run are both given")
 set(o ${VOIDSPAN_SCENE_OUT}/fail_rest_never_met)
 voidspan_scene_test(fail_rest_never_met EXIT 1 ARGS simulate ${s}/fail_rest_never_met.json --out ${o}
                     ERR "stage \"drop\": its criterion was not met within max_steps = 50 steps; reached: .*max particle speed .*\\(limit 1e-09\\)"
