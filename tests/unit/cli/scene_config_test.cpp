@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "calibrate_config.h"
@@ -69,13 +71,15 @@ std::string joined(const std::vector<std::string>& lines) {
   return s;
 }
 
-/// Success when the one error line at `pointer` holds `text`; else a failure listing
-/// every line.
-::testing::AssertionResult error_at_holds(const std::vector<std::string>& lines, const std::string& pointer,
-                                          const std::string& text) {
-  if (error_at(lines, pointer).find(text) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "no one line at " << pointer << " holds \"" << text << "\" in:\n"
-                                       << joined(lines);
+/// Success when, for every (pointer, text), the one error line at the pointer holds the
+/// text; else a failure naming the first that does not, with every line.
+::testing::AssertionResult errors_hold(const std::vector<std::string>& lines,
+                                       std::initializer_list<std::pair<std::string, std::string>> expected) {
+  for (const auto& [pointer, text] : expected)
+    if (error_at(lines, pointer).find(text) == std::string::npos)
+      return ::testing::AssertionFailure() << "no one line at " << pointer << " holds \"" << text << "\" in:\n"
+                                           << joined(lines);
+  return ::testing::AssertionSuccess();
 }
 
 TEST(SceneConfig, MinimalSceneResolvesWithTheDocumentedDefaults) {
@@ -236,15 +240,15 @@ TEST(SceneConfig, ViscousDampingModesMapToTheirFields) {
   // Keys of another mode are unknown keys, and every mode checks its range.
   doc["materials"][0]["viscous_damping"] = Json::parse(R"({"mode": "rate", "normal_ratio": 0.3})");
   auto lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/materials/0/viscous_damping/normal_ratio", "unknown key"));
-  EXPECT_TRUE(error_at_holds(lines, "/materials/0/viscous_damping/normal_rate_per_s", "is required"));
+  EXPECT_TRUE(errors_hold(lines, {{"/materials/0/viscous_damping/normal_ratio", "unknown key"},
+                                  {"/materials/0/viscous_damping/normal_rate_per_s", "is required"}}));
   doc["materials"][0]["viscous_damping"] = Json::parse(R"({"mode": "ratio", "normal_ratio": 1})");
   lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/materials/0/viscous_damping/normal_ratio", "must be in [0, 1), got 1"));
+  EXPECT_TRUE(errors_hold(lines, {{"/materials/0/viscous_damping/normal_ratio", "must be in [0, 1), got 1"}}));
   doc["materials"][0]["viscous_damping"] = Json::parse(R"({"mode": "restitution", "restitution_coefficient": 0})");
   lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/materials/0/viscous_damping/restitution_coefficient",
-                             "must be in (0, 1], got 0"));
+  EXPECT_TRUE(
+      errors_hold(lines, {{"/materials/0/viscous_damping/restitution_coefficient", "must be in (0, 1], got 0"}}));
 }
 
 TEST(SceneConfig, SourceWallAndDomainChoicesMapToEnums) {
@@ -326,7 +330,7 @@ TEST(SceneConfig, ExplicitClusterShapeIsRead) {
   // cluster_shape without shape: cluster is an error, not silently ignored.
   doc["sources"][0].erase("shape");
   const auto lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/sources/0/cluster_shape", "only applies with \"shape\": \"cluster\""));
+  EXPECT_TRUE(errors_hold(lines, {{"/sources/0/cluster_shape", "only applies with \"shape\": \"cluster\""}}));
 }
 
 TEST(SceneConfig, RunNeedsExactlyOneCriterion) {
@@ -340,17 +344,16 @@ TEST(SceneConfig, RunNeedsExactlyOneCriterion) {
       << joined(lines);
   doc["run"] = {{"max_steps", 10}};
   lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/run", "must give one run-length criterion"));
-  EXPECT_TRUE(error_at_holds(lines, "/run", "got none"));
+  EXPECT_TRUE(errors_hold(lines, {{"/run", "must give one run-length criterion"}, {"/run", "got none"}}));
   doc.erase("run");
   lines = error_lines(doc);
   EXPECT_NE(joined(lines).find("/run: is required (an object)\n"), std::string::npos) << joined(lines);
   doc["run"] = {{"steps", 2.5}};
   lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/run/steps", "whole number"));
+  EXPECT_TRUE(errors_hold(lines, {{"/run/steps", "whole number"}}));
   doc["run"] = {{"unbalanced_force_ratio", 1.0}};
   lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/run/unbalanced_force_ratio", "must be in (0, 1), got 1"));
+  EXPECT_TRUE(errors_hold(lines, {{"/run/unbalanced_force_ratio", "must be in (0, 1), got 1"}}));
 }
 
 TEST(SceneConfig, EveryErrorIsCollectedWithItsPointer) {
@@ -397,12 +400,12 @@ TEST(SceneConfig, MoreRangeAndStructureErrors) {
   doc["domain"] = {{"min_m", {0, 0, 0}}};                          // max_m missing
   doc["gravity_m_per_s2"] = {0, 0, "down"};
   const auto lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/kind", "did you mean \"scene\"?"));
-  EXPECT_TRUE(error_at_holds(lines, "/materials/1/name", "duplicate material name \"sand\""));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/0/items/0/position_m", "must be an array of 3 numbers in m"));
-  EXPECT_TRUE(error_at_holds(lines, "/damping/local_alpha", "must be in [0, 1), got 1"));
-  EXPECT_TRUE(error_at_holds(lines, "/domain", "give both \"min_m\" and \"max_m\""));
-  EXPECT_TRUE(error_at_holds(lines, "/gravity_m_per_s2/2", "must be a number in m/s2"));
+  EXPECT_TRUE(errors_hold(lines, {{"/kind", "did you mean \"scene\"?"},
+                                  {"/materials/1/name", "duplicate material name \"sand\""},
+                                  {"/sources/0/items/0/position_m", "must be an array of 3 numbers in m"},
+                                  {"/damping/local_alpha", "must be in [0, 1), got 1"},
+                                  {"/domain", "give both \"min_m\" and \"max_m\""},
+                                  {"/gravity_m_per_s2/2", "must be a number in m/s2"}}));
 }
 
 TEST(SceneConfig, ClusterLatticeOrientation) {
@@ -430,9 +433,9 @@ TEST(SceneConfig, ClusterLatticeOrientation) {
      "spacing_m": 0.03, "diameter_m": 0.02}
   ])");
   const auto lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/sources/0/spacing_m", "largest member diameter"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/1/spacing_m", "particle length"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/2/orientation", "only applies with \"shape\": \"cluster\""));
+  EXPECT_TRUE(errors_hold(lines, {{"/sources/0/spacing_m", "largest member diameter"},
+                                  {"/sources/1/spacing_m", "particle length"},
+                                  {"/sources/2/orientation", "only applies with \"shape\": \"cluster\""}}));
 }
 
 TEST(SceneConfig, ImpossibleGeneratorRequestsAreInputErrors) {
@@ -445,9 +448,9 @@ TEST(SceneConfig, ImpossibleGeneratorRequestsAreInputErrors) {
      "diameter_min_m": 0.02, "diameter_max_m": 0.01}
   ])");
   const auto lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/sources/0/count", "cannot be satisfied"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/1/spacing_m", "lattice neighbours do not overlap"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/2/diameter_max_m", "must be >= diameter_min_m"));
+  EXPECT_TRUE(errors_hold(lines, {{"/sources/0/count", "cannot be satisfied"},
+                                  {"/sources/1/spacing_m", "lattice neighbours do not overlap"},
+                                  {"/sources/2/diameter_max_m", "must be >= diameter_min_m"}}));
 }
 
 TEST(SceneConfig, EngineChecksFailAsInputErrorNamingTheSource) {
@@ -554,8 +557,8 @@ TEST_F(SceneConfigPaths, MissingFilesAndBadHeadersAreReportedAtTheirPointer) {
   doc["restart_from"] = "nowhere.checkpoint";
   const auto lines = error_lines(doc, scene_file());
   ASSERT_EQ(lines.size(), 2u) << joined(lines);
-  EXPECT_TRUE(error_at_holds(lines, "/sources/0/path", "file not found: \"data/missing.txt\""));
-  EXPECT_TRUE(error_at_holds(lines, "/restart_from", "file not found: \"nowhere.checkpoint\""));
+  EXPECT_TRUE(errors_hold(lines, {{"/sources/0/path", "file not found: \"data/missing.txt\""},
+                                  {"/restart_from", "file not found: \"nowhere.checkpoint\""}}));
   // The file's contents, header included, are the engine's to check when it reads them.
   Json headless = file_scene("data/headless.txt");
   const SceneConfig cfg = read_scene_config(headless, scene_file());
@@ -571,7 +574,7 @@ TEST_F(SceneConfigPaths, MissingFilesAndBadHeadersAreReportedAtTheirPointer) {
 TEST_F(SceneConfigPaths, RestartMayOmitTheSources) {
   Json doc = minimal();
   doc.erase("sources");
-  EXPECT_TRUE(error_at_holds(error_lines(doc, scene_file()), "/sources", "is required"));
+  EXPECT_TRUE(errors_hold(error_lines(doc, scene_file()), {{"/sources", "is required"}}));
   doc["restart_from"] = "../state.checkpoint";
   const SceneConfig cfg = read_scene_config(doc, scene_file());
   EXPECT_TRUE(cfg.def.sources.empty());
@@ -655,11 +658,11 @@ TEST(SceneConfig, NullMeansAbsentForOptionalKeys) {
   cloud["sources"][0] = {{"kind", "random_cloud"}, {"count", nullptr}, {"seed", nullptr},
                          {"box_min_m", {0, 0, 0}}, {"box_max_m", {1, 1, 1}}, {"diameter_min_m", 0.01}};
   const auto cloud_lines = error_lines(cloud);
-  EXPECT_TRUE(error_at_holds(cloud_lines, "/sources/0/count", "is required"));
+  EXPECT_TRUE(errors_hold(cloud_lines, {{"/sources/0/count", "is required"}}));
   // Only one of min_m/max_m given (the other null) is still an error.
   Json half = minimal();
   half["domain"] = {{"min_m", {-1, -1, -1}}, {"max_m", nullptr}};
-  EXPECT_TRUE(error_at_holds(error_lines(half), "/domain", "give both"));
+  EXPECT_TRUE(errors_hold(error_lines(half), {{"/domain", "give both"}}));
 }
 
 TEST(SceneConfig, UnknownKeyListsEachAllowedKeyOnce) {
@@ -755,14 +758,14 @@ TEST(SceneConfig, ExtremeValuesFoundByTheMalformedConfigTest) {
     {"kind": "file", "path": "/dev/zero"}
   ])");
   const auto lines = error_lines(doc);
-  EXPECT_TRUE(error_at_holds(lines, "/threads", "must be a whole number in [1, 1024], got 1e+05"));
-  EXPECT_TRUE(error_at_holds(lines, "/run/steps", "got 3e+31"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/0/seed", "got 1e+19"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/0/max_attempts_per_particle", "[1, 1e+05], got 1e+06"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/0/box_max_m/0", "must be in [-1e+06, 1e+06] m, got 1e+07"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/1/origin_m/0", "got 1e+19"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/2/spacing_m", "puts the last lattice site at 9900000 m"));
-  EXPECT_TRUE(error_at_holds(lines, "/sources/3/path", "file not found: \"/dev/zero\""));
+  EXPECT_TRUE(errors_hold(lines, {{"/threads", "must be a whole number in [1, 1024], got 1e+05"},
+                                  {"/run/steps", "got 3e+31"},
+                                  {"/sources/0/seed", "got 1e+19"},
+                                  {"/sources/0/max_attempts_per_particle", "[1, 1e+05], got 1e+06"},
+                                  {"/sources/0/box_max_m/0", "must be in [-1e+06, 1e+06] m, got 1e+07"},
+                                  {"/sources/1/origin_m/0", "got 1e+19"},
+                                  {"/sources/2/spacing_m", "puts the last lattice site at 9900000 m"},
+                                  {"/sources/3/path", "file not found: \"/dev/zero\""}}));
 }
 
 }  // namespace
