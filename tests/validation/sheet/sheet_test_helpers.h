@@ -20,7 +20,7 @@
 #include "dem_fem/sheet/sheet_mesh_generate.h"
 #include "dem_fem/sheet/sheet_supports.h"
 #include "dem_fem/sheet/sheet_time_step.h"
-#include "thrown_error.h"
+#include "../../thrown_error.h"  // relative: bench/ includes this file too
 
 namespace voidspan::dem::test {
 
