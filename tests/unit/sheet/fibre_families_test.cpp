@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "unit/sheet/sheet_error_message.h"
 #include "validation/sheet/sheet_test_helpers.h"
 
 namespace voidspan::dem {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dem_fem/sheet/sheet_error.h"
+#include "unit/sheet/sheet_error_message.h"
 #include "validation/sheet/sheet_test_helpers.h"
 
 namespace voidspan::dem {

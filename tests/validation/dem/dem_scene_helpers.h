@@ -10,7 +10,7 @@
 #include "dem_fem/def/errors.h"
 #include "dem_fem/def/scene_def.h"
 #include "dem_fem/scene/simulation.h"
-#include "../../thrown_error.h"  // relative, so that bench/ can include this header too
+#include "thrown_error.h"
 
 namespace voidspan::dem::test {
 

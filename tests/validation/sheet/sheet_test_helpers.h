@@ -1,6 +1,6 @@
 // Small builders shared by the sheet tests: a sheet made from a mesh and fibre groups,
-// affine deformations, edge resultants, a damped relaxation loop and the message of a
-// SheetError.
+// affine deformations, edge resultants and a damped relaxation loop. bench/ includes it
+// too: no GoogleTest here.
 #pragma once
 
 #include <cmath>
@@ -8,30 +8,18 @@
 #include <cstdio>
 #include <functional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "dem_fem/sheet/sheet_build.h"
 #include "dem_fem/sheet/sheet_energy.h"
-#include "dem_fem/sheet/sheet_error.h"
 #include "dem_fem/sheet/sheet_forces.h"
 #include "dem_fem/sheet/sheet_gather.h"
 #include "dem_fem/sheet/sheet_integrate.h"
 #include "dem_fem/sheet/sheet_mesh_generate.h"
 #include "dem_fem/sheet/sheet_supports.h"
 #include "dem_fem/sheet/sheet_time_step.h"
-#include "../../thrown_error.h"  // relative: bench/ includes this file too
 
 namespace voidspan::dem::test {
-
-using voidspan::test::contains_all;
-using voidspan::test::thrown_message;
-
-/// The message of the SheetError f() throws ("" and a test failure when it returns).
-template <class F>
-std::string sheet_error(F&& f) {
-  return thrown_message<SheetError>(std::forward<F>(f));
-}
 
 struct TestSheet {
   SheetStore store;
