@@ -14,10 +14,6 @@ namespace {
 using namespace test;
 
 constexpr double kJ = 1e6;
-// Energy balance of the pull, relative to the supports' work: 2e-8 up to the break; the
-// released energy then sets the strip ringing with fibres going slack and taut, where
-// the leapfrog's O(dt^2) terms are largest (sheet_time_step.h): measured -8.5e-4 at the end.
-constexpr double kBalance = 5e-3;
 
 TEST(SheetBreak, StrainAtBreakOnThePatch) {
   SheetDef d = sheet_def({group(1, kJ)});
@@ -72,16 +68,10 @@ TEST(SheetBreak, StrengthBreaksOnlyTheOverloadedFamily) {
 /// concentrates the strain in the one element holding that node, and along the pull
 /// the stiff yarn family carries it: that element's yarns must break first.
 TEST(SheetBreak, StripPulledAtACornerBreaksTheYarnsOfTheCornerElementFirst) {
-  RectangularMeshDef md;
-  md.length_u_m = 0.5;
-  md.length_v_m = 0.2;
-  md.cells_u = 10;
-  md.cells_v = 4;
-  md.pattern = DiagonalPattern::uniform;
   SheetDef d = sheet_def({group(8, 25e3), group(1, 1.1e6)});
   d.fibres[0].strain_at_break = 0.5;
   d.fibres[1].strain_at_break = 0.02;
-  TestSheet t = make_sheet(rectangular_sheet_mesh(md), d);
+  TestSheet t = make_sheet(rectangle(0.5, 0.2, 10, 4, DiagonalPattern::uniform), d);
   SheetStore& s = t.store;
   apply_sheet_support(s, 0, support(NodeSelectorDef::Kind::all, {false, false, true}));
   apply_sheet_support(s, 0, edge_support(NodeSelectorDef::Edge::xmin));
@@ -130,10 +120,13 @@ TEST(SheetBreak, StripPulledAtACornerBreaksTheYarnsOfTheCornerElementFirst) {
   const SheetEnergy end = sheet_energy(s, t.gather);
   EXPECT_GT(end.ledger.broken_J, 0.0);
   RecordProperty("break_step", std::to_string(break_step));
-  RecordProperty("balance_residual_rel",
-                 sci(end.balance_residual(start) / (end.ledger.work_supports_J - start.ledger.work_supports_J)));
-  EXPECT_LT(std::fabs(end.balance_residual(start)),
-            kBalance * (end.ledger.work_supports_J - start.ledger.work_supports_J));
+  // The balance relative to the supports' work: 2e-8 up to the break; the released
+  // energy then sets the strip ringing with fibres going slack and taut, where the
+  // leapfrog's O(dt^2) terms are largest (sheet_time_step.h): measured -8.5e-4 at the end.
+  constexpr double kBalance = 5e-3;
+  const double work = end.ledger.work_supports_J - start.ledger.work_supports_J;
+  RecordProperty("balance_residual_rel", sci(end.balance_residual(start) / work));
+  EXPECT_LT(std::fabs(end.balance_residual(start)), kBalance * work);
 }
 
 }  // namespace

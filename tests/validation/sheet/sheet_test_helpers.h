@@ -1,5 +1,6 @@
 // Small builders shared by the sheet tests: a sheet made from a mesh and fibre groups,
-// affine deformations, edge resultants and a damped relaxation loop.
+// affine deformations, edge resultants and a damped relaxation loop. bench/ includes it
+// too: no GoogleTest here.
 #pragma once
 
 #include <cmath>
@@ -48,6 +49,18 @@ inline TestSheet make_sheet(const SheetMesh& mesh, const SheetDef& def, int thre
   add_sheet(t.store, mesh, def);
   t.gather = build_sheet_gather(t.store, threads);
   return t;
+}
+
+/// A length_u x length_v rectangle from the origin along x and y, cells_u x cells_v cells.
+inline SheetMesh rectangle(double length_u, double length_v, int cells_u, int cells_v,
+                           DiagonalPattern pattern = DiagonalPattern::alternating) {
+  RectangularMeshDef d;
+  d.length_u_m = length_u;
+  d.length_v_m = length_v;
+  d.cells_u = cells_u;
+  d.cells_v = cells_v;
+  d.pattern = pattern;
+  return rectangular_sheet_mesh(d);
 }
 
 /// The unit square split along (0,0)-(1,1): the 2-triangle patch of fem-dem §4.1.
