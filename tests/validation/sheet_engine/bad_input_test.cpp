@@ -129,7 +129,9 @@ void expect_pass_through_stops(Json j, const std::array<double, 2>& xy, const st
   const std::string m = thrown_message<dem::SimulationFailure>([&] { dem::run(sim, read_scene(j).def.run); });
   std::printf("[ pass-through ] %s: %s\n", kind.c_str(), m.c_str());
   EXPECT_TRUE(contains_all(m, {"particle id 0 passed through sheet /sheets/0", "at element", "at step"})) << m;
-  if (!kind.empty()) EXPECT_NE(m.find("(" + kind + " contact)"), std::string::npos) << m;
+  if (!kind.empty()) {
+    EXPECT_NE(m.find("(" + kind + " contact)"), std::string::npos) << m;
+  }
 }
 
 TEST(SheetEngineFaults, ParticlePassingThroughAFaceStopsTheRun) {
