@@ -102,9 +102,18 @@ void settle_packing(Simulation& sim, const TriaxialProtocol& p) {
   }
 }
 
+/// The porosity the protocol reports and targets: the inner control volume, or the
+/// whole box for an inset of 0.
+double sample_porosity(const Simulation& sim, const TriaxialProtocol& p) {
+  const double rho = p.sample.density_kg_per_m3;
+  return p.porosity_inset_D > 0 ? inner_porosity(sim, rho, p.porosity_inset_D)
+                                : measure_sample(sim, rho, p.sigma3_Pa).porosity;
+}
+
 struct Prepared {
   Simulation sim;
-  double porosity = 0;
+  double porosity = 0;      ///< sample_porosity
+  double box_porosity = 0;  ///< whole box
 };
 
 /// One REDF preparation: the cloud grows from initial_size_factor to full size while the
@@ -129,13 +138,70 @@ Prepared prepare(const TriaxialProtocol& p, const MicroParameters& m, std::uint6
     throw CalibInputError("dt_s", e.what());
   }
   settle_packing(sim, p);
-  out.porosity = measure_sample(sim, p.sample.density_kg_per_m3, p.sigma3_Pa).porosity;
+  out.porosity = sample_porosity(sim, p);
+  out.box_porosity = measure_sample(sim, p.sample.density_kg_per_m3, p.sigma3_Pa).porosity;
   return out;
 }
 
-std::string format_trial(double mu_g, double n, std::int64_t steps) {
+/// I = rate d sqrt(rho / sigma3) must be quasi-static unless allow_dynamic.
+void check_inertial_number(const TriaxialProtocol& p, double d) {
+  const auto& s = p.sample;
+  const double i = p.shear.strain_rate_per_s ? *p.shear.strain_rate_per_s * d * std::sqrt(s.density_kg_per_m3 / p.sigma3_Pa)
+                                             : p.shear.inertial_number;
+  const char* field = p.shear.strain_rate_per_s ? "shear.strain_rate_per_s" : "shear.inertial_number";
+  if (!(i > 0)) throw CalibInputError(field, "must be > 0");
+  if (i > kMaxQuasiStaticInertialNumber && !p.shear.allow_dynamic) {
+    std::ostringstream o;
+    o << "inertial number " << i << " is above " << kMaxQuasiStaticInertialNumber
+      << " (not quasi-static); lower the rate or set allow_dynamic";
+    throw CalibInputError(field, o.str());
+  }
+}
+
+/// The mean member diameter of the built sample (a packing's d of the inertial number).
+double mean_member_diameter(const Simulation& sim) {
+  const dem::ParticleView v = dem::particles(sim);
+  double sum = 0.0;
+  for (double r : v.radius) sum += 2.0 * r;
+  return v.size() > 0 ? sum / static_cast<double>(v.size()) : 0.0;
+}
+
+/// A packing from a file, as it is: every sphere inside the box within the overlap
+/// tolerance (the faces push a sphere cut by them out at the first step).
+Prepared load_packing(const TriaxialProtocol& p, const MicroParameters& m) {
+  Prepared out{dem::build_simulation(triaxial_scene(p, m, 0)), 0.0, 0.0};
+  const auto& s = p.sample;
+  const dem::ParticleView v = dem::particles(out.sim);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const double x[3] = {v.x[i], v.y[i], v.z[i]}, r = v.radius[i];
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double below = r - (x[a] - s.packing_box_min[a]), above = r - (s.packing_box_max[a] - x[a]);
+      if (std::max(below, above) > s.packing_max_overlap_ratio * r) {
+        std::ostringstream o;
+        o << "sphere " << v.id[i] << " at (" << x[0] << ", " << x[1] << ", " << x[2] << "), radius " << r
+          << ", crosses the box face " << (below > above ? "min" : "max") << " of axis " << "xyz"[a] << " by "
+          << std::max(below, above) / r << " of its radius (more than max_overlap_ratio "
+          << s.packing_max_overlap_ratio << "): give the box the packing sits in";
+        throw CalibInputError(below > above ? "sample.packing.box_min_m" : "sample.packing.box_max_m", o.str());
+      }
+    }
+  }
+  if (p.dt_s) {
+    try {
+      dem::set_time_step(out.sim, *p.dt_s);
+    } catch (const dem::SceneError& e) {
+      throw CalibInputError("dt_s", e.what());
+    }
+  }
+  out.porosity = sample_porosity(out.sim, p);
+  out.box_porosity = measure_sample(out.sim, p.sample.density_kg_per_m3, p.sigma3_Pa).porosity;
+  return out;
+}
+
+std::string format_trial(double mu_g, const Prepared& pr) {
   std::ostringstream o;
-  o << "REDF mu_g = " << mu_g << " -> porosity " << n << " (" << steps << " steps)";
+  o << "REDF mu_g = " << mu_g << " -> porosity " << pr.porosity << " (whole box " << pr.box_porosity << "; "
+    << dem::step_count(pr.sim) << " steps)";
   return o.str();
 }
 
@@ -147,7 +213,7 @@ Prepared prepare_to_target(const TriaxialProtocol& p, const MicroParameters& m, 
   const double target = p.preparation.target_porosity, tol = p.preparation.porosity_tolerance;
   double a = 0.0, b = m.mu;
   Prepared pa = prepare(p, m, seed, a);
-  notes.push_back(format_trial(a, pa.porosity, dem::step_count(pa.sim)));
+  notes.push_back(format_trial(a, pa));
   mu_used = a;
   if (std::abs(pa.porosity - target) <= tol) return pa;
   if (target < pa.porosity) {
@@ -157,7 +223,7 @@ Prepared prepare_to_target(const TriaxialProtocol& p, const MicroParameters& m, 
     throw CalibInputError("preparation.target_porosity", o.str());
   }
   Prepared pb = prepare(p, m, seed, b);
-  notes.push_back(format_trial(b, pb.porosity, dem::step_count(pb.sim)));
+  notes.push_back(format_trial(b, pb));
   mu_used = b;
   if (std::abs(pb.porosity - target) <= tol) return pb;
   if (target > pb.porosity) {
@@ -172,7 +238,7 @@ Prepared prepare_to_target(const TriaxialProtocol& p, const MicroParameters& m, 
     double c = (a * fb - b * fa) / (fb - fa);
     c = std::clamp(c, a + 0.02 * (b - a), b - 0.02 * (b - a));
     Prepared pc = prepare(p, m, seed, c);
-    notes.push_back(format_trial(c, pc.porosity, dem::step_count(pc.sim)));
+    notes.push_back(format_trial(c, pc));
     const double fc = pc.porosity - target;
     if (std::abs(fc) <= tol) {
       mu_used = c;
@@ -208,20 +274,17 @@ void validate_protocol(const TriaxialProtocol& p) {
   const auto& r = p.preparation;
   if (r.mode == TriaxialPreparationSpec::Mode::redf && !(r.target_porosity > 0 && r.target_porosity < 1))
     throw CalibInputError("preparation.target_porosity", "must be in (0, 1)");
+  if (!(p.porosity_inset_D >= 0) || !std::isfinite(p.porosity_inset_D))
+    throw CalibInputError("measures.porosity_inset_D", "must be >= 0 (largest member diameters; 0 = the whole box)");
   if (!(r.initial_size_factor > 0 && r.initial_size_factor <= 1))
     throw CalibInputError("preparation.initial_size_factor", "must be in (0, 1]");
   if (!(p.shear.max_axial_strain > 0 && p.shear.max_axial_strain < 0.5))
     throw CalibInputError("shear.max_axial_strain", "must be in (0, 0.5)");
-  const double i = p.shear.strain_rate_per_s
-                       ? *p.shear.strain_rate_per_s * mean_diameter(s) * std::sqrt(s.density_kg_per_m3 / p.sigma3_Pa)
-                       : p.shear.inertial_number;
-  const char* field = p.shear.strain_rate_per_s ? "shear.strain_rate_per_s" : "shear.inertial_number";
-  if (!(i > 0)) throw CalibInputError(field, "must be > 0");
-  if (i > kMaxQuasiStaticInertialNumber && !p.shear.allow_dynamic) {
-    std::ostringstream o;
-    o << "inertial number " << i << " is above " << kMaxQuasiStaticInertialNumber
-      << " (not quasi-static); lower the rate or set allow_dynamic";
-    throw CalibInputError(field, o.str());
+  if (p.sample.packing_path.empty()) check_inertial_number(p, mean_diameter(s));
+  if (!p.sample.packing_path.empty()) {
+    for (std::size_t a = 0; a < 3; ++a)
+      if (!(p.sample.packing_box_max[a] > p.sample.packing_box_min[a]))
+        throw CalibInputError("sample.packing.box_max_m", "must exceed box_min_m on every axis");
   }
 }
 
@@ -234,25 +297,34 @@ dem::SceneDef triaxial_scene(const TriaxialProtocol& p, const MicroParameters& m
   m.tangential_stiffness_N_per_m = mp.kt_over_kn * mp.k_n;
   m.friction_coefficient = mp.mu;
   d.materials = {m};
-  const double side = std::cbrt(static_cast<double>(p.sample.count) * mean_body_volume(p.sample) / kBoxSolidFraction);
-  const double s0 = p.preparation.initial_size_factor;
   dem::ParticleSourceDef src;
-  src.kind = dem::ParticleSourceDef::Kind::random_cloud;
   src.material = kMaterial;
-  src.clusters = p.sample.clusters;
-  src.seed = seed;
-  src.count = p.sample.count;
-  src.box_min = {0, 0, 0};
-  src.box_max = {side, side, side};
-  src.diameter_min_m = s0 * p.sample.diameter_min_m;
-  src.diameter_max_m = s0 * p.sample.diameter_max_m;
-  d.sources = {src};
   dem::WallDef box;
+  if (!p.sample.packing_path.empty()) {
+    src.kind = dem::ParticleSourceDef::Kind::file;
+    src.path = p.sample.packing_path;
+    src.cluster_id_column = true;
+    src.max_overlap_ratio = p.sample.packing_max_overlap_ratio;
+    box.box_min = p.sample.packing_box_min;
+    box.box_max = p.sample.packing_box_max;
+  } else {
+    const double side = std::cbrt(static_cast<double>(p.sample.count) * mean_body_volume(p.sample) / kBoxSolidFraction);
+    const double s0 = p.preparation.initial_size_factor;
+    src.kind = dem::ParticleSourceDef::Kind::random_cloud;
+    src.clusters = p.sample.clusters;
+    src.seed = seed;
+    src.count = p.sample.count;
+    src.box_min = {0, 0, 0};
+    src.box_max = {side, side, side};
+    src.diameter_min_m = s0 * p.sample.diameter_min_m;
+    src.diameter_max_m = s0 * p.sample.diameter_max_m;
+    box.box_min = {0, 0, 0};
+    box.box_max = {side, side, side};
+  }
+  d.sources = {src};
   box.kind = dem::WallDef::Kind::box;
   box.name = "box";
   box.material = kMaterial;
-  box.box_min = {0, 0, 0};
-  box.box_max = {side, side, side};
   for (auto& f : box.face_control) {
     f.mode = dem::WallControlDef::Mode::stress;
     f.stress_Pa = p.sigma3_Pa;
@@ -277,20 +349,27 @@ TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m,
     if (!from_checkpoint.empty()) {
       prep.sim = dem::build_simulation(triaxial_scene(p, m, seed));
       dem::read_checkpoint(prep.sim, from_checkpoint);
-      prep.porosity = measure_sample(prep.sim, rho, p.sigma3_Pa).porosity;
+      prep.porosity = sample_porosity(prep.sim, p);
+      prep.box_porosity = measure_sample(prep.sim, rho, p.sigma3_Pa).porosity;
       res.notes.push_back("restored the consolidated sample from " + from_checkpoint);
+    } else if (!p.sample.packing_path.empty()) {
+      prep = load_packing(p, m);
+      res.notes.push_back("packing " + p.sample.packing_path + " as it is: " + std::to_string(dem::clusters(prep.sim).size()) +
+                          " clusters, porosity " + std::to_string(prep.porosity) + " (whole box " +
+                          std::to_string(prep.box_porosity) + ")");
     } else if (p.preparation.mode == TriaxialPreparationSpec::Mode::redf) {
       prep = prepare_to_target(p, m, seed, res.notes, res.growth_friction);
     } else {
       res.growth_friction = p.preparation.compaction_friction;
       prep = prepare(p, m, seed, res.growth_friction);
-      res.notes.push_back(format_trial(res.growth_friction, prep.porosity, dem::step_count(prep.sim)));
+      res.notes.push_back(format_trial(res.growth_friction, prep));
     }
   } catch (const dem::SceneError& e) {
     throw CalibInputError("sample", e.what());
   }
   Simulation& sim = prep.sim;
   res.porosity_after_preparation = prep.porosity;
+  res.box_porosity_after_preparation = prep.box_porosity;
 
   // Consolidation: working friction, all faces at sigma3 (raising friction keeps the
   // packing stable; REDF, fem-dem §3.5 step 5).
@@ -300,12 +379,14 @@ TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m,
   settle(sim, p, "consolidation", p.equilibrium_unbalanced);
   res.notes.push_back("consolidation: " + std::to_string(dem::step_count(sim) - before) + " steps");
   SampleMeasures m0 = measure_sample(sim, rho, p.sigma3_Pa);
-  res.porosity_after_consolidation = m0.porosity;
+  res.porosity_after_consolidation = sample_porosity(sim, p);
+  res.box_porosity_after_consolidation = m0.porosity;
   res.coordination_after_consolidation = m0.coordination_raw;
   if (!p.checkpoint_path.empty() && from_checkpoint.empty()) dem::write_checkpoint(sim, p.checkpoint_path);
 
   // Shear: top and bottom faces approach at a constant engineering strain rate.
-  const double d = mean_diameter(p.sample);
+  const double d = p.sample.packing_path.empty() ? mean_diameter(p.sample) : mean_member_diameter(sim);
+  if (!p.sample.packing_path.empty()) check_inertial_number(p, d);
   const double rate = p.shear.strain_rate_per_s ? *p.shear.strain_rate_per_s
                                                 : p.shear.inertial_number / (d * std::sqrt(rho / p.sigma3_Pa));
   res.strain_rate_per_s = rate;
@@ -326,7 +407,8 @@ TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m,
     r.q_Pa = r.sigma1_Pa - r.sigma3_Pa;
     r.p_Pa = (r.sigma1_Pa + 2.0 * r.sigma3_Pa) / 3.0;
     r.phi_mobilised_deg = mobilised_friction(r.sigma1_Pa, r.sigma3_Pa) * 180.0 / std::numbers::pi;
-    r.porosity = s.porosity;
+    r.porosity = sample_porosity(sim, p);
+    r.box_porosity = s.porosity;
     r.coordination_raw = s.coordination_raw;
     r.coordination_mechanical = s.coordination_mechanical;
     r.inertial_number = rate * d * std::sqrt(rho / std::max(r.p_Pa, 1e-12));

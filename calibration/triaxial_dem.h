@@ -23,6 +23,13 @@ struct TriaxialSampleSpec {
   double diameter_min_m = 0.02;        ///< member-sphere diameter D, uniform in [min, max]
   double diameter_max_m = 0.02667;     ///< the paper's spread 1.333
   double density_kg_per_m3 = 2650.0;
+  /// A packing from another code ("x y z r cluster_id" per line, dem::ParticleSourceDef::
+  /// cluster_id_column) in the box [packing_box_min, packing_box_max] instead of a cloud:
+  /// no preparation, the test starts with its consolidation. count, the diameters and the
+  /// seed are then unused.
+  std::string packing_path;
+  dem::Vec3d packing_box_min{0, 0, 0}, packing_box_max{0, 0, 0};
+  double packing_max_overlap_ratio = 0.05;  ///< between clusters and against the faces
 };
 
 struct TriaxialPreparationSpec {
@@ -54,6 +61,10 @@ struct TriaxialProtocol {
                                        ///< REDF packing does not come to rest at 0.3
   std::optional<double> dt_s;          ///< absent: the engine's estimate (safety 0.2)
   double servo_gain = 0.5;
+  /// The porosity (REDF target, history, summary) is measured in the box inset from the
+  /// six faces by this many largest member diameters: the loose layer along the walls
+  /// is left out. 0 = the whole box.
+  double porosity_inset_D = 1.0;
   double equilibrium_unbalanced = 5e-3;///< consolidation end: unbalanced force ratio below this
   double preparation_unbalanced = 1e-2;///< REDF trial end (fem-dem §3.4: 0.01 is quasi-static)
   double equilibrium_stress_error = 5e-3;  ///< and every face within this share of sigma3
@@ -69,7 +80,8 @@ struct TriaxialRow {
   double sigma1_Pa = 0, sigma3_Pa = 0;  ///< from wall stresses, compression positive
   double q_Pa = 0, p_Pa = 0;            ///< s1 - s3, (s1 + 2 s3)/3
   double phi_mobilised_deg = 0;
-  double porosity = 0;
+  double porosity = 0;                  ///< in the inner control volume (porosity_inset_D)
+  double box_porosity = 0;              ///< over the whole box
   double coordination_raw = 0, coordination_mechanical = 0;
   double inertial_number = 0;
   double unbalanced_force_ratio = 0;
@@ -80,8 +92,10 @@ struct TriaxialResult {
   TriaxialHistory history;              ///< the shear in triaxial_analysis.h's terms
   std::vector<TriaxialRow> rows;
   double growth_friction = 0;           ///< mu_g used in the accepted preparation
-  double porosity_after_preparation = 0;
+  double porosity_after_preparation = 0;   ///< inner control volume (the REDF target's measure)
   double porosity_after_consolidation = 0;
+  double box_porosity_after_preparation = 0;   ///< whole box
+  double box_porosity_after_consolidation = 0;
   double coordination_after_consolidation = 0;
   double strain_rate_per_s = 0;
   std::int64_t steps = 0;
@@ -99,6 +113,11 @@ struct SampleMeasures {
   std::array<double, 9> love_weber_Pa{};  ///< row-major, compression positive
 };
 SampleMeasures measure_sample(const dem::Simulation& sim, double density_kg_per_m3, double target_Pa);
+
+/// Porosity of the box inset from the six faces by inset_D largest member diameters,
+/// with each body's exact union volume inside it (dem_fem/diagnostics/box_cut_volume.h).
+/// Throws CalibInputError on "measures.porosity_inset_D" when the inset leaves no volume.
+double inner_porosity(const dem::Simulation& sim, double density_kg_per_m3, double inset_D);
 
 /// The scene of the loose cloud for `seed` (the six box faces servo at sigma3).
 dem::SceneDef triaxial_scene(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed);

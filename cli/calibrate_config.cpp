@@ -91,6 +91,7 @@ CalibrateConfig read_calibrate_config(const Json& doc, const std::string& source
   CalibrateConfig cfg;
   ObjectReader top(&doc, "", errors, cfg.resolved);
   read_config_head(doc, top, "calibration", source);
+  cfg.triaxial.base_dir = config_dir(source);
   read_triaxial_protocol(top, cfg.triaxial);
   read_triaxial_material(top.object("material", false), cfg.triaxial);
   read_parameters(top.object("parameters", false), cfg);

@@ -37,6 +37,9 @@ struct TriaxialOptions {
 int run_triaxial_command(const TriaxialOptions& o) {
   TriaxialConfig cfg = read_triaxial_config(load_json_file(o.config), o.config);
   if (o.threads > 0) cfg.protocol.threads = o.threads;
+  if (o.seeds > 1 && !cfg.protocol.sample.packing_path.empty())
+    throw InputError(o.config + ": /sample/packing: --seeds " + std::to_string(o.seeds) +
+                     " needs independent packings; a packing file is one sample (run without --seeds)");
   const auto k = static_cast<std::size_t>(o.seeds);
   // Seeds share the cores: each test gets its share of the thread budget.
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());

@@ -11,8 +11,37 @@ namespace {
 /// Inertial number of a quasi-static shear (GDR MiDi 2004); above it needs allow_dynamic.
 constexpr double kMaxQuasiStaticInertialNumber = 1e-2;
 
+/// A packing from another code (docs/triaxial.md "Packings from other codes"): the file
+/// and the box it sits in; the cloud's keys have no meaning then.
+void read_packing(ObjectReader& sample, TriaxialConfig& c) {
+  auto& s = c.protocol.sample;
+  ObjectReader r = sample.object("packing", true);
+  const std::string given = r.string("path");
+  s.packing_path = resolve_path(r.errors(), r.child_pointer("path"), c.base_dir, given, true);
+  if (!given.empty()) r.resolved()["path"] = s.packing_path;
+  if (auto b = r.box("box_min_m", "box_max_m", "m", true)) {
+    s.packing_box_min = b->min;
+    s.packing_box_max = b->max;
+    for (std::size_t a = 0; a < 3; ++a)
+      if (!(b->max[a] > b->min[a]))
+        r.errors().add(r.child_pointer("box_max_m"), "must exceed box_min_m on every axis (the box the packing sits in)");
+  }
+  s.packing_max_overlap_ratio = r.number("max_overlap_ratio", "", NumberRule::open(0.0, 1.0), 0.05);
+  r.finish();
+  for (const char* k : {"particle", "count", "diameter_min_m", "diameter_max_m", "seed"})
+    if (sample.present(k)) {
+      sample.mark_known(k);
+      sample.errors().add(sample.child_pointer(k), "has no meaning with a packing (the file gives the sample); remove it");
+    }
+}
+
 void read_sample(ObjectReader r, TriaxialConfig& c) {
   auto& s = c.protocol.sample;
+  if (r.present("packing")) {
+    read_packing(r, c);
+    r.finish();
+    return;
+  }
   s.clusters = r.choice("particle", {"clusters", "spheres"}, "clusters") == "clusters";
   s.count = r.integer("count", NumberRule::count(2), 500);
   s.diameter_min_m = r.number("diameter_min_m", "m", NumberRule::positive(), 0.02);
@@ -95,13 +124,24 @@ void read_shear(ObjectReader r, TriaxialConfig& c) {
 
 void read_triaxial_protocol(ObjectReader& top, TriaxialConfig& cfg) {
   read_sample(top.object("sample", true), cfg);
-  read_preparation(top.object("preparation", false), cfg);
+  if (!cfg.protocol.sample.packing_path.empty() && top.given("preparation")) {
+    top.mark_known("preparation");
+    top.errors().add(top.child_pointer("preparation"),
+                     "has no meaning with sample.packing (the packing is sheared as it is, after consolidation); remove it");
+  } else {
+    read_preparation(top.object("preparation", false), cfg);
+  }
   read_consolidation(top.object("consolidation", true), cfg);
   read_shear(top.object("shear", false), cfg);
   {
     ObjectReader d = top.object("damping", false);
     cfg.protocol.local_damping = d.number("local_alpha", "", NumberRule::right_open(0.0, 1.0), 0.7);
     d.finish();
+  }
+  {
+    ObjectReader m = top.object("measures", false);
+    cfg.protocol.porosity_inset_D = m.number("porosity_inset_D", "D_max", NumberRule::non_negative(), 1.0);
+    m.finish();
   }
   {
     ObjectReader t = top.object("time_step", false);
@@ -128,6 +168,7 @@ TriaxialConfig read_triaxial_config(const Json& doc, const std::string& source) 
   TriaxialConfig cfg;
   ObjectReader top(&doc, "", errors, cfg.resolved);
   read_config_head(doc, top, "triaxial", source);
+  cfg.base_dir = config_dir(source);
   cfg.from_checkpoint = top.string("from_checkpoint", "");
   read_triaxial_protocol(top, cfg);
   read_triaxial_material(top.object("material", false), cfg);

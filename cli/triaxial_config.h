@@ -18,6 +18,8 @@ struct TriaxialConfig {
   std::uint64_t seed = 1;
   /// Shear a sample consolidated earlier (its consolidated.ckpt) instead of preparing one.
   std::string from_checkpoint;
+  /// The config's directory: a packing path resolves against it.
+  std::string base_dir;
   Json resolved;
 };
 

@@ -17,12 +17,12 @@ Json finite_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr
 std::string triaxial_history_csv(const calib::TriaxialResult& r) {
   std::ostringstream o;
   o.precision(9);
-  o << "step,axial_strain,volumetric_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,phi_mobilised_deg,porosity,"
+  o << "step,axial_strain,volumetric_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,phi_mobilised_deg,porosity,box_porosity,"
        "coordination_raw,coordination_mechanical,inertial_number,unbalanced_force_ratio,"
        "love_weber_sigma_xx_Pa,love_weber_sigma_yy_Pa,love_weber_sigma_zz_Pa\n";
   for (const auto& w : r.rows)
     o << w.step << ',' << w.eps_a << ',' << w.eps_v << ',' << w.sigma1_Pa << ',' << w.sigma3_Pa << ',' << w.q_Pa << ','
-      << w.p_Pa << ',' << w.phi_mobilised_deg << ',' << w.porosity << ',' << w.coordination_raw << ','
+      << w.p_Pa << ',' << w.phi_mobilised_deg << ',' << w.porosity << ',' << w.box_porosity << ',' << w.coordination_raw << ','
       << w.coordination_mechanical << ',' << w.inertial_number << ',' << w.unbalanced_force_ratio << ','
       << w.lw_sigma_xx_Pa << ',' << w.lw_sigma_yy_Pa << ',' << w.lw_sigma_zz_Pa << '\n';
   return o.str();
@@ -43,6 +43,8 @@ Json triaxial_summary(const calib::TriaxialResult& r, const calib::TriaxialAnaly
   s["dilatancy_angle_deg"] = finite_or_null(m.psi_peak * kDegPerRad);
   s["porosity_after_preparation"] = r.porosity_after_preparation;
   s["porosity_after_consolidation"] = r.porosity_after_consolidation;
+  s["box_porosity_after_preparation"] = r.box_porosity_after_preparation;
+  s["box_porosity_after_consolidation"] = r.box_porosity_after_consolidation;
   s["growth_friction"] = r.growth_friction;
   s["coordination"] = r.coordination_after_consolidation;
   s["coordination_mechanical"] = r.rows.empty() ? Json(nullptr) : Json(r.rows.front().coordination_mechanical);

@@ -18,6 +18,11 @@ struct BodySpec {
   Mobility mobility = Mobility::free;
   std::int32_t source = 0;
   bool cluster = false;
+  /// Cluster: index into the scene's resolved shapes when the body has its own (a
+  /// cluster read member by member from a file); -1 = its source's shape.
+  std::int32_t shape = -1;
 };
+
+inline std::size_t shape_index(const BodySpec& b) { return static_cast<std::size_t>(b.shape >= 0 ? b.shape : b.source); }
 
 }  // namespace voidspan::dem

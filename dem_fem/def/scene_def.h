@@ -83,6 +83,14 @@ struct ParticleSourceDef {
 
   // file: "# N lx ly lz" header then "x y z r" per line (SI). With clusters, r is D/2.
   std::string path;
+  /// file: "x y z r cluster_id" per line instead (the form other DEM codes export clumps
+  /// in; '#' lines are comments, no header): member spheres grouped into rigid clusters
+  /// by id, each with the mass and inertia of its union. The ids must run without a gap
+  /// from the smallest; a one-member id is a free sphere.
+  bool cluster_id_column = false;
+  /// cluster_id_column: members of different clusters may overlap by at most this share
+  /// of the smaller radius (a packing at rest under a small stress overlaps ~1e-3).
+  double max_overlap_ratio = 0.05;
 
   // random_cloud: seeded, non-overlapping, in an axis-aligned box.
   std::uint64_t seed = 1;

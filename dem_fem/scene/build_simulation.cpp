@@ -131,7 +131,7 @@ void fill_stores(SimulationState& s, const std::vector<BodySpec>& bodies, const 
     first_sphere_id[k] = sid;
     if (bodies[k].cluster) {
       cluster_id[k] = cid++;
-      sid += static_cast<std::int64_t>(shapes[static_cast<std::size_t>(bodies[k].source)].radii.size());
+      sid += static_cast<std::int64_t>(shapes[shape_index(bodies[k])].radii.size());
     } else {
       ++sid;
     }
@@ -154,7 +154,7 @@ void fill_stores(SimulationState& s, const std::vector<BodySpec>& bodies, const 
       const BodySpec& b = bodies[k];
       if (!b.cluster || sphere_range_of(b.mobility) != r) continue;
       std::int64_t id = first_sphere_id[k];
-      push_cluster(s, b, shapes[static_cast<std::size_t>(b.source)],
+      push_cluster(s, b, shapes[shape_index(b)],
                    s.def.materials[static_cast<std::size_t>(b.material)].density_kg_per_m3, cluster_id[k], id);
     }
   s.ranges.begin[SphereRanges::kCount] = s.p.size();
@@ -166,7 +166,7 @@ std::vector<std::int32_t> sources_of_spheres(const SimulationState& s, const std
   std::vector<std::int32_t> by_id;
   for (const BodySpec& b : bodies) {
     if (!b.cluster) by_id.push_back(static_cast<std::int32_t>(b.source));
-    else by_id.resize(by_id.size() + shapes[static_cast<std::size_t>(b.source)].radii.size(), -1);
+    else by_id.resize(by_id.size() + shapes[shape_index(b)].radii.size(), -1);
   }
   std::vector<std::int32_t> out(s.p.size(), -1);
   for (std::size_t i = 0; i < s.p.size(); ++i) out[i] = by_id[static_cast<std::size_t>(s.cold.id[i])];
@@ -427,7 +427,7 @@ Simulation build_simulation(const SceneDef& def) {
   std::vector<ResolvedShape> shapes(def.sources.size());
   for (std::size_t k = 0; k < def.sources.size(); ++k)
     if (def.sources[k].clusters) shapes[k] = resolve_shape(def.sources[k].cluster_shape);
-  const std::vector<BodySpec> bodies = generate_bodies(def, shapes);
+  const std::vector<BodySpec> bodies = generate_bodies(def, shapes);  // appends per-body shapes
   fill_stores(s, bodies, shapes);
   build_elastic_support(s, sources_of_spheres(s, bodies, shapes));
   register_stage_state(s);

@@ -10,7 +10,9 @@
 namespace voidspan::dem {
 
 /// Bodies of all sources in scene order. `shapes[k]` is the resolved cluster shape of
-/// source k (unused for sphere sources). Random clouds avoid every body placed before.
-std::vector<BodySpec> generate_bodies(const SceneDef& def, const std::vector<ResolvedShape>& shapes);
+/// source k (unused for sphere sources); shapes of clusters read member by member
+/// (cluster_id_column) are appended and named by BodySpec::shape. Random clouds avoid
+/// every body placed before.
+std::vector<BodySpec> generate_bodies(const SceneDef& def, std::vector<ResolvedShape>& shapes);
 
 }  // namespace voidspan::dem
