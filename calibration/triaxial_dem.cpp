@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -169,7 +170,16 @@ double mean_member_diameter(const Simulation& sim) {
 /// A packing from a file, as it is: every sphere inside the box within the overlap
 /// tolerance (the faces push a sphere cut by them out at the first step).
 Prepared load_packing(const TriaxialProtocol& p, const MicroParameters& m) {
-  Prepared out{dem::build_simulation(triaxial_scene(p, m, 0)), 0.0, 0.0};
+  Prepared out;
+  try {
+    out.sim = dem::build_simulation(triaxial_scene(p, m, 0));
+  } catch (const dem::SceneError& e) {
+    // The engine names its scene's source; the user wrote sample.packing.path.
+    std::string msg = e.what();
+    const std::string prefix = "/sources/0/path: ";
+    if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
+    throw CalibInputError("sample.packing.path", msg);
+  }
   const auto& s = p.sample;
   const dem::ParticleView v = dem::particles(out.sim);
   for (std::size_t i = 0; i < v.size(); ++i) {
@@ -383,6 +393,7 @@ TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m,
   res.box_porosity_after_consolidation = m0.porosity;
   res.coordination_after_consolidation = m0.coordination_raw;
   if (!p.checkpoint_path.empty() && from_checkpoint.empty()) dem::write_checkpoint(sim, p.checkpoint_path);
+  if (!p.packing_out_path.empty()) write_packing(sim, p.packing_out_path);
 
   // Shear: top and bottom faces approach at a constant engineering strain rate.
   const double d = p.sample.packing_path.empty() ? mean_diameter(p.sample) : mean_member_diameter(sim);
@@ -438,9 +449,27 @@ TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m,
   return res;
 }
 
+void write_packing(const Simulation& sim, const std::string& path) {
+  const auto ws = dem::walls(sim);
+  const dem::ParticleView v = dem::particles(sim);
+  const auto clusters = static_cast<std::int64_t>(dem::clusters(sim).size());
+  std::ofstream out(path);
+  out.precision(17);
+  out << "# voidspan triaxial packing: x y z r cluster_id (m)\n";
+  if (ws.size() >= 6)
+    out << "# box_min_m " << ws[0].point[0] << ' ' << ws[2].point[1] << ' ' << ws[4].point[2] << "\n# box_max_m "
+        << ws[1].point[0] << ' ' << ws[3].point[1] << ' ' << ws[5].point[2] << '\n';
+  std::int64_t next_free = clusters;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out << v.x[i] << ' ' << v.y[i] << ' ' << v.z[i] << ' ' << v.radius[i] << ' '
+        << (v.cluster[i] >= 0 ? static_cast<std::int64_t>(v.cluster[i]) : next_free++) << '\n';
+  if (!out) throw RunFailure("triaxial: cannot write the packing " + path);
+}
+
 TriaxialHistory DemTriaxialRunner::run(const MicroParameters& params, std::uint64_t seed) const {
   TriaxialProtocol p = protocol_;
   p.checkpoint_path.clear();  // concurrent runs must not share a file
+  p.packing_out_path.clear();
   return run_triaxial(p, params, seed).history;
 }
 

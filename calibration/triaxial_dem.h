@@ -71,6 +71,9 @@ struct TriaxialProtocol {
   int threads = 1;
   /// Written after consolidation when not empty: reshear it with run_triaxial(..., from).
   std::string checkpoint_path;
+  /// Written after consolidation when not empty: the sample as "x y z r cluster_id"
+  /// lines with its box in the comment header (sample.packing reads it back).
+  std::string packing_out_path;
 };
 
 /// One output row (every column of history.csv).
@@ -118,6 +121,10 @@ SampleMeasures measure_sample(const dem::Simulation& sim, double density_kg_per_
 /// with each body's exact union volume inside it (dem_fem/diagnostics/box_cut_volume.h).
 /// Throws CalibInputError on "measures.porosity_inset_D" when the inset leaves no volume.
 double inner_porosity(const dem::Simulation& sim, double density_kg_per_m3, double inset_D);
+
+/// Writes the spheres as "x y z r cluster_id" lines (a free sphere gets an id of its
+/// own), with the box of the six faces in '#' comment lines; RunFailure on I/O errors.
+void write_packing(const dem::Simulation& sim, const std::string& path);
 
 /// The scene of the loose cloud for `seed` (the six box faces servo at sigma3).
 dem::SceneDef triaxial_scene(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed);

@@ -65,6 +65,18 @@ void read_file_source(ObjectReader& r, const std::string& base_dir, dem::Particl
   const std::string given = r.string("path");
   s.path = resolve_path(r.errors(), r.child_pointer("path"), base_dir, given, true);
   if (!given.empty()) r.resolved()["path"] = s.path;
+  // "x y z r cluster_id" lines: member spheres grouped into clusters by the id column.
+  s.cluster_id_column = r.boolean("cluster_id_column", false);
+  if (s.cluster_id_column && s.clusters)
+    r.errors().add(r.child_pointer("cluster_id_column"),
+                   "cannot be combined with \"shape\": \"cluster\" (the id column groups the member spheres; use \"shape\": \"sphere\")");
+  if (s.cluster_id_column) {
+    s.max_overlap_ratio = r.number("max_overlap_ratio", "", NumberRule::open(0.0, 1.0), 0.05);
+  } else if (r.present("max_overlap_ratio")) {
+    r.mark_known("max_overlap_ratio");
+    if (r.given("max_overlap_ratio"))
+      r.errors().add(r.child_pointer("max_overlap_ratio"), "only applies with \"cluster_id_column\": true");
+  }
 }
 
 void read_random_cloud(ObjectReader& r, dem::ParticleSourceDef& s) {

@@ -54,6 +54,8 @@ int run_triaxial_command(const TriaxialOptions& o) {
         std::filesystem::create_directories(o.out);
         const std::string name = k == 1 ? "consolidated.ckpt" : "consolidated_seed" + std::to_string(cfg.seed + i) + ".ckpt";
         p.checkpoint_path = (std::filesystem::path(o.out) / name).string();
+        const std::string packing = k == 1 ? "consolidated_packing.txt" : "consolidated_packing_seed" + std::to_string(cfg.seed + i) + ".txt";
+        p.packing_out_path = (std::filesystem::path(o.out) / packing).string();
       }
       results[i] = calib::run_triaxial(p, cfg.micro, cfg.seed + i, cfg.from_checkpoint);
     } catch (...) {

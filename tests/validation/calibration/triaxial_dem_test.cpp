@@ -2,10 +2,14 @@
 // stresses at equilibrium, REDF to a target porosity, a full test with finite measures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "calibration/errors.h"
 #include "calibration/triaxial_dem.h"
+#include "dem_fem/scene/simulation.h"
 
 namespace voidspan::calib {
 namespace {
@@ -16,6 +20,9 @@ constexpr double kStressAgreement = 0.02;
 constexpr double kPorosityTolerance = 0.003;
 
 const MicroParameters kParams{1e6, 0.5, 0.5};
+/// The whole box's porosity exceeds the inner volume's by at least this on a 300-cluster
+/// sample (measured: see TheInnerVolumeLeavesOutTheLooseWallLayer's output).
+constexpr double kWallLayerExcess = 0.01;
 
 TriaxialProtocol small_protocol() {
   TriaxialProtocol p;
@@ -77,6 +84,54 @@ TEST(TriaxialDem, RedfReachesATargetPorosityAndRejectsOneOutOfReach) {
     FAIL() << "expected CalibInputError";
   } catch (const CalibInputError& e) {
     EXPECT_EQ(e.field(), "preparation.target_porosity") << e.what();
+  }
+}
+
+TEST(TriaxialDem, InnerPorosityOfACloudMatchesMonteCarlo) {
+  // The loose cloud as built (no step): bodies cut by the inner box in every way.
+  const TriaxialProtocol p = small_protocol();
+  const dem::Simulation sim = dem::build_simulation(triaxial_scene(p, kParams, 7));
+  const double n = inner_porosity(sim, p.sample.density_kg_per_m3, 1.0);
+  const auto ws = dem::walls(sim);
+  const dem::ParticleView v = dem::particles(sim);
+  const double d_max = 2.0 * *std::max_element(v.radius.begin(), v.radius.end());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int samples = 400'000;
+  int solid = 0;
+  for (int k = 0; k < samples; ++k) {
+    double x[3];
+    for (std::size_t a = 0; a < 3; ++a) {
+      const double lo = ws[2 * a].point[a] + d_max, hi = ws[2 * a + 1].point[a] - d_max;
+      x[a] = lo + (hi - lo) * u(rng);
+    }
+    bool in = false;
+    for (std::size_t i = 0; i < v.size() && !in; ++i) {
+      const double dx = x[0] - v.x[i], dy = x[1] - v.y[i], dz = x[2] - v.z[i];
+      in = dx * dx + dy * dy + dz * dz <= v.radius[i] * v.radius[i];
+    }
+    solid += in;
+  }
+  const double mc = 1.0 - static_cast<double>(solid) / samples;
+  const double se = std::sqrt(mc * (1.0 - mc) / samples);
+  EXPECT_NEAR(n, mc, 4.0 * se) << "Monte Carlo standard error " << se;
+  EXPECT_NEAR(inner_porosity(sim, p.sample.density_kg_per_m3, 0.0), measure_sample(sim, 2650, 1e4).porosity, 1e-12);  // the cloud lies inside its box
+}
+
+TEST(TriaxialDem, TheInnerVolumeLeavesOutTheLooseWallLayer) {
+  // The consolidated 300-cluster sample (compaction with mu_g = 0): the box's porosity
+  // includes the layer along the faces, where bodies cannot interlock with a flat wall.
+  const TriaxialRow& r = small_run().rows.front();
+  std::printf("[inner porosity] inner %.4f, whole box %.4f\n", r.porosity, r.box_porosity);
+  EXPECT_LT(r.porosity, r.box_porosity - kWallLayerExcess);
+  EXPECT_GT(r.porosity, 0.30);  // above any random packing of these clusters
+  try {
+    TriaxialProtocol p = small_protocol();
+    const dem::Simulation sim = dem::build_simulation(triaxial_scene(p, kParams, 7));
+    inner_porosity(sim, p.sample.density_kg_per_m3, 100.0);
+    FAIL() << "expected CalibInputError";
+  } catch (const CalibInputError& e) {
+    EXPECT_EQ(e.field(), "measures.porosity_inset_D") << e.what();
   }
 }
 
