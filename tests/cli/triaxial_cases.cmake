@@ -16,12 +16,12 @@ function(voidspan_example_triaxial stem file)
                       ARGS triaxial ${PROJECT_SOURCE_DIR}/data/examples/triaxial_quick.json --out ${out} --json
                       KEYS phi_peak_deg axial_strain_at_peak phi_residual_deg residual_window E50_Pa poisson_ratio
                            dilatancy_angle_deg porosity_after_preparation porosity_after_consolidation coordination
-                           steps wall_time_s
+                           steps wall_time_s box_porosity_after_preparation box_porosity_after_consolidation
                       RANGE porosity_after_preparation=0.397:0.403 phi_peak_deg=20:70
                       FILES ${out}/history.csv ${out}/summary.json ${out}/q_axial.gp ${out}/volumetric_axial.gp
-                            ${out}/consolidated.ckpt
+                            ${out}/consolidated.ckpt ${out}/consolidated_packing.txt
                       GOLDEN ${VOIDSPAN_GOLDEN_DIR}/triaxial_quick.json KIND triaxial EXAMPLE triaxial_quick
-                      FILE_REGEX "${out}/history.csv=axial_strain,volumetric_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,phi_mobilised_deg,porosity,coordination_raw,coordination_mechanical,inertial_number,unbalanced_force_ratio")
+                      FILE_REGEX "${out}/history.csv=axial_strain,volumetric_strain,sigma1_Pa,sigma3_Pa,q_Pa,p_Pa,phi_mobilised_deg,porosity,box_porosity,coordination_raw,coordination_mechanical,inertial_number,unbalanced_force_ratio")
   endif()
 endfunction()
 function(voidspan_example_calibration stem file)
@@ -40,6 +40,18 @@ foreach(name sigma3_zero porosity_out_of_range porosity_unreachable inertial_num
   voidspan_cli_test(triaxial_bad_${name} EXIT 2 ARGS triaxial ${VOIDSPAN_TRIAXIAL_CASES}/${name}.json
                     ERR "${triaxial_bad_${name}}")
 endforeach()
+
+# Packings from other codes (docs/triaxial.md "Packings from other codes"): a 60-cluster
+# packing written by `voidspan triaxial --out` (consolidated_packing.txt) is sheared as it
+# is; a cluster id gap, overlapping clusters and --seeds with one file exit 2.
+voidspan_cli_test(triaxial_packing EXIT 0 ARGS triaxial ${VOIDSPAN_TRIAXIAL_CASES}/packing_60.json --json
+                  OUT "packing .*packing_60.txt as it is: 60 clusters" RANGE phi_peak_deg=25:70 porosity_after_consolidation=0.3:0.5)
+voidspan_cli_test(triaxial_bad_packing_id_gap EXIT 2 ARGS triaxial ${VOIDSPAN_TRIAXIAL_CASES}/packing_id_gap.json
+                  ERR "/sample/packing/path.*id 2 is missing")
+voidspan_cli_test(triaxial_bad_packing_overlap EXIT 2 ARGS triaxial ${VOIDSPAN_TRIAXIAL_CASES}/packing_overlap.json
+                  ERR "/sample/packing/path.*lines 3 .cluster 0. and 4 .cluster 1. overlap by 0.5 ")
+voidspan_cli_test(triaxial_bad_packing_seeds EXIT 2 ARGS triaxial ${VOIDSPAN_TRIAXIAL_CASES}/packing_60.json --seeds 2
+                  ERR "/sample/packing.*--seeds")
 
 # Calibration configs: a bad one exits 2 naming the field.
 voidspan_cli_test(calibrate_bad_target EXIT 2 ARGS calibrate ${VOIDSPAN_TRIAXIAL_CASES}/calibrate_bad_target.json
