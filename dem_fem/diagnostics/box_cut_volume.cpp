@@ -12,8 +12,9 @@ namespace voidspan::dem {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-/// Error target of the z integral, relative to the sphere's volume.
-constexpr double kRelativeTolerance = 1e-10;
+/// Error target of the z integral, relative to the sphere's volume (|Kronrod - Gauss|,
+/// which overestimates the Kronrod sum's error by orders of magnitude).
+constexpr double kRelativeTolerance = 1e-7;
 constexpr int kMaxDepth = 40;
 constexpr std::size_t kMaxCuts = 8;
 constexpr std::size_t kMaxVertices = 4 + kMaxCuts;
@@ -113,19 +114,30 @@ class SliceIntegral {
     return a;
   }
 
+  /// The volume between za and zb, two consecutive breakpoints. Between them the area
+  /// is smooth but may start or end like (z - z*)^(3/2) (a disk tangent to a line);
+  /// z = za + (zb - za)(3t^2 - 2t^3) flattens both ends, so Gauss-Kronrod converges
+  /// fast on t in [0, 1].
+  double segment(double za, double zb, double tol) const {
+    const double h = zb - za;
+    auto f = [&](double t) { return area(za + h * t * t * (3.0 - 2.0 * t)) * 6.0 * h * t * (1.0 - t); };
+    return integrate(f, 0.0, 1.0, tol, 0);
+  }
+
   /// Adaptive Gauss-Kronrod on [a, b] to the absolute error `tol`.
-  double integrate(double a, double b, double tol, int depth = 0) const {
+  template <class F>
+  static double integrate(const F& f, double a, double b, double tol, int depth) {
     const double m = 0.5 * (a + b), h = 0.5 * (b - a);
-    const double fc = area(m);
+    const double fc = f(m);
     double k = kWgk[7] * fc, g = kWg[3] * fc;
     for (std::size_t j = 0; j < 7; ++j) {
-      const double f = area(m - h * kXgk[j]) + area(m + h * kXgk[j]);
-      k += kWgk[j] * f;
-      if (j % 2 == 1) g += kWg[j / 2] * f;
+      const double v = f(m - h * kXgk[j]) + f(m + h * kXgk[j]);
+      k += kWgk[j] * v;
+      if (j % 2 == 1) g += kWg[j / 2] * v;
     }
     k *= h, g *= h;
     if (std::abs(k - g) <= tol || depth >= kMaxDepth) return k;
-    return integrate(a, m, 0.5 * tol, depth + 1) + integrate(m, b, 0.5 * tol, depth + 1);
+    return integrate(f, a, m, 0.5 * tol, depth + 1) + integrate(f, m, b, 0.5 * tol, depth + 1);
   }
 
   /// The z values where a slice's area is not smooth: a box edge or corner, or a cut
@@ -201,7 +213,7 @@ double sphere_box_volume(const Vec3d& centre, double r, const AxisBox& box, std:
   const double tol = kRelativeTolerance * 4.0 / 3.0 * kPi * r * r * r;
   double v = 0.0;
   for (std::size_t k = 0; k + 1 < z.size(); ++k)
-    if (z[k + 1] > z[k]) v += s.integrate(z[k], z[k + 1], tol * (z[k + 1] - z[k]) / (zb - za));
+    if (z[k + 1] > z[k]) v += s.segment(z[k], z[k + 1], tol * (z[k + 1] - z[k]) / (zb - za));
   return v;
 }
 

@@ -7,8 +7,9 @@
 // the box is the sum over members of sphere ∩ half-spaces ∩ box. That volume is
 // integrated along z: each slice is a disk cut by a convex polygon (the box's rectangle
 // clipped by the half-spaces), whose area is exact (a sum of circle-triangle areas).
-// The z integral is adaptive Gauss-Kronrod (7/15) to a relative error of 1e-10 of the
-// sphere's volume; its error is tested against the spherical cap and Monte Carlo.
+// The z integral is adaptive Gauss-Kronrod (7/15), split at the slices where the area
+// is not smooth, to |Kronrod - Gauss| below 1e-7 of the sphere's volume (the actual
+// error is far smaller: the tests hold it to 1e-9 against spherical caps).
 #pragma once
 
 #include <span>

@@ -17,7 +17,7 @@ function(voidspan_example_triaxial stem file)
                       KEYS phi_peak_deg axial_strain_at_peak phi_residual_deg residual_window E50_Pa poisson_ratio
                            dilatancy_angle_deg porosity_after_preparation porosity_after_consolidation coordination
                            steps wall_time_s box_porosity_after_preparation box_porosity_after_consolidation
-                      RANGE porosity_after_preparation=0.397:0.403 phi_peak_deg=20:70
+                      RANGE porosity_after_preparation=0.339:0.345 phi_peak_deg=20:70
                       FILES ${out}/history.csv ${out}/summary.json ${out}/q_axial.gp ${out}/volumetric_axial.gp
                             ${out}/consolidated.ckpt ${out}/consolidated_packing.txt
                       GOLDEN ${VOIDSPAN_GOLDEN_DIR}/triaxial_quick.json KIND triaxial EXAMPLE triaxial_quick

@@ -21,8 +21,8 @@ constexpr double kPorosityTolerance = 0.003;
 
 const MicroParameters kParams{1e6, 0.5, 0.5};
 /// The whole box's porosity exceeds the inner volume's by at least this on a 300-cluster
-/// sample (measured: see TheInnerVolumeLeavesOutTheLooseWallLayer's output).
-constexpr double kWallLayerExcess = 0.01;
+/// sample (measured 0.057: inner 0.3295, box 0.3867 at inset 1).
+constexpr double kWallLayerExcess = 0.03;
 
 TriaxialProtocol small_protocol() {
   TriaxialProtocol p;
