@@ -73,6 +73,10 @@ TEST(TriaxialDem, ATinyTriaxialGivesAHistoryAndFiniteMeasures) {
 TEST(TriaxialDem, RedfReachesATargetPorosityAndRejectsOneOutOfReach) {
   TriaxialProtocol p = small_protocol();
   p.preparation.mode = TriaxialPreparationSpec::Mode::redf;
+  // The search itself, on the whole box: the inner volume of 300 clusters holds ~100,
+  // and near mu_g = 0.2 its n(mu_g) scatters by +-0.008, beyond the tolerance (the
+  // inner-volume REDF is the golden triaxial_quick's, at the denser 0.342).
+  p.porosity_inset_D = 0.0;
   p.preparation.target_porosity = 0.40;
   p.shear.max_axial_strain = 0.002;
   const TriaxialResult r = run_triaxial(p, kParams, 7);
