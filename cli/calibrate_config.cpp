@@ -93,6 +93,9 @@ CalibrateConfig read_calibrate_config(const Json& doc, const std::string& source
   read_config_head(doc, top, "calibration", source);
   cfg.triaxial.base_dir = config_dir(source);
   read_triaxial_protocol(top, cfg.triaxial);
+  if (!cfg.triaxial.protocol.sample.packing_path.empty())
+    errors.add("/sample/packing", "a calibration needs an independent packing per seed (noise, CRN, fresh seeds); "
+                                  "a packing file is one sample: give the cloud (particle, count, seed)");
   read_triaxial_material(top.object("material", false), cfg.triaxial);
   read_parameters(top.object("parameters", false), cfg);
   read_targets(top.object("targets", true), cfg);

@@ -56,6 +56,8 @@ voidspan_cli_test(triaxial_bad_packing_seeds EXIT 2 ARGS triaxial ${VOIDSPAN_TRI
 # Calibration configs: a bad one exits 2 naming the field.
 voidspan_cli_test(calibrate_bad_target EXIT 2 ARGS calibrate ${VOIDSPAN_TRIAXIAL_CASES}/calibrate_bad_target.json
                   ERR "/targets/phi_peak_degs.*did you mean.*phi_peak_deg")
+voidspan_cli_test(calibrate_bad_packing EXIT 2 ARGS calibrate ${VOIDSPAN_TRIAXIAL_CASES}/calibrate_packing.json
+                  ERR "/sample/packing: a calibration needs an independent packing per seed")
 
 # One consolidated sample sheared again with another mu from the quick run's checkpoint
 # (docs/triaxial.md "Shearing one sample again"): no preparation, a lower phi_peak.
