@@ -103,18 +103,9 @@ Json pull_out_scene(double dt_s, const Json& fibres = Json::array({{{"count", 1}
         {"lower_friction_angle_deg", kDelta},
         {"E_ni_N_per_m3", kEni},
         {"E_ti_N_per_m3", E_ti}}}};
-  return Json{{"kind", "scene"},
-              {"materials", Json::array({{{"name", "m"},
-                                          {"density_kg_per_m3", 2000},
-                                          {"normal_stiffness_N_per_m", 1e5},
-                                          {"tangential_stiffness_N_per_m", 5e4},
-                                          {"friction_coefficient", 0.5}}})},
-              {"sources", Json::array({{{"kind", "list"}, {"mobility", "fixed"}, {"items", items}}})},
-              {"sheets", Json::array({sheet})},
-              {"gravity_m_per_s2", {0, 0, 0}},
-              {"time_step", dt_s > 0.0 ? Json{{"dt_s", dt_s}} : Json{{"safety_factor", kSafety}}},
-              {"damping", {{"local_alpha", kAlpha}}},
-              {"run", {{"steps", 1}}}};
+  Json j = sheet_scene(sheet, dt_s > 0.0 ? Json{{"dt_s", dt_s}} : Json{{"safety_factor", kSafety}}, kAlpha, 1);
+  j["sources"] = Json::array({{{"kind", "list"}, {"mobility", "fixed"}, {"items", items}}});
+  return j;
 }
 
 /// Pull force per width: the reactions of the pulled nodes, f_int - f (they do not accelerate).

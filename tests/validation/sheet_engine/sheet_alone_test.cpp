@@ -24,17 +24,7 @@ Json strip_scene(std::int64_t steps) {
       {"supports", Json::array({{{"nodes", "all"}, {"dofs", {"y"}}},
                                 {{"nodes", "edge"}, {"edge", "xmin"}},
                                 {{"nodes", "edge"}, {"edge", "xmax"}}})}};
-  return Json{{"kind", "scene"},
-              {"materials", Json::array({{{"name", "m"},
-                                          {"density_kg_per_m3", 2000},
-                                          {"normal_stiffness_N_per_m", 1e5},
-                                          {"tangential_stiffness_N_per_m", 5e4},
-                                          {"friction_coefficient", 0.5}}})},
-              {"sheets", Json::array({sheet})},
-              {"gravity_m_per_s2", {0, 0, 0}},
-              {"time_step", {{"safety_factor", kStripSafety}}},
-              {"damping", {{"local_alpha", kStripDamping}}},
-              {"run", {{"steps", steps}}}};
+  return sheet_scene(sheet, {{"safety_factor", kStripSafety}}, kStripDamping, steps);
 }
 
 TEST(SheetEngine, SheetWithoutParticlesGivesTheStripClosedForm) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -24,6 +25,22 @@ inline Json gap_scene(double time_s) {
   j["run"] = {{"time_s", time_s}};
   j["output"] = Json::object();
   return j;
+}
+
+/// A scene holding one sheet and no gravity, with the tests' one material "m" (for the
+/// particles a caller adds under "sources"), run for `steps`.
+inline Json sheet_scene(const Json& sheet, const Json& time_step, double local_alpha, std::int64_t steps) {
+  return Json{{"kind", "scene"},
+              {"materials", Json::array({{{"name", "m"},
+                                          {"density_kg_per_m3", 2000},
+                                          {"normal_stiffness_N_per_m", 1e5},
+                                          {"tangential_stiffness_N_per_m", 5e4},
+                                          {"friction_coefficient", 0.5}}})},
+              {"sheets", Json::array({sheet})},
+              {"gravity_m_per_s2", {0, 0, 0}},
+              {"time_step", time_step},
+              {"damping", {{"local_alpha", local_alpha}}},
+              {"run", {{"steps", steps}}}};
 }
 
 inline cli::SceneConfig read_scene(const Json& j, const std::string& name = "test_scene.json") {
