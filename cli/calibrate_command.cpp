@@ -149,11 +149,12 @@ int run_calibrate(const CalibrateOptions& o) {
 }  // namespace
 
 void add_calibrate_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("calibrate", "Fit DEM micro-parameters (k_n, k_t/k_n, mu) to triaxial targets");
   static CalibrateOptions o;
-  add_run_options(*cmd, o.config, o.out, o.json,
-                  {"JSON config of kind \"calibration\"", "output folder (evaluation store, summary, convergence plot)",
-                   "print the summary as JSON"});
+  auto* cmd = add_run_command(app, {"calibrate", "Fit DEM micro-parameters (k_n, k_t/k_n, mu) to triaxial targets",
+                                    {"JSON config of kind \"calibration\"",
+                                     "output folder (evaluation store, summary, convergence plot)",
+                                     "print the summary as JSON"}},
+                              o.config, o.out, o.json);
   cmd->add_flag("--resume", o.resume, "replay the store in --out and continue");
   cmd->callback([&action] { action = [] { return run_calibrate(o); }; });
 }

@@ -4,11 +4,13 @@
 
 namespace voidspan::cli {
 
-void add_run_options(CLI::App& cmd, std::string& config, std::string& out, bool& json, const RunOptionHelp& help,
-                     const std::string& positional) {
-  cmd.add_option(positional, config, help.config)->required();
-  cmd.add_option("--out", out, help.out)->type_name("DIR");
-  cmd.add_flag("--json", json, help.json);
+CLI::App* add_run_command(CLI::App& app, const RunCommandText& text, std::string& config, std::string& out,
+                          bool& json) {
+  CLI::App* cmd = app.add_subcommand(text.name, text.description);
+  cmd->add_option(text.positional, config, text.help.config)->required();
+  cmd->add_option("--out", out, text.help.out)->type_name("DIR");
+  cmd->add_flag("--json", json, text.help.json);
+  return cmd;
 }
 
 void add_threads_option(CLI::App& cmd, int& threads, const std::string& help) {

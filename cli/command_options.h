@@ -13,9 +13,16 @@ struct RunOptionHelp {
   std::string config, out, json;
 };
 
-/// The config file (positional, required; named `positional`), --out DIR and --json.
-void add_run_options(CLI::App& cmd, std::string& config, std::string& out, bool& json, const RunOptionHelp& help,
-                     const std::string& positional = "CONFIG");
+/// A run command's name, description and the help of its shared options.
+struct RunCommandText {
+  std::string name, description;
+  RunOptionHelp help;
+  std::string positional = "CONFIG";
+};
+
+/// Adds the subcommand with the config file (positional, required), --out DIR and --json.
+CLI::App* add_run_command(CLI::App& app, const RunCommandText& text, std::string& config, std::string& out,
+                          bool& json);
 
 /// --threads N, checked against the engine's bound (dem::kMaxThreads).
 void add_threads_option(CLI::App& cmd, int& threads, const std::string& help);

@@ -214,11 +214,12 @@ Exit codes: 0 success, 1 runtime failure (e.g. a stage criterion not met), 2 inv
 }  // namespace
 
 void add_compare_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("compare", "Analytical design and FEM-DEM model of one case, side by side");
   static CompareOptions o;
-  add_run_options(*cmd, o.config, o.out, o.json,
-                  {"JSON compare config", "output directory (default ./<config stem>_out)",
-                   "print one JSON object {analytical, numerical, differences}"});
+  auto* cmd = add_run_command(app, {"compare", "Analytical design and FEM-DEM model of one case, side by side",
+                                    {"JSON compare config",
+                                     "output directory (default ./<config stem>_out)",
+                                     "print one JSON object {analytical, numerical, differences}"}},
+                              o.config, o.out, o.json);
   add_threads_option(*cmd, o.threads, "threads of the FEM-DEM run (overrides numerical.threads)");
   cmd->footer(kCompareHelp);
   cmd->callback([&action] { action = [] { return run_compare(o); }; });

@@ -180,11 +180,12 @@ Examples:
 }  // namespace
 
 void add_design_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("design", "Run an analytical design (one method or all) from a JSON config");
   static DesignOptions o;
-  add_run_options(*cmd, o.config, o.out, o.json,
-                  {"JSON design config", "Write result.json, resolved_config.json, report.md, profiles and plots to DIR",
-                   "Print the full result as one JSON object instead of the summary table"});
+  auto* cmd = add_run_command(app, {"design", "Run an analytical design (one method or all) from a JSON config",
+                                    {"JSON design config",
+                                     "Write result.json, resolved_config.json, report.md, profiles and plots to DIR",
+                                     "Print the full result as one JSON object instead of the summary table"}},
+                              o.config, o.out, o.json);
   cmd->add_option("--sweep", o.sweeps,
                   "Design chart over a dotted config path, repeatable (grid of all combinations), "
                   "e.g. cavity.width_m=1:5:50; needs --out")

@@ -229,12 +229,12 @@ int simulate(const SimulateOptions& opt) {
 }  // namespace
 
 void add_simulate_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("simulate", "Run a DEM scene (kind \"scene\"); writes outputs and a run summary");
   static SimulateOptions opt;
-  add_run_options(*cmd, opt.scene, opt.out, opt.json,
-                  {"JSON scene file", "output directory (default: the scene's output.directory, else ./<scene>_out)",
-                   "print one JSON summary object on stdout at the end"},
-                  "SCENE");
+  auto* cmd = add_run_command(app, {"simulate", "Run a DEM scene (kind \"scene\"); writes outputs and a run summary",
+                                    {"JSON scene file",
+                                     "output directory (default: the scene's output.directory, else ./<scene>_out)",
+                                     "print one JSON summary object on stdout at the end"}, "SCENE"},
+                              opt.scene, opt.out, opt.json);
   add_threads_option(*cmd, opt.threads, "threads (overrides the scene's \"threads\")");
   cmd->add_option("--steps", opt.steps, "run exactly N steps (overrides the scene's \"run\")")->check(CLI::NonNegativeNumber);
   cmd->callback([&action] { action = [] { return simulate(opt); }; });

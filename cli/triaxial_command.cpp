@@ -118,11 +118,12 @@ int run_triaxial_command(const TriaxialOptions& o) {
 }  // namespace
 
 void add_triaxial_command(CLI::App& app, Action& action) {
-  auto* cmd = app.add_subcommand("triaxial", "DEM drained triaxial test: REDF preparation, consolidation, shear");
   static TriaxialOptions o;
-  add_run_options(*cmd, o.config, o.out, o.json,
-                  {"JSON config of kind \"triaxial\"", "output folder (history.csv, summary.json, plots, checkpoint)",
-                   "print the summary as JSON"});
+  auto* cmd = add_run_command(app, {"triaxial", "DEM drained triaxial test: REDF preparation, consolidation, shear",
+                                    {"JSON config of kind \"triaxial\"",
+                                     "output folder (history.csv, summary.json, plots, checkpoint)",
+                                     "print the summary as JSON"}},
+                              o.config, o.out, o.json);
   add_threads_option(*cmd, o.threads, "threads (shared by the seeds)");
   cmd->add_option("--seeds", o.seeds, "independent packings: mean, std and values of each output")->check(CLI::Range(1, 1000));
   cmd->callback([&action] { action = [] { return run_triaxial_command(o); }; });
