@@ -158,8 +158,8 @@ TimeStepLimits particle_time_step_limit(const SimulationState& s, double safety)
   return L;
 }
 
-double default_time_step(const SimulationState& s, double safety) {
-  const double t = particle_time_step_limit(s, safety).particles_s;
+double default_time_step(const SimulationState& s, const TimeStepLimits& limits) {
+  const double t = limits.particles_s;
   if (!std::isfinite(t)) {
     // No body limits the step (every sphere is fixed and there is no cluster, or there
     // is no particle), so none can be derived. A made-up one would still set how far

@@ -23,9 +23,10 @@ namespace voidspan::dem {
 struct SimulationState;
 
 TimeStepEstimate estimate_critical_time_step(const SimulationState& s);
-/// The default step and the body that sets it (TimeStepLimits' particle fields, times
-/// `safety`); throws when no body can move and dt_s is not given.
+/// The particles' step and the body that sets it (TimeStepLimits' particle fields, times
+/// `safety`; particles_s is +inf when no body can move).
 TimeStepLimits particle_time_step_limit(const SimulationState& s, double safety);
-double default_time_step(const SimulationState& s, double safety);
+/// The default step from those limits; throws when no body can move and dt_s is not given.
+double default_time_step(const SimulationState& s, const TimeStepLimits& limits);
 
 }  // namespace voidspan::dem

@@ -337,13 +337,13 @@ void choose_time_step(SimulationState& s) {
   const double safety = s.def.time_step.safety_factor;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const bool particles = s.p.size() > 0;
-  // With sheets, fixed particles alone leave the sheets' limits to set the step (a
-  // pull-out between fixed spheres); without sheets default_time_step asks for dt_s.
-  bool movable = s.clusters.size() > 0;
-  for (std::size_t i = 0; i < s.p.size() && !movable; ++i) movable = s.p.inv_mass[i] > 0.0;
-  double dt = particles && (movable || !s.sheets) ? default_time_step(s, safety) : kInf;
   s.dt_limits = particles ? particle_time_step_limit(s, safety) : TimeStepLimits{};
   s.dt_limits.safety = safety;
+  // With sheets, fixed particles alone (no finite particle limit) leave the sheets' limits
+  // to set the step (a pull-out between fixed spheres); without sheets default_time_step
+  // asks for dt_s.
+  const bool movable = std::isfinite(s.dt_limits.particles_s);
+  double dt = particles && (movable || !s.sheets) ? default_time_step(s, s.dt_limits) : kInf;
   if (particles) s.dt_estimate = estimate_critical_time_step(s);
   else s.dt_estimate.critical_s = kInf;
   if (s.sheets) {
