@@ -272,7 +272,63 @@ Prepared prepare_to_target(const TriaxialProtocol& p, const MicroParameters& m, 
   throw RunFailure(o.str());
 }
 
+/// The sample before consolidation: restored from a checkpoint, read from a packing
+/// file, or prepared (REDF to the target or one compaction).
+Prepared make_prepared(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed,
+                       const std::string& from_checkpoint, std::vector<std::string>& notes, double& growth_friction) {
+  try {
+    if (!from_checkpoint.empty()) {
+      Prepared prep{dem::build_simulation(triaxial_scene(p, m, seed))};
+      dem::read_checkpoint(prep.sim, from_checkpoint);
+      prep.porosity = sample_porosity(prep.sim, p);
+      prep.box_porosity = measure_sample(prep.sim, p.sample.density_kg_per_m3, p.sigma3_Pa).porosity;
+      notes.push_back("restored the consolidated sample from " + from_checkpoint);
+      return prep;
+    }
+    if (!p.sample.packing_path.empty()) {
+      Prepared prep = load_packing(p, m);
+      notes.push_back("packing " + p.sample.packing_path + " as it is: " + std::to_string(dem::clusters(prep.sim).size()) +
+                      " clusters, porosity " + std::to_string(prep.porosity) + " (whole box " +
+                      std::to_string(prep.box_porosity) + ")");
+      return prep;
+    }
+    if (p.preparation.mode == TriaxialPreparationSpec::Mode::redf) return prepare_to_target(p, m, seed, notes, growth_friction);
+    growth_friction = p.preparation.compaction_friction;
+    Prepared prep = prepare(p, m, seed, growth_friction);
+    notes.push_back(format_trial(growth_friction, prep));
+    return prep;
+  } catch (const dem::SceneError& e) {
+    throw CalibInputError("sample", e.what());
+  }
+}
+
+/// A prepared sample's state in a simulation built with `m`: the step follows k_n.
+Prepared restore_prepared(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed,
+                          const PreparedSample& ps) {
+  Prepared prep{dem::build_simulation(triaxial_scene(p, m, seed)), ps.porosity, ps.box_porosity};
+  dem::restore_snapshot(prep.sim, ps.snapshot);
+  if (!p.dt_s && m.k_n != ps.prepared_with.k_n) {
+    try {
+      dem::set_time_step(prep.sim, dem::time_step_s(prep.sim) * std::sqrt(ps.prepared_with.k_n / m.k_n));
+    } catch (const dem::SceneError& e) {
+      throw CalibInputError("dt_s", e.what());
+    }
+  }
+  return prep;
+}
+
 }  // namespace
+
+PreparedSample prepare_sample(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed) {
+  validate_protocol(p);
+  PreparedSample out;
+  out.prepared_with = m;
+  Prepared prep = make_prepared(p, m, seed, "", out.notes, out.growth_friction);
+  dem::state_snapshot(prep.sim, out.snapshot);
+  out.porosity = prep.porosity;
+  out.box_porosity = prep.box_porosity;
+  return out;
+}
 
 void validate_protocol(const TriaxialProtocol& p) {
   const auto& s = p.sample;
@@ -288,6 +344,8 @@ void validate_protocol(const TriaxialProtocol& p) {
     throw CalibInputError("measures.porosity_inset_D", "must be >= 0 (largest member diameters; 0 = the whole box)");
   if (!(r.initial_size_factor > 0 && r.initial_size_factor <= 1))
     throw CalibInputError("preparation.initial_size_factor", "must be in (0, 1]");
+  if (!(p.time_step_safety > 0 && p.time_step_safety <= 1))
+    throw CalibInputError("time_step.safety_factor", "must be in (0, 1] (a share of the stable limit)");
   if (!(p.shear.max_axial_strain > 0 && p.shear.max_axial_strain < 0.5))
     throw CalibInputError("shear.max_axial_strain", "must be in (0, 0.5)");
   if (p.sample.packing_path.empty()) check_inertial_number(p, mean_diameter(s));
@@ -343,39 +401,27 @@ dem::SceneDef triaxial_scene(const TriaxialProtocol& p, const MicroParameters& m
   d.walls = {box};
   d.gravity_m_per_s2 = {0, 0, 0};
   d.damping.local_alpha = p.local_damping;
+  d.time_step.safety_factor = p.time_step_safety;
   d.output.energy_ledger = false;  // not reported; saves time per step
   d.threads = p.threads;
   return d;
 }
 
 TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed,
-                            const std::string& from_checkpoint) {
+                            const std::string& from_checkpoint, const PreparedSample* prepared) {
   validate_protocol(p);
   const auto t0 = std::chrono::steady_clock::now();
   TriaxialResult res;
   const double rho = p.sample.density_kg_per_m3;
   Prepared prep;
-  try {
-    if (!from_checkpoint.empty()) {
-      prep.sim = dem::build_simulation(triaxial_scene(p, m, seed));
-      dem::read_checkpoint(prep.sim, from_checkpoint);
-      prep.porosity = sample_porosity(prep.sim, p);
-      prep.box_porosity = measure_sample(prep.sim, rho, p.sigma3_Pa).porosity;
-      res.notes.push_back("restored the consolidated sample from " + from_checkpoint);
-    } else if (!p.sample.packing_path.empty()) {
-      prep = load_packing(p, m);
-      res.notes.push_back("packing " + p.sample.packing_path + " as it is: " + std::to_string(dem::clusters(prep.sim).size()) +
-                          " clusters, porosity " + std::to_string(prep.porosity) + " (whole box " +
-                          std::to_string(prep.box_porosity) + ")");
-    } else if (p.preparation.mode == TriaxialPreparationSpec::Mode::redf) {
-      prep = prepare_to_target(p, m, seed, res.notes, res.growth_friction);
-    } else {
-      res.growth_friction = p.preparation.compaction_friction;
-      prep = prepare(p, m, seed, res.growth_friction);
-      res.notes.push_back(format_trial(res.growth_friction, prep));
-    }
-  } catch (const dem::SceneError& e) {
-    throw CalibInputError("sample", e.what());
+  if (prepared) {
+    prep = restore_prepared(p, m, seed, *prepared);
+    res.notes = prepared->notes;
+    res.notes.push_back("the preparation above was made once for this seed (k_n " + std::to_string(prepared->prepared_with.k_n) +
+                        " N/m) and restored");
+    res.growth_friction = prepared->growth_friction;
+  } else {
+    prep = make_prepared(p, m, seed, from_checkpoint, res.notes, res.growth_friction);
   }
   Simulation& sim = prep.sim;
   res.porosity_after_preparation = prep.porosity;
@@ -405,6 +451,7 @@ TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m,
   dem::set_wall_velocity(sim, kZmin, {0, 0, 0.5 * rate * h0});
   dem::set_wall_velocity(sim, kZmax, {0, 0, -0.5 * rate * h0});
   const double dt = dem::time_step_s(sim);
+  res.time_step_s = dt;
   PeakPassedMonitor monitor;
   double next_output = 0.0;
   for (;;) {
@@ -466,11 +513,53 @@ void write_packing(const Simulation& sim, const std::string& path) {
   if (!out) throw RunFailure("triaxial: cannot write the packing " + path);
 }
 
+DemTriaxialRunner::DemTriaxialRunner(TriaxialProtocol p, const MicroParameters& reference)
+    : DemTriaxialRunner(std::move(p)) {
+  reference_ = reference;
+}
+
+std::size_t DemTriaxialRunner::preparations() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return preparations_;
+}
+
+std::shared_ptr<const PreparedSample> DemTriaxialRunner::prepared(std::uint64_t seed) const {
+  std::promise<std::shared_ptr<const PreparedSample>> promise;
+  std::shared_future<std::shared_ptr<const PreparedSample>> future;
+  bool owner = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = cache_.find(seed);
+    if (it != cache_.end()) {
+      future = it->second;
+    } else {
+      future = promise.get_future().share();
+      cache_.emplace(seed, future);
+      ++preparations_;
+      owner = true;
+    }
+  }
+  // The first caller of a seed prepares it; the others wait for its result (or error).
+  if (owner) {
+    try {
+      TriaxialProtocol p = protocol_;
+      p.checkpoint_path.clear();
+      p.packing_out_path.clear();
+      promise.set_value(std::make_shared<const PreparedSample>(prepare_sample(p, *reference_, seed)));
+    } catch (...) {
+      promise.set_exception(std::current_exception());
+    }
+  }
+  return future.get();
+}
+
 TriaxialHistory DemTriaxialRunner::run(const MicroParameters& params, std::uint64_t seed) const {
   TriaxialProtocol p = protocol_;
   p.checkpoint_path.clear();  // concurrent runs must not share a file
   p.packing_out_path.clear();
-  return run_triaxial(p, params, seed).history;
+  if (!reference_) return run_triaxial(p, params, seed).history;
+  const std::shared_ptr<const PreparedSample> prep = prepared(seed);
+  return run_triaxial(p, params, seed, "", prep.get()).history;
 }
 
 }  // namespace voidspan::calib

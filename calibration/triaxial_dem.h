@@ -7,6 +7,10 @@
 
 #include <array>
 #include <cstdint>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,7 +63,8 @@ struct TriaxialProtocol {
   TriaxialShearSpec shear;
   double local_damping = 0.7;          ///< Cundall alpha: PFC's quasi-static default; a frictionless
                                        ///< REDF packing does not come to rest at 0.3
-  std::optional<double> dt_s;          ///< absent: the engine's estimate (safety 0.2)
+  std::optional<double> dt_s;          ///< absent: the engine's estimate times time_step_safety
+  double time_step_safety = 0.2;       ///< share of the stable limit when dt_s is absent (engine default)
   double servo_gain = 0.5;
   /// The porosity (REDF target, history, summary) is measured in the box inset from the
   /// six faces by this many largest member diameters: the loose layer along the walls
@@ -101,6 +106,7 @@ struct TriaxialResult {
   double box_porosity_after_consolidation = 0;
   double coordination_after_consolidation = 0;
   double strain_rate_per_s = 0;
+  double time_step_s = 0;               ///< dt of the shear
   std::int64_t steps = 0;
   double wall_time_s = 0;
   std::vector<std::string> notes;       ///< REDF trials etc., for the report
@@ -129,11 +135,24 @@ void write_packing(const dem::Simulation& sim, const std::string& path);
 /// The scene of the loose cloud for `seed` (the six box faces servo at sigma3).
 dem::SceneDef triaxial_scene(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed);
 
-/// Prepares (or restores `from_checkpoint`: same protocol sample and seed), consolidates
-/// and shears. Throws CalibInputError for protocol errors (naming the field, e.g.
+/// A sample after its preparation (REDF or compaction), before consolidation, in memory:
+/// one packing sheared with several micro-parameter sets (the calibrator's
+/// reuse_preparation). Prepared with `prepared_with`; a run with another k_n scales the
+/// step by sqrt(k_n ratio) (the stable limit goes as sqrt(m / k_n)).
+struct PreparedSample {
+  std::string snapshot;             ///< dem::state_snapshot payload
+  MicroParameters prepared_with;
+  double porosity = 0, box_porosity = 0, growth_friction = 0;
+  std::vector<std::string> notes;   ///< the REDF trials
+};
+PreparedSample prepare_sample(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed);
+
+/// Prepares (or restores `from_checkpoint`: same protocol sample and seed; or starts from
+/// `prepared`, made by prepare_sample for this protocol and seed), consolidates and
+/// shears. Throws CalibInputError for protocol errors (naming the field, e.g.
 /// "preparation.target_porosity"), RunFailure for a run that failed.
 TriaxialResult run_triaxial(const TriaxialProtocol& p, const MicroParameters& m, std::uint64_t seed,
-                            const std::string& from_checkpoint = "");
+                            const std::string& from_checkpoint = "", const PreparedSample* prepared = nullptr);
 
 /// Checks the protocol; throws CalibInputError naming the field.
 void validate_protocol(const TriaxialProtocol& p);
@@ -141,11 +160,24 @@ void validate_protocol(const TriaxialProtocol& p);
 class DemTriaxialRunner : public TriaxialRunner {
  public:
   explicit DemTriaxialRunner(TriaxialProtocol p) : protocol_(std::move(p)) { validate_protocol(protocol_); }
+  /// Prepares each seed once with `reference` (k_n, k_t/k_n, and mu as the REDF bracket's
+  /// loose end) and consolidates and shears that packing at every theta, instead of a
+  /// fresh preparation per run (docs/calibration.md "Reusing the preparation").
+  DemTriaxialRunner(TriaxialProtocol p, const MicroParameters& reference);
   TriaxialHistory run(const MicroParameters& params, std::uint64_t seed) const override;
   const TriaxialProtocol& protocol() const { return protocol_; }
+  /// Preparations made so far (one per seed with a reference; one per run without).
+  std::size_t preparations() const;
 
  private:
+  std::shared_ptr<const PreparedSample> prepared(std::uint64_t seed) const;
+
   TriaxialProtocol protocol_;
+  std::optional<MicroParameters> reference_;
+  mutable std::mutex mutex_;
+  /// Per seed: the first caller prepares, concurrent callers of that seed wait.
+  mutable std::map<std::uint64_t, std::shared_future<std::shared_ptr<const PreparedSample>>> cache_;
+  mutable std::size_t preparations_ = 0;
 };
 
 }  // namespace voidspan::calib

@@ -77,7 +77,9 @@ PlotJob convergence_plot(const calib::CalibrationSummary& s) {
 
 int run_calibrate(const CalibrateOptions& o) {
   CalibrateConfig cfg = read_calibrate_config(load_json_file(o.config), o.config);
-  const calib::DemTriaxialRunner runner(cfg.triaxial.protocol);
+  const calib::DemTriaxialRunner runner = cfg.reuse_preparation
+                                             ? calib::DemTriaxialRunner(cfg.triaxial.protocol, cfg.triaxial.micro)
+                                             : calib::DemTriaxialRunner(cfg.triaxial.protocol);
   // Before any DEM step: the workers' samples side by side must fit (issue 15 finding 4).
   check_scene_memory(calib::triaxial_scene(cfg.triaxial.protocol, cfg.triaxial.micro, cfg.triaxial.seed), o.config,
                      cfg.workers);

@@ -81,6 +81,7 @@ void read_options(ObjectReader r, CalibrateConfig& c) {
   o.doe_points = r.integer32("doe_points", NumberRule::count(-1), -1);
   o.seed = static_cast<std::uint64_t>(r.integer("seed", NumberRule::count(0), 1));
   c.workers = r.integer32("workers", NumberRule::count(1), 1);
+  c.reuse_preparation = r.boolean("reuse_preparation", false);
   r.finish();
 }
 
@@ -105,6 +106,8 @@ CalibrateConfig read_calibrate_config(const Json& doc, const std::string& source
   // Everything that fixes a run besides theta and the seed: part of every store key.
   Json protocol = cfg.resolved;
   for (const char* k : {"parameters", "targets", "options", "title", "threads"}) protocol.erase(k);
+  // Another preparation gives other runs; absent when off, so earlier stores still match.
+  if (cfg.reuse_preparation) protocol["reuse_preparation"] = true;
   cfg.options.protocol = protocol.dump();
   return cfg;
 }

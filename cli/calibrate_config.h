@@ -18,6 +18,8 @@ struct CalibrateConfig {
   std::vector<calib::TargetDef> targets;
   calib::CalibratorOptions options;
   int workers = 1;  ///< local threads, one triaxial each
+  /// Prepare each seed once with the material's values and reshear it at every theta.
+  bool reuse_preparation = false;
   Json resolved;
 };
 

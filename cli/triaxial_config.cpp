@@ -146,6 +146,11 @@ void read_triaxial_protocol(ObjectReader& top, TriaxialConfig& cfg) {
   {
     ObjectReader t = top.object("time_step", false);
     cfg.protocol.dt_s = t.optional_number("dt_s", "s", NumberRule::positive());
+    // Only without dt_s, so that a resolved config (which writes the default) runs again.
+    if (!cfg.protocol.dt_s)
+      cfg.protocol.time_step_safety = t.number("safety_factor", "", NumberRule::left_open(0.0, 1.0), 0.2);
+    else if (t.given("safety_factor") && t.number("safety_factor", "", NumberRule::left_open(0.0, 1.0), 0.2) > 0)
+      t.errors().add(t.child_pointer("safety_factor"), "has no meaning with dt_s (the step is given); remove one of them");
     t.finish();
   }
   cfg.protocol.threads = top.integer32("threads", NumberRule{1, dem::kMaxThreads, false, false, true}, 1);

@@ -49,6 +49,7 @@ Json triaxial_summary(const calib::TriaxialResult& r, const calib::TriaxialAnaly
   s["coordination"] = r.coordination_after_consolidation;
   s["coordination_mechanical"] = r.rows.empty() ? Json(nullptr) : Json(r.rows.front().coordination_mechanical);
   s["strain_rate_per_s"] = r.strain_rate_per_s;
+  s["time_step_s"] = r.time_step_s;
   s["steps"] = r.steps;
   s["wall_time_s"] = r.wall_time_s;
   s["preparation_trials"] = r.notes;

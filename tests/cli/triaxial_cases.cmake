@@ -36,7 +36,10 @@ set(triaxial_bad_porosity_out_of_range "/preparation/target_porosity")
 set(triaxial_bad_porosity_unreachable "/preparation/target_porosity.*densest")
 set(triaxial_bad_inertial_number_dynamic "/shear/inertial_number.*allow_dynamic")
 set(triaxial_bad_unknown_key "/shear/max_axial_strian.*did you mean.*max_axial_strain")
-foreach(name sigma3_zero porosity_out_of_range porosity_unreachable inertial_number_dynamic unknown_key)
+set(triaxial_bad_time_step_both "/time_step/safety_factor.*dt_s")
+set(triaxial_bad_time_step_safety_above_one "/time_step/safety_factor")
+foreach(name sigma3_zero porosity_out_of_range porosity_unreachable inertial_number_dynamic unknown_key
+        time_step_both time_step_safety_above_one)
   voidspan_cli_test(triaxial_bad_${name} EXIT 2 ARGS triaxial ${VOIDSPAN_TRIAXIAL_CASES}/${name}.json
                     ERR "${triaxial_bad_${name}}")
 endforeach()

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <thread>
 
 #include "calibration/errors.h"
 #include "calibration/triaxial_dem.h"
@@ -89,6 +90,60 @@ TEST(TriaxialDem, RedfReachesATargetPorosityAndRejectsOneOutOfReach) {
   } catch (const CalibInputError& e) {
     EXPECT_EQ(e.field(), "preparation.target_porosity") << e.what();
   }
+}
+
+TEST(TriaxialDem, TheTimeStepSafetyFactorScalesTheShearStep) {
+  // time_step.safety_factor: the share of the stable limit (bench_triaxial_sweep.sh
+  // varies it). The limit depends on masses and k_n only, so the step is proportional.
+  TriaxialProtocol p = small_protocol();
+  p.sample.count = 60;
+  p.shear.max_axial_strain = 1e-3;
+  const TriaxialResult a = run_triaxial(p, kParams, 3);
+  p.time_step_safety = 0.1;
+  const TriaxialResult b = run_triaxial(p, kParams, 3);
+  EXPECT_NEAR(b.time_step_s / a.time_step_s, 0.5, 1e-12);
+  p.time_step_safety = 1.5;
+  EXPECT_THROW(run_triaxial(p, kParams, 3), CalibInputError);
+}
+
+TEST(TriaxialDem, APreparedSampleReshearsBitwiseAndScalesTheStepWithKn) {
+  // The calibrator's reuse_preparation: a sample prepared once and restored gives the
+  // run of a fresh preparation bit for bit at the same parameters; at 4 k_n the step is
+  // half (the limit goes as sqrt(m / k_n)) and the preparation is the same.
+  TriaxialProtocol p = small_protocol();
+  p.sample.count = 60;
+  p.shear.max_axial_strain = 1e-3;
+  const TriaxialResult fresh = run_triaxial(p, kParams, 3);
+  const PreparedSample ps = prepare_sample(p, kParams, 3);
+  const TriaxialResult again = run_triaxial(p, kParams, 3, "", &ps);
+  ASSERT_EQ(again.rows.size(), fresh.rows.size());
+  for (std::size_t i = 0; i < fresh.rows.size(); ++i) {
+    EXPECT_EQ(again.rows[i].step, fresh.rows[i].step);
+    EXPECT_EQ(again.rows[i].q_Pa, fresh.rows[i].q_Pa) << "row " << i;
+    EXPECT_EQ(again.rows[i].eps_v, fresh.rows[i].eps_v) << "row " << i;
+  }
+  const MicroParameters stiffer{4.0 * kParams.k_n, kParams.kt_over_kn, 0.3};
+  const TriaxialResult s = run_triaxial(p, stiffer, 3, "", &ps);
+  EXPECT_NEAR(s.time_step_s / fresh.time_step_s, 0.5, 1e-12);
+  EXPECT_EQ(s.porosity_after_preparation, fresh.porosity_after_preparation);
+}
+
+TEST(TriaxialDem, TheRunnerPreparesEachSeedOnceWhenReusing) {
+  TriaxialProtocol p = small_protocol();
+  p.sample.count = 40;
+  p.shear.max_axial_strain = 5e-4;
+  const DemTriaxialRunner runner(p, kParams);
+  const MicroParameters other{kParams.k_n, 0.3, 0.2};
+  // Two threads ask for seed 5 at once: one prepares, the other waits for it.
+  TriaxialHistory h1, h2;
+  std::thread t([&] { h1 = runner.run(kParams, 5); });
+  h2 = runner.run(other, 5);
+  t.join();
+  EXPECT_EQ(runner.preparations(), 1u);
+  EXPECT_FALSE(h1.eps_a.empty());
+  EXPECT_FALSE(h2.eps_a.empty());
+  (void)runner.run(other, 6);
+  EXPECT_EQ(runner.preparations(), 2u);
 }
 
 TEST(TriaxialDem, InnerPorosityOfACloudMatchesMonteCarlo) {
