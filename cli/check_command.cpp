@@ -51,7 +51,10 @@ void add_check_command(CLI::App& app, Action& action) {
         const std::string scene_path = (fs::path(path).parent_path() / "scene.json").string();
         SceneConfig scfg = read_scene_config(cfg.scene_doc, scene_path);
         const dem::Simulation sim = build_scene(scfg.def, scene_path);
-        std::cerr << "voidspan check: " << time_step_text(sim) << '\n';
+        // The count a gradation derives (physics.md decision 1) sets the run's cost.
+        std::cerr << "voidspan check: " << cfg.c.cluster_count << " fill clusters of D "
+                  << cfg.c.diameter_min_m << "-" << cfg.c.diameter_max_m << " m, "
+                  << dem::particles(sim).size() << " spheres in all; " << time_step_text(sim) << '\n';
       }
       return kExitOk;
     };

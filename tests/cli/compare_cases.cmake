@@ -76,3 +76,8 @@ voidspan_cli_test(compare_prepared_embankment_reused EXIT 0 CLEAN ${r}
                   ERR "warning: the fill reached porosity 0.[0-9]+ as deposited, not the 0.342 asked at /fill/porosity"
                   FILE_REGEX "${r}/report.md=Porosity.*time step [0-9.e-]+ s, limited by particles.*preparation: reused from")
 set_tests_properties(compare_prepared_embankment_reused PROPERTIES DEPENDS golden_${stem})
+
+# The paper's case with the faithful gradation (physics.md decision 1) is a benchmark
+# (hours on 2 cores): check derives its cluster count from the gradation and the step.
+voidspan_cli_test(compare_check_paper_faithful EXIT 0 ARGS check ${PROJECT_SOURCE_DIR}/bench/paper_sinkhole_faithful_compare.json
+                  ERR "62059 fill clusters of D 0.02-0.04 m.*time step 1.18[0-9]*e-05 s")
