@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "dem_fem/core/simulation_state.h"
 #include "dem_fem/scene/simulation.h"
 #include "scene_config.h"
 #include "thrown_error.h"
@@ -69,6 +70,8 @@ std::vector<double> final_state(const Simulation& sim) {
 
 struct Runs {
   std::vector<double> straight, restarted;
+  double inner_skin_straight = 0, inner_skin_restarted = 0;  ///< of the active pair sublist
+  std::int64_t epochs_straight = 0, epochs_restarted = 0;    ///< its epochs at the end
   std::vector<StageSummary> stages;
   fs::path dir;
 };
@@ -80,6 +83,8 @@ Runs straight_and_restarted(int threads) {
   Simulation sim = build_simulation(scene_of(j, threads));
   r.stages = run_stages_into(sim, scene_of(j, threads), r.dir);
   r.straight = final_state(sim);
+  r.inner_skin_straight = sim.state().neighbors.inner_skin;
+  r.epochs_straight = sim.state().neighbors.epochs;
   SceneDef again = scene_of(j, threads);
   again.restart_from = (r.dir / "stage_fill.checkpoint").string();
   again.start_stage = "trapdoor";
@@ -87,6 +92,8 @@ Runs straight_and_restarted(int threads) {
   const auto rest = run_stages_into(resumed, again, r.dir / "resumed");
   EXPECT_EQ(rest.size(), 1u);
   r.restarted = final_state(resumed);
+  r.inner_skin_restarted = resumed.state().neighbors.inner_skin;
+  r.epochs_restarted = resumed.state().neighbors.epochs;
   return r;
 }
 
@@ -98,6 +105,12 @@ TEST(StagedRun, ARestartAtTheSecondStageIsBitwiseTheStraightRun) {
   EXPECT_EQ(one.straight, one.restarted);
   EXPECT_EQ(two.straight, two.restarted);
   EXPECT_EQ(one.straight, two.straight) << "1 and 2 threads";
+  // The restart keeps the active pair sublist: its epochs bound the Verlet rebuilds, so
+  // without it a longer run rebuilds at other steps (the prepared compare rerun was
+  // 5e-6 to 2e-4 off the straight run, docs/compare.md).
+  EXPECT_GT(one.inner_skin_straight, 0.0);
+  EXPECT_EQ(one.inner_skin_restarted, one.inner_skin_straight);
+  EXPECT_EQ(one.epochs_restarted, one.epochs_straight);
 }
 
 TEST(StagedRun, APreparedEmbankmentTakesOtherParametersButNotAnotherMeshOrParticleSet) {
