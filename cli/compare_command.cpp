@@ -81,6 +81,9 @@ int run_compare(const CompareOptions& o) {
   fs::create_directories(out);
   write_file_atomic(fs::path(out) / "design_input.json", dump(cfg.design_doc));
   write_file_atomic(fs::path(out) / "scene.json", dump(cfg.scene_doc));
+  // Before the run too: a later run reusing this one's prepared embankment checks its
+  // fields against it (compare_prepared.h), even when this run's collapse fails.
+  write_file_atomic(fs::path(out) / "resolved_config.json", dump(cfg.resolved));
 
   std::vector<an::DesignResult> results;
   for (const auto& in : dcfg.runs) {
@@ -145,6 +148,12 @@ int run_compare(const CompareOptions& o) {
   Json numerical = numerical_json(c, profile, run, x);
   numerical["time_step"] = time_step_json(sim);
   if (!c.prepared_from.empty()) numerical["prepared_from"] = c.prepared_from;
+  numerical["cavity"] = {{"left_edge_m", c.cavity_left_m},
+                         {"width_m", c.cavity_width_m},
+                         {"given_left_edge_m", c.given_cavity_left_m},
+                         {"given_width_m", c.given_cavity_width_m},
+                         {"subsoil_layout", c.subsoil_per_segment ? "per_segment" : "uniform"},
+                         {"subsoil_spacing_m", c.subsoil_spacing_m}};
   if (!strain_json.is_null()) numerical["delaunay_strain"] = strain_json;
   Json given = primary;  // C_e is an input of the design, measured in the model
   given["expansion_coefficient"] = c.expansion_coefficient;

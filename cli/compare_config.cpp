@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "commands.h"
+#include "compare_prepared.h"
 #include "design_config.h"
 #include "scene_config.h"
 #include "version.h"
@@ -207,6 +208,21 @@ void check_inside(ConfigErrors& e, const std::string& ptr, const std::string& wh
   }
 }
 
+/// Subsoil spheres along x over [lo, hi]: `count` of them at `spacing` >= D, sphere j
+/// centred in its cell [lo + j spacing, lo + (j + 1) spacing] (count 0: shorter than D).
+struct Columns {
+  double lo = 0, spacing = 0;
+  long long count = 0;
+};
+
+Columns columns_over(double lo, double hi, double D) {
+  Columns k;
+  k.lo = lo;
+  k.count = static_cast<long long>(std::floor((hi - lo) / D));
+  if (k.count > 0) k.spacing = (hi - lo) / static_cast<double>(k.count);
+  return k;
+}
+
 }  // namespace
 
 double cluster_volume_m3(double d) { return 2.25 * std::numbers::pi * std::pow(0.5 * d, 3); }
@@ -317,6 +333,7 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   c.subsoil_thickness_m = sub.number("thickness_m", "m", NumberRule::positive());
   c.subsoil_diameter_m = sub.number("sphere_diameter_m", "m", NumberRule::positive());
   const double subsoil_density = sub.number("density_kg_per_m3", "kg/m3", NumberRule::positive(), 2650.0);
+  c.subsoil_per_segment = sub.choice("layout", {"uniform", "per_segment"}, "uniform") == "per_segment";
   sub.finish();
 
   // --- analytical: the design config's own option blocks -----------------------------
@@ -407,6 +424,44 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
     errors.add("/subsoil/sphere_diameter_m", "must be at most half the box's width (" + format_number(c.width_m) + " m)");
   errors.throw_if_any(source);
 
+  // --- the subsoil lattice and the model's cavity -------------------------------------
+  // Uniform (default): one lattice over the box, clear of the frictional walls by `gap`,
+  // independent of the cavity, so one prepared embankment serves every cavity. The
+  // collapse removes the spheres whose centre lies over the cavity, so each strip edge
+  // moves to the nearest cell boundary (at most spacing / 2); both sides then use that
+  // cavity. Per segment: lattices that end on the cavity edges (exact, not reusable).
+  const double gap = 0.05 * D;  // subsoil spheres clear of the frictional walls
+  c.given_cavity_left_m = c.cavity_left_m;
+  c.given_cavity_width_m = c.cavity_width_m;
+  std::vector<std::pair<double, double>> segments;
+  if (c.subsoil_per_segment && !c.circular)
+    segments = {{0.0, c.cavity_left_m}, {c.cavity_left_m, c.cavity_right_m()}, {c.cavity_right_m(), c.length_m}};
+  else segments = {{0.0, c.length_m}};
+  if (!c.subsoil_per_segment) {
+    const Columns k = columns_over(gap, c.length_m - gap, D);
+    c.subsoil_spacing_m = k.spacing;
+    if (!c.circular) {
+      const double n = static_cast<double>(k.count);
+      const double j0 = std::clamp(std::ceil((c.given_cavity_left_m - k.lo) / k.spacing - 0.5), 0.0, n);
+      const double j1 = std::clamp(std::floor((c.cavity_right_m() - k.lo) / k.spacing - 0.5), -1.0, n - 1);
+      if (j1 < j0) {
+        errors.add("/geometry/cavity/width_m", "the cavity [" + len(c.cavity_left_m) + ", " + len(c.cavity_right_m()) +
+                                                   "] m holds no centre of the subsoil lattice (spacing " +
+                                                   len(k.spacing) + " m): widen it or use smaller subsoil spheres");
+      } else {
+        c.cavity_left_m = k.lo + j0 * k.spacing;
+        c.cavity_width_m = (j1 + 1 - j0) * k.spacing;
+        if (c.cavity_left_m <= c.sheet_left_m || c.cavity_right_m() >= sheet_right)
+          errors.add("/geometry/cavity/left_edge_m",
+                     "the model's cavity [" + len(c.cavity_left_m) + ", " + len(c.cavity_right_m()) +
+                         "] m (the edges on the subsoil lattice's cells, spacing " + len(k.spacing) +
+                         " m) must lie on the sheet [" + len(c.sheet_left_m) + ", " + len(sheet_right) +
+                         "] m with an anchorage on each side");
+      }
+    }
+  }
+  errors.throw_if_any(source);
+
   // --- the particle model (decision 1) ----------------------------------------------
   const double fill_volume = c.length_m * c.width_m * c.fill_height_m;
   const double solid = (1 - c.porosity) * fill_volume;
@@ -464,14 +519,10 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
 
   // --- the staged scene -------------------------------------------------------------
   const double e = thickness;
-  const double gap = 0.05 * D;  // subsoil spheres clear of the frictional walls
-  // Subsoil columns per segment along x (strip: left anchorage, cavity, right anchorage),
-  // each filling its segment at a spacing s >= D (clear of the frictional walls by
-  // `gap`), so that the sheet is supported up to the walls and the cavity edges and no
-  // sphere centre lies on an edge. s^2 is the tributary area of each sphere.
-  std::vector<std::pair<double, double>> segments;
-  if (c.circular) segments = {{0.0, c.length_m}};
-  else segments = {{0.0, c.cavity_left_m}, {c.cavity_left_m, c.cavity_right_m()}, {c.cavity_right_m(), c.length_m}};
+  // Subsoil columns per segment along x (above), each filling its segment at a spacing
+  // s >= D (clear of the frictional walls by `gap`), so that the sheet is supported up to
+  // the walls (and, per segment, the cavity edges) and no sphere centre lies on a cavity
+  // edge. s^2 is the tributary area of each sphere.
   const double z_sub = -(0.5 * D + 0.5 * e + 1e-7 * D);
   Json& sc = cfg.scene_doc;
   sc["kind"] = "scene";
@@ -488,10 +539,10 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   const double dz = 0.01 * c.diameter_min_m;
   sc["sources"] = Json::array();
   for (const auto& [a, b] : segments) {
-    const double lo = a + (a <= 0 ? gap : 0.0), hi = b - (b >= c.length_m ? gap : 0.0);
-    const auto nx = static_cast<long long>(std::floor((hi - lo) / D));
-    if (nx < 1) continue;  // shorter than one sphere: the sheet spans it
-    const double spacing = (hi - lo) / static_cast<double>(nx);
+    const Columns k = columns_over(a + (a <= 0 ? gap : 0.0), b - (b >= c.length_m ? gap : 0.0), D);
+    if (k.count < 1) continue;  // shorter than one sphere: the sheet spans it
+    const long long nx = k.count;
+    const double lo = k.lo, spacing = k.spacing;
     const long long ny = std::max<long long>(1, static_cast<long long>(std::floor((c.width_m - 2 * gap) / spacing)));
     const double y0 = 0.5 * (c.width_m - static_cast<double>(ny - 1) * spacing);
     sc["sources"].push_back({{"kind", "lattice"}, {"material", "subsoil"}, {"mobility", "vertical_only"},
@@ -554,6 +605,9 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
     sc["start_stage"] = "collapse";
   }
   sc["output"] = {{"directory", "simulation"}, {"vtu_every_steps", vtu_every}, {"csv_every_steps", csv_every}};
+
+  check_prepared_embankment(cfg, errors);
+  errors.throw_if_any(source);
 
   if (validate_scene) {
     try {

@@ -25,8 +25,14 @@ struct CompareCase {
   std::string title;
   double length_m = 0, width_m = 0;     ///< the box
   bool circular = false;
+  /// The model's cavity, used by both sides: a strip's edges on the subsoil lattice's
+  /// cell boundaries (the given edges rounded to the nearest one, docs/compare.md "The
+  /// subsoil and the cavity"); a circle as given.
   double cavity_width_m = 0;            ///< strip width or circle diameter
   double cavity_left_m = 0;             ///< x of the cavity's left edge
+  double given_cavity_width_m = 0, given_cavity_left_m = 0;  ///< as in the config
+  bool subsoil_per_segment = false;     ///< subsoil.layout "per_segment" (edges exact, not reusable)
+  double subsoil_spacing_m = 0;         ///< of the uniform lattice along x (0 per segment)
   double cavity_centre_y_m = 0;         ///< circular cavity: y of its centre
   double fill_height_m = 0;             ///< H as designed
   double unit_weight_N_per_m3 = 0;      ///< gamma = (1 - n) rho_s g

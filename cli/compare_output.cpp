@@ -215,6 +215,20 @@ std::string compare_report_md(const CompareConfig& cfg, const std::string& sourc
   o << "\n## Why they differ (the assumptions)\n\n";
   if (const std::string w = porosity_warning(c, nval("porosity"), c.deposition_friction); !w.empty())
     o << "- **Porosity**: " << w << ".\n";
+  o << "- **Cavity edges**: ";
+  if (c.circular || c.subsoil_per_segment) {
+    o << (c.circular ? "the subsoil spheres whose centre lies in the circle are removed (its edge rounded to the lattice's "
+                       "cells, at most half a spacing); both sides use the given diameter.\n"
+                     : "the subsoil lattices end on the given edges (layout per_segment): both sides use the given cavity.\n");
+  } else {
+    o << "the subsoil lattice is uniform (spacing " << sig(c.subsoil_spacing_m)
+      << " m, independent of the cavity, so a prepared embankment serves other cavities); the collapse removes the "
+         "spheres whose centre lies over the given cavity [" << sig(c.given_cavity_left_m) << ", "
+      << sig(c.given_cavity_left_m + c.given_cavity_width_m) << "] m, so the model's cavity is [" << sig(c.cavity_left_m)
+      << ", " << sig(c.cavity_right_m()) << "] m (each edge on the nearest cell boundary, at most half a spacing off): "
+      << "width " << sig(c.cavity_width_m) << " m against " << sig(c.given_cavity_width_m)
+      << " m given. The design input uses the model's cavity, so both sides compute the same case.\n";
+  }
   o
     << "- **No friction over the cavity in the analytical method** (physics.md decision 8): the Briançon-Villard "
        "method loads the sheet over the cavity with the Terzaghi q and no shear; the model has the particles' "
