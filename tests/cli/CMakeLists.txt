@@ -24,11 +24,14 @@ endif()
 # voidspan_cli_test(NAME EXIT code ARGS a b ... [CLEAN dir] [ERR re ...] [OUT re ...]
 #                   [KEYS k ...] [EQUAL path=v ...] [RANGE path=lo:hi ...] [FILES f ...]
 #                   [ABSENT f ...] [FILE_REGEX f=re ...] [ENV VAR=v ...]
-#                   [GOLDEN file KIND kind EXAMPLE stem] [LABEL label] [MAX_SECONDS s])
+#                   [GOLDEN file KIND kind EXAMPLE stem] [SAME_AS file KIND kind SAME_AS_SKIP k ...]
+#                   [LABEL label] [MAX_SECONDS s])
+# SAME_AS: the --json output equals another run's (its GOLDEN_ACTUAL file,
+# golden_out/<test>.json) on every leaf but the kind's skipped keys and SAME_AS_SKIP.
 # Lists are passed to the driver joined with "|", so no value may contain "|" or ";".
 function(voidspan_cli_test name)
-  cmake_parse_arguments(T "" "EXIT;CLEAN;GOLDEN;KIND;EXAMPLE;LABEL;MAX_SECONDS" "ARGS;ERR;OUT;KEYS;EQUAL;RANGE;FILES;ABSENT;FILE_REGEX;ENV"
-                        ${ARGN})
+  cmake_parse_arguments(T "" "EXIT;CLEAN;GOLDEN;KIND;EXAMPLE;LABEL;MAX_SECONDS;SAME_AS"
+                        "ARGS;ERR;OUT;KEYS;EQUAL;RANGE;FILES;ABSENT;FILE_REGEX;ENV;SAME_AS_SKIP" ${ARGN})
   set(defs -DEXE=${VOIDSPAN_EXE} -DEXPECT_EXIT=${T_EXIT})
   if(T_CLEAN)
     list(APPEND defs -DCLEAN_DIR=${T_CLEAN})
@@ -36,6 +39,10 @@ function(voidspan_cli_test name)
   if(T_GOLDEN)
     list(APPEND defs -DGOLDEN=${T_GOLDEN} -DGOLDEN_KIND=${T_KIND} -DGOLDEN_EXAMPLE=${T_EXAMPLE}
          -DGOLDEN_TOOL=$<TARGET_FILE:voidspan_golden> -DGOLDEN_ACTUAL=${CMAKE_CURRENT_BINARY_DIR}/golden_out/${name}.json)
+  endif()
+  if(T_SAME_AS)
+    list(APPEND defs -DSAME_AS=${T_SAME_AS} -DGOLDEN_KIND=${T_KIND} -DGOLDEN_TOOL=$<TARGET_FILE:voidspan_golden>
+         -DGOLDEN_ACTUAL=${CMAKE_CURRENT_BINARY_DIR}/golden_out/${name}.json)
   endif()
   if(T_MAX_SECONDS)
     list(APPEND defs -DMAX_SECONDS=${T_MAX_SECONDS})
@@ -45,7 +52,7 @@ function(voidspan_cli_test name)
   endif()
   foreach(pair "ARGS;T_ARGS" "EXPECT_ERR;T_ERR" "EXPECT_OUT;T_OUT" "JSON_KEYS;T_KEYS" "JSON_EQUAL;T_EQUAL"
                "JSON_RANGE;T_RANGE" "EXPECT_FILES;T_FILES" "ABSENT_FILES;T_ABSENT" "FILE_REGEX;T_FILE_REGEX"
-               "RUN_ENV;T_ENV")
+               "RUN_ENV;T_ENV" "SAME_AS_SKIP;T_SAME_AS_SKIP")
     list(GET pair 0 var)
     list(GET pair 1 src)
     if(${src})

@@ -48,31 +48,69 @@ voidspan_cli_test(compare_fail_collapse_not_at_rest EXIT 1 CLEAN ${o} ARGS compa
                   ERR "stage \"collapse\": its criterion was not met within max_steps = 200"
                   FILES ${o}/design_input.json ${o}/scene.json ${o}/simulation/last_good.checkpoint)
 
-# A prepared embankment reused (numerical.prepared_from, issue 13 §4): the collapse rerun
-# from the golden run's stage_equilibrium.checkpoint skips the preparation and gives that
-# run's numbers: the golden values (tests/regression/golden/trapdoor_small_compare.json)
-# within 0.1 %. Measured: 5e-6 to 2e-4 apart, not bit for bit (docs/compare.md, "A
-# prepared embankment"); the porosity, taken at the collapse's start, is the same. Update
-# the bounds with the golden file. The fill deposited looser than asked is reported
-# (issue 13 §5).
+# A prepared embankment reused (numerical.prepared_from, issue 13 §4; docs/compare.md "A
+# prepared embankment"). The collapse rerun from the golden run's
+# stage_equilibrium.checkpoint skips the preparation and gives that run's result bit for
+# bit: every number of result.json equal (SAME_AS, tolerance 0), only the wall times,
+# the stage list and prepared_from differ. The fill deposited looser than asked is
+# reported (issue 13 §5).
 set(stem trapdoor_small_compare)
 set(o ${VOIDSPAN_COMPARE_OUT}/golden_${stem})
-set(r ${VOIDSPAN_COMPARE_OUT}/prepared_${stem})
-file(READ ${PROJECT_SOURCE_DIR}/data/examples/${stem}.json doc)
-string(JSON doc SET "${doc}" numerical prepared_from "\"${o}/simulation/stage_equilibrium.checkpoint\"")
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json "${doc}")
+set(prepared_skip stages prepared_from)
+# voidspan_compare_variant(name json [cavity left width] [porosity p]): data/examples/<stem>.json with
+# numerical.prepared_from set to the golden run's checkpoint (or not, "straight") and the
+# cavity or the porosity replaced, written to the build tree as <name>.json.
+function(voidspan_compare_variant name prepared)
+  cmake_parse_arguments(V "" "LEFT;WIDTH;POROSITY" "" ${ARGN})
+  file(READ ${PROJECT_SOURCE_DIR}/data/examples/${stem}.json doc)
+  if(prepared)
+    string(JSON doc SET "${doc}" numerical prepared_from "\"${o}/simulation/stage_equilibrium.checkpoint\"")
+  endif()
+  if(V_LEFT)
+    string(JSON doc SET "${doc}" geometry cavity left_edge_m ${V_LEFT})
+    string(JSON doc SET "${doc}" geometry cavity width_m ${V_WIDTH})
+  endif()
+  if(V_POROSITY)
+    string(JSON doc SET "${doc}" fill porosity ${V_POROSITY})
+  endif()
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.json "${doc}")
+endfunction()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/${stem}.json)
-voidspan_cli_test(compare_prepared_embankment_reused EXIT 0 CLEAN ${r}
+
+voidspan_compare_variant(prepared_${stem} TRUE)
+set(r ${VOIDSPAN_COMPARE_OUT}/prepared_${stem})
+voidspan_cli_test(compare_prepared_embankment_bitwise EXIT 0 CLEAN ${r}
                   ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json --out ${r} --json
-                  RANGE numerical/sag_m=0.029581:0.02964022 numerical/strain_max=0.005749695:0.005761206
-                        numerical/T_max_kN_per_m=0.6051595:0.606371
-                        numerical/edge_displacement_left_m=0.001864728:0.001868461
-                        numerical/surface_settlement_m=0.02272443:0.02276992
-                        numerical/expansion_coefficient=1.023127:1.025175
-                        numerical/porosity=0.4527063:0.4527064 numerical/preparation_wall_time_s=0:0
-                        numerical/sheet_mass_scaling=44.3:44.31
-                  EQUAL numerical/stages/0/name=collapse numerical/time_step/limited_by=particles
+                  SAME_AS ${o}/result.json KIND compare SAME_AS_SKIP ${prepared_skip}
+                  EQUAL numerical/stages/0/name=collapse RANGE numerical/preparation_wall_time_s=0:0
                   KEYS numerical/prepared_from
                   ERR "warning: the fill reached porosity 0.[0-9]+ as deposited, not the 0.342 asked at /fill/porosity"
-                  FILE_REGEX "${r}/report.md=Porosity.*time step [0-9.e-]+ s, limited by particles.*preparation: reused from")
-set_tests_properties(compare_prepared_embankment_reused PROPERTIES DEPENDS golden_${stem})
+                  FILE_REGEX "${r}/report.md=Porosity.*Cavity edges.*time step [0-9.e-]+ s, limited by particles.*preparation: reused from")
+set_tests_properties(compare_prepared_embankment_bitwise PROPERTIES DEPENDS golden_${stem})
+
+# The same embankment under another cavity (0.4 m from x = 0.4 m instead of 0.3 m from
+# 0.35 m): the subsoil lattice does not depend on the cavity, so the preparation of a
+# straight run of that case is the golden run's, and the prepared rerun equals that
+# straight run bit for bit (tolerance 0: the same preparation, a bitwise restart). The
+# wider cavity sags more than the golden case's 28.4 mm (the RANGE: above 32 mm).
+voidspan_compare_variant(other_cavity_${stem} FALSE LEFT 0.4 WIDTH 0.4)
+voidspan_compare_variant(prepared_other_cavity_${stem} TRUE LEFT 0.4 WIDTH 0.4)
+set(so ${VOIDSPAN_COMPARE_OUT}/other_cavity_${stem})
+set(sp ${VOIDSPAN_COMPARE_OUT}/prepared_other_cavity_${stem})
+voidspan_cli_test(compare_other_cavity_straight EXIT 0 CLEAN ${so}
+                  ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/other_cavity_${stem}.json --out ${so} --json
+                  KEYS numerical/sag_m FILES ${so}/result.json)
+voidspan_cli_test(compare_prepared_embankment_other_cavity EXIT 0 CLEAN ${sp}
+                  ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/prepared_other_cavity_${stem}.json --out ${sp} --json
+                  SAME_AS ${so}/result.json KIND compare SAME_AS_SKIP ${prepared_skip}
+                  RANGE numerical/sag_m=0.032:1 numerical/cavity/width_m=0.4:0.43
+                  EQUAL numerical/stages/0/name=collapse)
+set_tests_properties(compare_prepared_embankment_other_cavity PROPERTIES
+                     DEPENDS "golden_${stem};compare_other_cavity_straight")
+
+# What a prepared embankment fixes may not change: another porosity is another fill.
+voidspan_compare_variant(prepared_other_fill_${stem} TRUE POROSITY 0.36)
+voidspan_cli_test(compare_prepared_embankment_other_fill EXIT 2
+                  ARGS check ${CMAKE_CURRENT_BINARY_DIR}/prepared_other_fill_${stem}.json
+                  ERR "/fill/porosity: differs from the prepared embankment's \\(0.342 in [^ ]*resolved_config.json, 0.36 here\\)")
+set_tests_properties(compare_prepared_embankment_other_fill PROPERTIES DEPENDS golden_${stem})

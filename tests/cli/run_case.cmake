@@ -17,6 +17,9 @@
 #                  compared with it by GOLDEN_TOOL (voidspan_golden) for GOLDEN_KIND and
 #                  GOLDEN_EXAMPLE; with the environment variable VOIDSPAN_REGENERATE_GOLDEN=1
 #                  the golden file is rewritten from this run instead
+#   SAME_AS        another run's output (one JSON object): stdout must equal it on every
+#                  leaf (GOLDEN_TOOL --same-as, GOLDEN_KIND's skipped keys and the keys of
+#                  SAME_AS_SKIP, separated by "|", left out); stdout is written to GOLDEN_ACTUAL
 #   MAX_SECONDS    the run (process start to end) must take less than this wall time
 cmake_minimum_required(VERSION 3.20)
 foreach(v EXE EXPECT_EXIT)
@@ -157,5 +160,21 @@ if(DEFINED GOLDEN)
   message("${gout}${gerr}")
   if(NOT grc EQUAL 0)
     message(FATAL_ERROR "${GOLDEN_EXAMPLE}: the output differs from its golden file (above)\ncommand: ${EXE} ${args}")
+  endif()
+endif()
+if(DEFINED SAME_AS)
+  file(WRITE "${GOLDEN_ACTUAL}" "${out}")
+  set(skips)
+  if(DEFINED SAME_AS_SKIP)
+    string(REPLACE "|" ";" _skip "${SAME_AS_SKIP}")
+    foreach(k ${_skip})
+      list(APPEND skips --skip ${k})
+    endforeach()
+  endif()
+  execute_process(COMMAND "${GOLDEN_TOOL}" --same-as "${SAME_AS}" --actual "${GOLDEN_ACTUAL}" --kind "${GOLDEN_KIND}" ${skips}
+                  RESULT_VARIABLE grc OUTPUT_VARIABLE gout ERROR_VARIABLE gerr)
+  message("${gout}${gerr}")
+  if(NOT grc EQUAL 0)
+    message(FATAL_ERROR "the output differs from ${SAME_AS} (above)\ncommand: ${EXE} ${args}")
   endif()
 endif()

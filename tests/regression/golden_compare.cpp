@@ -3,6 +3,11 @@
 // tests/cli/run_case.cmake for the golden_<example> tests (tests/cli/examples.cmake).
 //
 //   voidspan_golden --golden FILE --actual FILE --kind design|scene|compare --example NAME [--regenerate]
+//   voidspan_golden --same-as FILE --actual FILE --kind KIND [--skip KEY ...]
+//
+// --same-as: the output against another run's output (e.g. a restarted run against the
+// straight one), every compared leaf exactly equal, the kind's skipped keys and the
+// --skip keys left out on both sides.
 //
 // A golden file holds named tolerance classes, each with its reason, and one entry per
 // quantity (a JSON pointer into the output) with its value and its class. A quantity
@@ -155,8 +160,38 @@ std::string file_text(const Json& golden) {
   return text + "\n  }\n}\n";
 }
 
+/// Every leaf of `actual` equal to the same leaf of `reference` and none missing on
+/// either side: 0, else 1 with what differs on stderr.
+int same_as(const Json& reference, const Json& actual, const KindRules& rules, const std::string& reference_path) {
+  Json want = Json::object(), got = Json::object();
+  leaves(reference, "", rules, want);
+  leaves(actual, "", rules, got);
+  int failed = 0;
+  for (auto it = want.begin(); it != want.end(); ++it) {
+    if (!got.contains(it.key())) {
+      std::cerr << it.key() << ": " << show(*it) << " in the reference, absent here\n";
+      ++failed;
+    } else if (got[it.key()] != *it) {
+      std::cerr << it.key() << ": " << show(*it) << " in the reference, " << show(got[it.key()]) << " here\n";
+      ++failed;
+    }
+  }
+  for (auto it = got.begin(); it != got.end(); ++it)
+    if (!want.contains(it.key())) {
+      std::cerr << it.key() << ": " << show(*it) << " here, absent in the reference\n";
+      ++failed;
+    }
+  if (failed) {
+    std::cerr << failed << " quantities differ from " << reference_path << '\n';
+    return 1;
+  }
+  std::cout << want.size() << " quantities equal those of " << reference_path << '\n';
+  return 0;
+}
+
 int run(int argc, char** argv) {
-  std::string golden_path, actual_path, kind, example;
+  std::string golden_path, actual_path, kind, example, same_as_path;
+  std::vector<std::string> skip;
   bool regenerate = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -169,10 +204,16 @@ int run(int argc, char** argv) {
     else if (a == "--kind") kind = next();
     else if (a == "--example") example = next();
     else if (a == "--regenerate") regenerate = true;
+    else if (a == "--same-as") same_as_path = next();
+    else if (a == "--skip") skip.push_back(next());
     else throw std::runtime_error("unknown argument " + a);
   }
-  const KindRules rules = rules_for(kind);
+  KindRules rules = rules_for(kind);
   if (rules.float_class.empty()) throw std::runtime_error("no golden rules for kind \"" + kind + "\"");
+  if (!same_as_path.empty()) {
+    rules.skipped_keys.insert(skip.begin(), skip.end());
+    return same_as(read_json(same_as_path), read_json(actual_path), rules, same_as_path);
+  }
   const std::string again = "VOIDSPAN_REGENERATE_GOLDEN=1 ctest --test-dir build -R '^golden_" + example + "$'";
 
   Json now = Json::object();

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "compare_config.h"
@@ -27,7 +29,9 @@ std::string errors_of(const Json& doc) {
 }
 
 TEST(CompareConfig, DesignInputIsThePaperDesignExampleWhereTheyDescribeTheSameCase) {
-  const CompareConfig cfg = derive(example("paper_sinkhole_compare.json"));
+  Json doc = example("paper_sinkhole_compare.json");
+  doc["subsoil"]["layout"] = "per_segment";  // the cavity's edges exact (the uniform lattice: below)
+  const CompareConfig cfg = derive(doc);
   Json derived = read_design_config(cfg.design_doc, "derived").resolved;
   Json paper = read_design_config(example("paper_sinkhole_design.json"), "paper").resolved;
   // The paper's analytical case anchors 3 m on the left; the model has 2 m (free end).
@@ -71,8 +75,10 @@ TEST(CompareConfig, GradationGivesTheCount) {
   EXPECT_FALSE(c.scaled_particles);
 }
 
-TEST(CompareConfig, SceneHasTheSubsoilUnderTheSheetAndTheCavityRegion) {
-  const CompareConfig cfg = derive(example("paper_sinkhole_compare.json"));
+TEST(CompareConfig, PerSegmentSubsoilEndsOnTheCavityEdges) {
+  Json doc = example("paper_sinkhole_compare.json");
+  doc["subsoil"]["layout"] = "per_segment";
+  const CompareConfig cfg = derive(doc);
   const Json& s = cfg.scene_doc;
   // Three lattices of 0.04 m spheres (left anchorage, cavity, right anchorage) and the fill.
   ASSERT_EQ(s["sources"].size(), 4u);
@@ -102,6 +108,51 @@ TEST(CompareConfig, SceneHasTheSubsoilUnderTheSheetAndTheCavityRegion) {
   EXPECT_EQ(s["sheets"][0]["supports"].size(), 2u);  // plane strain, right end fixed
   EXPECT_EQ(s["sheets"][0]["supports"][1]["edge"], "xmax");
   EXPECT_DOUBLE_EQ(s["sheets"][0]["fibres"][1]["strain_at_break"].get<double>(), 0.12);
+}
+
+TEST(CompareConfig, UniformSubsoilIsIndependentOfTheCavityWhoseEdgesGoToTheNearestCellBoundary) {
+  const Json base = example("paper_sinkhole_compare.json");
+  const CompareConfig cfg = derive(base);
+  const CompareCase& c = cfg.c;
+  const Json& s = cfg.scene_doc;
+  ASSERT_EQ(s["sources"].size(), 2u);  // one lattice over the box, and the fill
+  const Json& sub = s["sources"][0];
+  const double D = 0.04, gap = 0.05 * D, sp = sub["spacing_m"].get<double>();
+  const long long nx = sub["counts"][0].get<long long>();
+  EXPECT_EQ(nx, 249);  // floor((10 - 2 gap) / D)
+  EXPECT_NEAR(sp * static_cast<double>(nx), 10.0 - 2 * gap, 1e-12);  // the cells tile the box less the gaps
+  EXPECT_NEAR(sub["origin_m"][0].get<double>(), gap + 0.5 * sp, 1e-12);
+  EXPECT_DOUBLE_EQ(c.subsoil_spacing_m, sp);
+  // Each edge on the cell boundary nearest to it: at most half a spacing off.
+  for (const auto& [model, given] : {std::pair{c.cavity_left_m, 2.0}, std::pair{c.cavity_right_m(), 4.0}}) {
+    EXPECT_LE(std::abs(model - given), 0.5 * sp + 1e-12) << given;
+    const double cells = (model - gap) / sp;
+    EXPECT_NEAR(cells, std::round(cells), 1e-9) << given;
+  }
+  EXPECT_NEAR(c.cavity_left_m, gap + 50 * sp, 1e-12);   // 2.0092 m: (2 - gap) / sp = 49.77
+  EXPECT_NEAR(c.cavity_right_m(), gap + 100 * sp, 1e-12);  // 4.0165 m: 99.59
+  EXPECT_DOUBLE_EQ(c.given_cavity_left_m, 2.0);
+  EXPECT_DOUBLE_EQ(c.given_cavity_width_m, 2.0);
+  // The collapse removes the spheres of those cells; the design computes that cavity.
+  const Json& region = s["stages"][2]["actions"][0]["region"];
+  EXPECT_DOUBLE_EQ(region["min_m"][0].get<double>(), c.cavity_left_m);
+  EXPECT_DOUBLE_EQ(region["max_m"][0].get<double>(), c.cavity_right_m());
+  EXPECT_DOUBLE_EQ(cfg.design_doc["cavity"]["width_m"].get<double>(), c.cavity_width_m);
+  EXPECT_DOUBLE_EQ(cfg.design_doc["anchorage"]["left_length_m"].get<double>(), c.cavity_left_m);
+  // Another cavity: the same particles, walls and mesh (what a prepared embankment holds).
+  Json other = base;
+  other["geometry"]["cavity"]["left_edge_m"] = 5.3;
+  other["geometry"]["cavity"]["width_m"] = 1.5;
+  const Json& t = derive(other).scene_doc;
+  EXPECT_EQ(t["sources"], s["sources"]);
+  EXPECT_EQ(t["walls"], s["walls"]);
+  EXPECT_EQ(t["sheets"][0]["mesh"], s["sheets"][0]["mesh"]);
+  EXPECT_NE(t["stages"][2]["actions"], s["stages"][2]["actions"]);
+  // A cavity narrower than half a cell holds no sphere centre.
+  other["geometry"]["cavity"]["width_m"] = 0.01;
+  EXPECT_NE(errors_of(other).find("/geometry/cavity/width_m: the cavity [5.3, 5.31] m holds no centre of the subsoil lattice"),
+            std::string::npos)
+      << errors_of(other);
 }
 
 TEST(CompareConfig, BadInputNamesTheField) {
@@ -145,16 +196,66 @@ TEST(CompareConfig, BadInputNamesTheField) {
   EXPECT_NE(errors_of(doc).find("/numerical/micro_parameters/source: is required"), std::string::npos) << errors_of(doc);
 }
 
+/// A compare run's output directory as a prepared embankment: its resolved config and
+/// derived scene, and a stand-in for its checkpoint (the reader checks only that it exists).
+std::string prepared_dir(const Json& doc, const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("voidspan_prepared_" + name);
+  std::filesystem::create_directories(dir / "simulation");
+  const CompareConfig cfg = derive(doc);
+  std::ofstream(dir / "resolved_config.json") << cfg.resolved.dump(2);
+  std::ofstream(dir / "scene.json") << cfg.scene_doc.dump(2);
+  std::ofstream(dir / "simulation" / "stage_equilibrium.checkpoint") << "stand-in";
+  return (dir / "simulation" / "stage_equilibrium.checkpoint").string();
+}
+
 TEST(CompareConfig, PreparedEmbankmentRestartsTheSceneAtTheCollapse) {
   Json doc = example("trapdoor_small_compare.json");
   EXPECT_FALSE(derive(doc).scene_doc.contains("restart_from"));
-  // Any existing file passes the reader (the scene's restart checks it is a checkpoint of this case).
-  doc["numerical"]["prepared_from"] = std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/trapdoor_small_compare.json";
+  doc["numerical"]["prepared_from"] = prepared_dir(doc, "same");
   const CompareConfig cfg = derive(doc);
   EXPECT_EQ(cfg.scene_doc["restart_from"], cfg.c.prepared_from);
   EXPECT_EQ(cfg.scene_doc["start_stage"], "collapse");
   doc["numerical"]["prepared_from"] = "no_such_prepared.checkpoint";
   EXPECT_NE(errors_of(doc).find("/numerical/prepared_from: file not found: \"no_such_prepared.checkpoint\""), std::string::npos)
+      << errors_of(doc);
+  // A file that is not in a compare run's output directory cannot be checked.
+  doc["numerical"]["prepared_from"] = std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/trapdoor_small_compare.json";
+  EXPECT_NE(errors_of(doc).find("/numerical/prepared_from: cannot check the prepared embankment"), std::string::npos)
+      << errors_of(doc);
+}
+
+TEST(CompareConfig, PreparedEmbankmentServesOtherCavitiesAndSheetsButNotAnotherFillOrMesh) {
+  const Json base = example("trapdoor_small_compare.json");
+  Json doc = base;
+  doc["numerical"]["prepared_from"] = prepared_dir(base, "uniform");
+  // What may change: the cavity (position, width, shape), the sheet's stiffness and
+  // interface, the micro-parameters, the anchorage, the collapse.
+  doc["geometry"]["cavity"] = {{"shape", "circular"}, {"width_m", 0.08}, {"centre_m", {0.6, 0.05}}};
+  doc["sheet"]["fibres"][1]["stiffness_kN_per_m"] = 200.0;
+  doc["interfaces"]["upper_friction_angle_deg"] = 20.0;
+  doc["numerical"]["micro_parameters"]["friction_coefficient"] = 0.6;
+  doc["anchorage"]["right_end"] = "free";
+  doc["numerical"]["collapse"]["local_alpha"] = 0.1;
+  EXPECT_EQ(errors_of(doc), "");
+  // What may not: each differing field is named with both values.
+  doc = base;
+  doc["numerical"]["prepared_from"] = prepared_dir(base, "uniform");
+  doc["fill"]["porosity"] = 0.36;
+  doc["numerical"]["sheet_element_size_m"] = 0.05;
+  doc["subsoil"]["sphere_diameter_m"] = 0.04;
+  doc["numerical"]["deposition"]["friction_coefficient"] = 0.2;
+  const std::string e = errors_of(doc);
+  for (const char* f : {"/fill/porosity: differs from the prepared embankment's (0.342 in ", "0.36 here)",
+                        "/numerical/sheet_element_size_m: differs", "/subsoil: differs", "/numerical/deposition: differs"})
+    EXPECT_NE(e.find(f), std::string::npos) << f << "\n" << e;
+  // Per segment, the lattice follows the cavity: another cavity is another particle set.
+  Json seg = base;
+  seg["subsoil"]["layout"] = "per_segment";
+  doc = seg;
+  doc["numerical"]["prepared_from"] = prepared_dir(seg, "per_segment");
+  EXPECT_EQ(errors_of(doc), "");
+  doc["geometry"]["cavity"]["left_edge_m"] = 0.4;
+  EXPECT_NE(errors_of(doc).find("/geometry/cavity: differs from the prepared embankment's"), std::string::npos)
       << errors_of(doc);
 }
 
