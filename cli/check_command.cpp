@@ -52,6 +52,11 @@ void add_check_command(CLI::App& app, Action& action) {
         SceneConfig scfg = read_scene_config(cfg.scene_doc, scene_path);
         const dem::Simulation sim = build_scene(scfg.def, scene_path);
         std::cerr << "voidspan check: " << time_step_text(sim) << '\n';
+        const CompareCase& c = cfg.c;
+        if (!c.circular && !c.subsoil_per_segment)  // the edges moved onto the subsoil's cells
+          std::cerr << "voidspan check: the model's cavity is [" << c.cavity_left_m << ", " << c.cavity_right_m()
+                    << "] m (given [" << c.given_cavity_left_m << ", " << c.given_cavity_left_m + c.given_cavity_width_m
+                    << "] m; subsoil cells of " << c.subsoil_spacing_m << " m); both sides use it\n";
       }
       return kExitOk;
     };

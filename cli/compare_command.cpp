@@ -212,7 +212,7 @@ The config (JSON, "kind": "compare"; docs/compare.md lists every key):
   fill {porosity, unit_weight_kN_per_m3 | grain_density_kg_per_m3, friction_angle_deg, expansion_coefficient}
   sheet {fibres[] {count|orientations_deg, stiffness_kN_per_m, in_design_stiffness}, thickness_m, ...}
   interfaces {upper/lower_friction_angle_deg, mobilisation_displacement_m, E_ti_N_per_m3}
-  anchorage {left_end, right_end: free|fixed}; subsoil {modulus_Pa, thickness_m, sphere_diameter_m}
+  anchorage {left_end, right_end: free|fixed}; subsoil {modulus_Pa, thickness_m, sphere_diameter_m, layout}
   analytical {method, arching, options, checks}     (the design config's keys)
   numerical {particles, micro_parameters, stages (deposition, equilibrium, collapse), ...}
 Outputs of --out DIR: design_input.json, scene.json (rerun alone with voidspan design /
