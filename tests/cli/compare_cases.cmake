@@ -114,3 +114,7 @@ voidspan_cli_test(compare_prepared_embankment_other_fill EXIT 2
                   ARGS check ${CMAKE_CURRENT_BINARY_DIR}/prepared_other_fill_${stem}.json
                   ERR "/fill/porosity: differs from the prepared embankment's \\(0.342 in [^ ]*resolved_config.json, 0.36 here\\)")
 set_tests_properties(compare_prepared_embankment_other_fill PROPERTIES DEPENDS golden_${stem})
+
+# `check` names the model's cavity: the given edges on the uniform subsoil's cells.
+voidspan_cli_test(compare_check_model_cavity EXIT 0 ARGS check ${PROJECT_SOURCE_DIR}/data/examples/paper_sinkhole_compare.json
+                  ERR "the model's cavity is \\[2.00923, 4.01646\\] m \\(given \\[2, 4\\] m; subsoil cells of 0.0401446 m\\)")
