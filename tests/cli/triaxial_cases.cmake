@@ -71,3 +71,17 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/triaxial_reshear.json "${quick_json}")
 voidspan_cli_test(triaxial_reshear EXIT 0 ARGS triaxial ${CMAKE_CURRENT_BINARY_DIR}/triaxial_reshear.json --json
                   OUT "restored the consolidated sample" RANGE phi_peak_deg=20:48)
 set_tests_properties(triaxial_reshear PROPERTIES DEPENDS golden_triaxial_quick)
+
+# The paper's calibration (paper_calibration.json: 70 triaxial runs, 36 min on the
+# loaded 2-core machine) replays from its bundled store in under a second to the same
+# result. A change of the calibrator's decisions asks for runs the store does not hold
+# and fails here (MAX_SECONDS) instead of passing on new numbers.
+set(replay ${VOIDSPAN_TRIAXIAL_OUT}/paper_calibration_replay)
+configure_file(${PROJECT_SOURCE_DIR}/data/calibration/paper_calibration_evaluations.jsonl
+               ${replay}/evaluations.jsonl COPYONLY)
+voidspan_cli_test(calibrate_paper_replay EXIT 0 MAX_SECONDS 30
+                  ARGS calibrate ${PROJECT_SOURCE_DIR}/data/examples/paper_calibration.json --out ${replay} --resume --json
+                  EQUAL status=met triaxial_runs=70 runs_executed=0 runs_replayed=70
+                  RANGE parameters/mu/value=0.3413720:0.3413721 parameters/kt_over_kn/value=0.1074640:0.1074641
+                        parameters/k_n/value=417030:417031 targets/phi_peak/mean=44.40994:44.40995
+                        targets/nu/mean=0.1810099:0.1810100)
