@@ -27,6 +27,10 @@ struct ParameterResult {
   double ci_low = 0.0;     ///< 95 % CI (physical), clipped to the bounds
   double ci_high = 0.0;
   double unit_half_width = 0.0;  ///< 1.96 sd in unit coordinates; +inf when not determined
+  /// 95 % CI with the other parameters held at theta* (physical, clipped): what the
+  /// targets say of this parameter alone; narrower than the joint CI when they correlate.
+  double ci_conditional_low = 0.0;
+  double ci_conditional_high = 0.0;
   bool active_bound = false;     ///< theta* on a bound: the bound, not the targets, decided it
   bool not_determined = false;   ///< the CI spans at least the whole box (tiny or degenerate sensitivity)
   bool ci_clipped = false;       ///< the unclipped CI extends past a bound

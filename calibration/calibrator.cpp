@@ -497,7 +497,7 @@ class Pipeline {
       r.unit = d.unit;
       r.fitted = !d.fixed;
       if (!r.fitted) {
-        r.value = r.ci_low = r.ci_high = *d.fixed;
+        r.value = r.ci_low = r.ci_high = r.ci_conditional_low = r.ci_conditional_high = *d.fixed;
         r.unit_value = kNaN;
         s_.parameters.push_back(r);
         continue;
@@ -510,6 +510,9 @@ class Pipeline {
       r.ci_clipped = u - r.unit_half_width < 0.0 || u + r.unit_half_width > 1.0;
       r.ci_low = space_.to_physical(p, std::max(0.0, u - r.unit_half_width));
       r.ci_high = space_.to_physical(p, std::min(1.0, u + r.unit_half_width));
+      const double hc = kZ95 * lr.unit_sd_conditional[j];
+      r.ci_conditional_low = space_.to_physical(p, std::max(0.0, u - hc));
+      r.ci_conditional_high = space_.to_physical(p, std::min(1.0, u + hc));
       r.active_bound = u <= bound_tol || u >= 1.0 - bound_tol;
       s_.parameters.push_back(r);
       ++j;

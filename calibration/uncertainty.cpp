@@ -24,6 +24,7 @@ LaplaceResult laplace_covariance(const std::vector<std::vector<double>>& jacobia
   const std::size_t n = t ? jacobian.front().size() : 0;
   LaplaceResult r;
   r.unit_sd.assign(n, kInf);
+  r.unit_sd_conditional.assign(n, kInf);
   r.correlation.assign(n, std::vector<double>(n, kNaN));
   r.condition = kInf;
 
@@ -39,6 +40,10 @@ LaplaceResult laplace_covariance(const std::vector<std::vector<double>>& jacobia
   for (std::size_t i = 0; i < t; ++i)
     for (std::size_t c = 0; c < cols.size(); ++c)
       m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(c)) = jacobian[i][cols[c]] / std::sqrt(variances[i]);
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    const double norm = m.col(static_cast<Eigen::Index>(c)).norm();
+    if (norm > 0.0) r.unit_sd_conditional[cols[c]] = 1.0 / norm;
+  }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullV);
   const Eigen::VectorXd s = svd.singularValues();  // min(t, cols) values, descending
   const Eigen::MatrixXd& v = svd.matrixV();

@@ -15,6 +15,9 @@ inline constexpr double kZ95 = 1.959963984540054;
 
 struct LaplaceResult {
   std::vector<double> unit_sd;                   ///< per fitted parameter; +inf when not determined
+  /// The others held at theta*: 1 / sqrt((J^T W J)_jj). Finite for a parameter the targets
+  /// see even when they cannot fix it jointly with the others (fewer targets than parameters).
+  std::vector<double> unit_sd_conditional;
   std::vector<std::vector<double>> correlation;  ///< NaN rows/columns for undetermined parameters
   double condition = 0.0;                        ///< cond(W^1/2 J), +inf when rank-deficient
 };

@@ -49,7 +49,9 @@ Json summary_json(const calib::CalibrationSummary& s) {
   j["objective"] = s.objective;
   Json params = Json::object();
   for (const auto& p : s.parameters)
-    params[p.name] = {{"value", p.value}, {"ci_low", p.ci_low}, {"ci_high", p.ci_high}, {"fitted", p.fitted},
+    params[p.name] = {{"value", p.value}, {"ci_low", p.ci_low}, {"ci_high", p.ci_high},
+                      {"ci_conditional_low", p.ci_conditional_low}, {"ci_conditional_high", p.ci_conditional_high},
+                      {"fitted", p.fitted},
                       {"active_bound", p.active_bound}, {"not_determined", p.not_determined}, {"unit", p.unit}};
   j["parameters"] = params;
   Json targets = Json::object();
@@ -139,7 +141,11 @@ int run_calibrate(const CalibrateOptions& o) {
     for (const auto& p : s.parameters)
       std::cout << "  " << p.name << " = " << format_number(p.value) << " [" << format_number(p.ci_low) << ", "
                 << format_number(p.ci_high) << "]" << (p.active_bound ? " (on a bound)" : "")
-                << (p.not_determined ? " (not determined by the targets)" : "") << '\n';
+                << (p.not_determined ? " (not determined by the targets; the others held: [" +
+                                           format_number(p.ci_conditional_low) + ", " +
+                                           format_number(p.ci_conditional_high) + "])"
+                                     : "")
+                << '\n';
     for (const auto& t : s.targets)
       std::cout << "  " << t.name << ": target " << format_number(report_value(t.name, t.target)) << ", fresh seeds "
                 << format_number(report_value(t.name, t.mean)) << " +- " << format_number(report_value(t.name, t.std))

@@ -90,6 +90,15 @@ TEST(Laplace, DegenerateDirectionsAreNotDetermined) {
   EXPECT_EQ(one.unit_sd[0], kInf);
   EXPECT_EQ(one.unit_sd[1], kInf);
   EXPECT_EQ(one.condition, kInf);
+  // Each alone, the other held: sd = sqrt(v) / |J_0j| = 0.1 (the target fixes either one).
+  EXPECT_NEAR(one.unit_sd_conditional[0], 0.1, kRoundoff);
+  EXPECT_NEAR(one.unit_sd_conditional[1], 0.1, kRoundoff);
+  // Two targets, three parameters, the third unseen: 1 / ||W^1/2 J_j|| per column.
+  const LaplaceResult three = laplace_covariance({{3.0, 4.0, 0.0}, {0.0, 1.0, 0.0}}, {1.0, 0.25});
+  EXPECT_NEAR(three.unit_sd_conditional[0], 1.0 / 3.0, kRoundoff);
+  EXPECT_NEAR(three.unit_sd_conditional[1], 1.0 / std::sqrt(16.0 + 4.0), kRoundoff);
+  EXPECT_EQ(three.unit_sd_conditional[2], kInf);
+  EXPECT_EQ(three.unit_sd[2], kInf);
   // A column that could not be measured leaves the others intact.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const LaplaceResult col = laplace_covariance({{2.0, nan}, {0.0, nan}}, {0.04, 0.01});
