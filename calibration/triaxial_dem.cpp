@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "calibration/bracket_search.h"
 #include "calibration/errors.h"
 #include "dem_fem/def/errors.h"
 #include "dem_fem/scene/simulation.h"
@@ -242,27 +243,18 @@ Prepared prepare_to_target(const TriaxialProtocol& p, const MicroParameters& m, 
       << " with growth friction mu = " << m.mu << "); lower it to at most " << pb.porosity + tol;
     throw CalibInputError("preparation.target_porosity", o.str());
   }
-  double fa = pa.porosity - target, fb = pb.porosity - target;
-  int side = 0;
-  for (int trial = 2; trial < p.preparation.max_trials; ++trial) {
-    double c = (a * fb - b * fa) / (fb - fa);
-    c = std::clamp(c, a + 0.02 * (b - a), b - 0.02 * (b - a));
+  Prepared found;
+  const auto trial = [&](double c) {
     Prepared pc = prepare(p, m, seed, c);
     notes.push_back(format_trial(c, pc));
     const double fc = pc.porosity - target;
-    if (std::abs(fc) <= tol) {
-      mu_used = c;
-      return pc;
-    }
-    if ((fc < 0) == (fa < 0)) {
-      a = c, fa = fc;
-      if (side == -1) fb *= 0.5;
-      side = -1;
-    } else {
-      b = c, fb = fc;
-      if (side == 1) fa *= 0.5;
-      side = 1;
-    }
+    if (std::abs(fc) <= tol) found = std::move(pc);
+    return fc;
+  };
+  if (const auto c = illinois_search(trial, a, pa.porosity - target, b, pb.porosity - target, tol,
+                                     p.preparation.max_trials - 2)) {
+    mu_used = *c;
+    return found;
   }
   std::ostringstream o;
   o << "REDF did not reach porosity " << target << " +- " << tol << " in " << p.preparation.max_trials

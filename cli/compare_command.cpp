@@ -13,6 +13,7 @@
 #include "command_options.h"
 #include "commands.h"
 #include "compare_config.h"
+#include "compare_fill.h"
 #include "compare_output.h"
 #include "compare_run.h"
 #include "dem_fem/def/errors.h"
@@ -42,24 +43,14 @@ struct CompareOptions {
 std::string dump(const Json& j) { return j.dump(2) + "\n"; }
 
 /// Fill height and porosity as deposited (the fill bodies at the collapse's start, before
-/// the settlement over the cavity lowers the top): the mean over bins along x of the
-/// highest cluster centre plus a quarter of the mean diameter, above the sheet's upper face.
-void deposited_fill(const dem::Simulation& sim, const CompareCase& c, const CompareRun& run, double sheet_top,
-                    NumericalExtras& x) {
+/// the settlement over the cavity lowers the top): the surface estimate of
+/// fill_surface_m above the sheet's mid-surface, and the clusters' solid volume over the
+/// box's L W height (the whole layer, walls and surface included).
+void deposited_fill(const dem::Simulation& sim, const CompareCase& c, const CompareRun& run, NumericalExtras& x) {
   const dem::ClusterView cl = dem::clusters(sim);
-  const auto bins = static_cast<std::size_t>(std::max(1.0, std::floor(c.length_m / c.profile_bin_m)));
-  std::vector<double> top(bins, -1e300);
   double solid = 0;
   for (std::size_t k = 0; k < cl.size(); ++k) solid += cl.mass[k] / c.grain_density_kg_per_m3;
-  for (const auto& [id, r] : run.fill_reference) {
-    const auto b = std::min(bins - 1, static_cast<std::size_t>(std::max(0.0, r[0] / c.length_m * static_cast<double>(bins))));
-    top[b] = std::max(top[b], r[2]);
-  }
-  double sum = 0, n = 0;
-  for (double t : top)
-    if (t > -1e299) sum += t, n += 1;
-  const double d_mean = 0.5 * (c.diameter_min_m + c.diameter_max_m);
-  x.fill_height_m = n > 0 ? sum / n + 0.25 * d_mean - sheet_top : std::nan("");
+  x.fill_height_m = fill_surface_m(run.fill_reference, c, c.length_m);
   x.porosity = 1.0 - solid / (c.length_m * c.width_m * x.fill_height_m);
 }
 
@@ -76,6 +67,13 @@ int run_compare(const CompareOptions& o) {
   const std::string scene_path = (fs::path(out) / "scene.json").string();
   SceneConfig scfg = read_scene_config(cfg.scene_doc, scene_path);
   dem::Simulation sim = build_scene(scfg.def, scene_path);
+  // The deposition friction that reaches fill.porosity, searched on a column of the fill
+  // before anything is written (a target out of reach is an input error).
+  FillSearch search;
+  if (cfg.c.deposition_friction_auto && cfg.c.prepared_from.empty()) {
+    search = search_deposition_friction(cfg, config_dir(o.config), dem::time_step_s(sim));
+    set_deposition_friction(cfg, scfg.def, search.friction);
+  }
 
   // The derived documents first: a failed run still leaves what it ran.
   fs::create_directories(out);
@@ -97,8 +95,10 @@ int run_compare(const CompareOptions& o) {
   fs::create_directories(def.output.directory);
   SimulateObserver observer(def, def.output.directory, 0, isatty(STDERR_FILENO) == 1 && !o.json);
   CompareRun run;
+  FillPorosity fill;
   try {
-    run = run_compare_stages(sim, def, cfg.c.collapse_stage, 0, observer);
+    run = run_compare_stages(sim, def, cfg.c.collapse_stage, 0, observer,
+                             [&](const dem::Simulation& at) { fill = measure_fill_porosity(at, cfg.c, cfg.c.length_m); });
   } catch (const dem::SimulationFailure& e) {
     return observer.report_failure(sim, e);
   } catch (const dem::SceneError& e) {
@@ -136,8 +136,12 @@ int run_compare(const CompareOptions& o) {
     x.expansion_coefficient = std::nan("");
     x.expansion_note = std::string("no Delaunay strain: ") + e.what();
   }
-  deposited_fill(sim, c, run, 0.0, x);
-  if (const std::string w = porosity_warning(c, x.porosity, c.deposition_friction); !w.empty()) run.warnings.push_back(w);
+  deposited_fill(sim, c, run, x);
+  x.fill = fill;
+  x.fill_search = search;
+  x.preparation_wall_s = run.preparation_wall_s + search.wall_s;
+  x.fill_warning = fill_porosity_warning(c, fill.porosity, search);
+  if (!x.fill_warning.empty()) run.warnings.push_back(x.fill_warning);
   x.dt_s = dem::time_step_s(sim);
   x.sheet_mass_scaling = sheet.mass_scaling.empty() ? 1.0 : sheet.mass_scaling.front();
   x.particles = dem::particles(sim).size();

@@ -124,12 +124,22 @@ struct StageSettings {
   Json run;
 };
 
-/// `friction`: the stage also sets the fill's friction (deposition), default 0.
+/// `friction`: the stage also sets the fill's friction (deposition): a number, or
+/// "auto" (the default: NaN here), found by the porosity search (cli/compare_fill.h).
 StageSettings read_stage(ObjectReader r, double alpha_default, bool rest, long long max_steps_default,
                          double* friction = nullptr) {
   StageSettings s;
   s.alpha = r.number("local_alpha", "", kAlpha, alpha_default);
-  if (friction) *friction = r.number("friction_coefficient", "", NumberRule::non_negative(), 0.0);
+  if (friction) {
+    const Json* v = r.raw("friction_coefficient");
+    if (!v || (v->is_string() && v->get<std::string>() == "auto")) {
+      *friction = std::nan("");
+      r.mark_known("friction_coefficient");
+      r.resolved()["friction_coefficient"] = "auto";
+    } else {
+      *friction = r.number("friction_coefficient", "", NumberRule::non_negative());
+    }
+  }
   if (rest) {
     ObjectReader q = r.object("rest", false);
     Json crit = Json::object();
@@ -366,7 +376,17 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   c.profile_bin_m = num.number("profile_bin_m", "m", NumberRule::positive(), 0.1);
   double mu_deposition = 0;
   const StageSettings deposition = read_stage(num.object("deposition", false), 0.3, false, 500000, &mu_deposition);
-  c.deposition_friction = mu_deposition;
+  c.deposition_friction_auto = std::isnan(mu_deposition);
+  c.deposition_friction = c.deposition_friction_auto ? 0.0 : mu_deposition;  // auto: set by the search
+  {
+    ObjectReader fp = num.object("fill_porosity", false);
+    c.fill_inset_D = fp.number("inset_D", "", NumberRule::closed(0, 10), 1.0);
+    c.porosity_tolerance = fp.number("tolerance", "", NumberRule::open(0, 0.1), 0.005);
+    c.porosity_max_trials = static_cast<int>(fp.integer("max_trials", NumberRule::closed(2, 20), 6));
+    const auto column = fp.optional_number("column_length_m", "m", NumberRule::positive());
+    if (column) c.column_length_m = *column;
+    fp.finish();
+  }
   const StageSettings equilibrium = read_stage(num.object("equilibrium", false), 0.3, false, 500000);
   const StageSettings collapse = read_stage(num.object("collapse", false), 0.05, true, 500000);
   cfg.threads = static_cast<int>(num.integer("threads", NumberRule::closed(1, 1024), 1));
@@ -420,6 +440,12 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   }
   const double V_mean = mean_cluster_volume_m3(c.diameter_min_m, c.diameter_max_m);
   const double cloud_height = static_cast<double>(c.cluster_count) * V_mean / (cloud_fraction * c.length_m * c.width_m);
+  // The column of the porosity search: twice the larger of the width and the height by
+  // default (a slice of the fill wide enough for its control volume), at most the box.
+  if (c.column_length_m <= 0) c.column_length_m = std::min(c.length_m, 2 * std::max(c.width_m, c.fill_height_m));
+  if (c.column_length_m > c.length_m)
+    errors.add("/numerical/fill_porosity/column_length_m", "the column (" + len(c.column_length_m) +
+                                                               " m) must not be longer than the box (" + len(c.length_m) + " m)");
   if (c.diameter_max_m * 1.5 > std::min(c.width_m, c.fill_height_m))
     errors.add("/numerical/particles", "clusters of length " + format_number(1.5 * c.diameter_max_m) +
                                            " m do not fit the box's width or the fill height; use more, smaller clusters");
@@ -464,6 +490,7 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
 
   // --- the staged scene -------------------------------------------------------------
   const double e = thickness;
+  c.sheet_thickness_m = e;
   const double gap = 0.05 * D;  // subsoil spheres clear of the frictional walls
   // Subsoil columns per segment along x (strip: left anchorage, cavity, right anchorage),
   // each filling its segment at a spacing s >= D (clear of the frictional walls by
@@ -500,6 +527,7 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
                              {"elastic_support", {{"modulus_Pa", c.subsoil_modulus_Pa}, {"thickness_m", c.subsoil_thickness_m}}}});
   }
   const std::size_t fill_source = sc["sources"].size();
+  cfg.fill_source = fill_source;
   sc["sources"].push_back({{"kind", "random_cloud"}, {"material", "fill"}, {"shape", "cluster"}, {"seed", seed},
                            {"count", c.cluster_count}, {"box_min_m", {dz, dz, 0.5 * e + dz}},
                            {"box_max_m", {c.length_m - dz, c.width_m - dz, 0.5 * e + dz + cloud_height}},
@@ -542,7 +570,7 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   c.collapse_damping = collapse.alpha;
   c.collapse_stage = "collapse";
   sc["stages"] = Json::array({
-      stage_json("deposition", Json::array({{{"kind", "set_friction"}, {"material", "fill"}, {"friction_coefficient", mu_deposition}}}),
+      stage_json("deposition", Json::array({{{"kind", "set_friction"}, {"material", "fill"}, {"friction_coefficient", c.deposition_friction}}}),
                  deposition, false),
       stage_json("equilibrium", Json::array({{{"kind", "set_friction"}, {"material", "fill"}, {"friction_coefficient", c.mu}}}),
                  equilibrium, false),

@@ -59,6 +59,14 @@ struct CompareCase {
   /// empty = prepare here). The run then starts at the collapse stage.
   std::string prepared_from;
   double deposition_friction = 0;          ///< the fill's friction while it deposits
+  /// numerical.deposition.friction_coefficient "auto": found on a column of the fill
+  /// before the scene runs, to reach `porosity` (cli/compare_fill.h).
+  bool deposition_friction_auto = false;
+  // numerical.fill_porosity: the control volume (inset in largest member diameters from
+  // the walls, the sheet and the free surface) and the search's tolerance and column.
+  double fill_inset_D = 1, porosity_tolerance = 0.005, column_length_m = 0;
+  int porosity_max_trials = 6;
+  double sheet_thickness_m = 0;
 
   double cavity_right_m() const { return cavity_left_m + cavity_width_m; }
   double cavity_centre_m() const { return cavity_left_m + 0.5 * cavity_width_m; }
@@ -70,6 +78,7 @@ struct CompareConfig {
   Json design_doc;  ///< a "kind": "design" config (design_input.json)
   Json scene_doc;   ///< a "kind": "scene" config with stages (scene.json)
   int threads = 1;
+  std::size_t fill_source = 0;  ///< index of the fill's cloud in scene_doc["sources"]
   Json resolved;    ///< the compare config with every default filled in
 };
 

@@ -51,18 +51,6 @@ std::string fixed(double v, int digits) {
 
 }  // namespace
 
-std::string porosity_warning(const CompareCase& c, double porosity, double deposition_friction) {
-  if (!std::isfinite(porosity) || porosity <= c.porosity + kPorosityTolerance) return "";
-  std::ostringstream o;
-  o << "the fill reached porosity " << fixed(porosity, 3) << " as deposited, not the " << format_number(c.porosity)
-    << " asked at /fill/porosity (more than " << format_number(kPorosityTolerance)
-    << " above it): deposition under gravity at friction " << format_number(deposition_friction)
-    << " (/numerical/deposition/friction_coefficient) packs the clusters no denser, and no preparation to a target "
-       "porosity exists yet; the model's layer is taller than fill_height_m at the same weight per unit area, and "
-       "looser (a lower peak friction angle than the design's)";
-  return o.str();
-}
-
 Json numerical_json(const CompareCase& c, const SheetProfile& p, const CompareRun& run, const NumericalExtras& x) {
   Json j = Json::object();
   double sag = 0;
@@ -83,10 +71,26 @@ Json numerical_json(const CompareCase& c, const SheetProfile& p, const CompareRu
   put_number(j, "surface_settlement_m", x.surface_settlement_m);
   put_number(j, "expansion_coefficient", x.expansion_coefficient);
   if (!x.expansion_note.empty()) j["expansion_coefficient_note"] = x.expansion_note;
-  put_number(j, "preparation_wall_time_s", run.preparation_wall_s);
+  put_number(j, "preparation_wall_time_s", x.preparation_wall_s);
   put_number(j, "collapse_wall_time_s", run.collapse_wall_s);
   put_number(j, "fill_height_m", x.fill_height_m);
   put_number(j, "porosity", x.porosity);
+  put_number(j, "fill_porosity", x.fill.porosity);
+  j["fill_porosity_definition"] = fill_porosity_definition(c);
+  j["fill_control_volume"] = {{"min_m", {x.fill.box.lo[0], x.fill.box.lo[1], x.fill.box.lo[2]}},
+                              {"max_m", {x.fill.box.hi[0], x.fill.box.hi[1], x.fill.box.hi[2]}}};
+  Json prep = {{"target_porosity", c.porosity}, {"tolerance", c.porosity_tolerance},
+               {"deposition_friction", c.deposition_friction},
+               {"method", x.fill_search.ran ? "searched on a column" : c.prepared_from.empty() ? "given" : "prepared_from"}};
+  if (x.fill_search.ran) {
+    Json trials = Json::array();
+    for (const auto& t : x.fill_search.trials)
+      trials.push_back({{"deposition_friction", t.friction}, {"porosity", t.porosity}, {"steps", t.steps}, {"wall_time_s", t.wall_s}});
+    prep["column"] = {{"length_m", c.column_length_m}, {"clusters", x.fill_search.column_clusters}, {"trials", trials},
+                      {"met", x.fill_search.met}, {"wall_time_s", x.fill_search.wall_s}};
+  }
+  if (!x.fill_warning.empty()) prep["warning"] = x.fill_warning;
+  j["fill_preparation"] = prep;
   put_number(j, "dt_s", x.dt_s);
   put_number(j, "sheet_mass_scaling", x.sheet_mass_scaling);
   j["particles"] = x.particles;
@@ -207,14 +211,18 @@ std::string compare_report_md(const CompareConfig& cfg, const std::string& sourc
   o << "\nNumerical only: tension at the cavity edges " << fixed(nval("T_edge_left_kN_per_m"), 2) << " / "
     << fixed(nval("T_edge_right_kN_per_m"), 2) << " kN/m (left / right), " << format_number(c.profile_bin_m)
     << " m into the anchorages " << fixed(nval("T_anchor_left_kN_per_m"), 2) << " / " << fixed(nval("T_anchor_right_kN_per_m"), 2)
-    << " kN/m; fill as deposited " << fixed(nval("fill_height_m"), 3) << " m high at porosity " << fixed(nval("porosity"), 3)
-    << " (designed " << format_number(c.fill_height_m) << " m at " << format_number(c.porosity) << ").\n"
+    << " kN/m; fill as deposited " << fixed(nval("fill_height_m"), 3) << " m high, porosity " << fixed(nval("porosity"), 3)
+    << " over the whole layer and **" << fixed(nval("fill_porosity"), 4) << " in its control volume** (designed "
+    << format_number(c.fill_height_m) << " m at " << format_number(c.porosity) << " +- " << format_number(c.porosity_tolerance)
+    << "; deposition friction " << format_number(c.deposition_friction) << ", "
+    << numerical["fill_preparation"].value("method", std::string()) << "). fill_porosity: "
+    << numerical.value("fill_porosity_definition", std::string()) << ".\n"
     << "Wall time: preparation " << fixed(nval("preparation_wall_time_s"), 1) << " s, collapse "
     << fixed(nval("collapse_wall_time_s"), 1) << " s.\n";
 
   o << "\n## Why they differ (the assumptions)\n\n";
-  if (const std::string w = porosity_warning(c, nval("porosity"), c.deposition_friction); !w.empty())
-    o << "- **Porosity**: " << w << ".\n";
+  if (numerical["fill_preparation"].contains("warning"))
+    o << "- **Porosity**: " << numerical["fill_preparation"]["warning"].get<std::string>() << ".\n";
   o
     << "- **No friction over the cavity in the analytical method** (physics.md decision 8): the Briançon-Villard "
        "method loads the sheet over the cavity with the Terzaghi q and no shear; the model has the particles' "

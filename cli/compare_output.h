@@ -8,6 +8,7 @@
 
 #include "analytical/design.h"
 #include "compare_config.h"
+#include "compare_fill.h"
 #include "compare_run.h"
 #include "config_reader.h"
 #include "plot_writer.h"
@@ -20,16 +21,14 @@ struct NumericalExtras {
   double surface_settlement_m = 0;
   double expansion_coefficient = 0;  ///< NaN until the Delaunay strain is available
   std::string expansion_note;
-  double fill_height_m = 0, porosity = 0;  ///< as deposited (estimates, see docs/compare.md)
+  double fill_height_m = 0, porosity = 0;  ///< as deposited, the whole layer (estimates, see docs/compare.md)
+  FillPorosity fill;                       ///< in the control volume, at the collapse's start
+  FillSearch fill_search;                  ///< how the deposition friction was found (ran = false: given)
+  std::string fill_warning;                ///< fill_porosity_warning, "" when within the tolerance
+  double preparation_wall_s = 0;           ///< the search's columns and the stages before the collapse
   double dt_s = 0, sheet_mass_scaling = 1;
   std::size_t particles = 0, clusters = 0;
 };
-
-/// A fill deposited looser than asked (issue 13 §5): more than kPorosityTolerance above
-/// fill.porosity (the deposition under gravity has no target; REDF is not implemented).
-/// "" when it is within the tolerance or not measured.
-inline constexpr double kPorosityTolerance = 0.02;
-std::string porosity_warning(const CompareCase& c, double porosity, double deposition_friction);
 
 /// The "numerical" object: the quantities named like the design's keys, in its units.
 Json numerical_json(const CompareCase& c, const SheetProfile& p, const CompareRun& run, const NumericalExtras& x);

@@ -9,8 +9,9 @@ namespace {
 /// and takes the references when the collapse stage starts, before its actions.
 class CompareObserver final : public dem::Observer {
  public:
-  CompareObserver(dem::Observer& inner, const std::string& collapse, std::int32_t fill, CompareRun& run)
-      : inner_(inner), collapse_(collapse), fill_(fill), run_(run) {}
+  CompareObserver(dem::Observer& inner, const std::string& collapse, std::int32_t fill, CompareRun& run,
+                  const std::function<void(const dem::Simulation&)>& at_collapse)
+      : inner_(inner), collapse_(collapse), fill_(fill), run_(run), at_collapse_(at_collapse) {}
   void on_start(const dem::Simulation& s) override { inner_.on_start(s); }
   void on_step(const dem::Simulation& s) override { inner_.on_step(s); }
   bool needs_contact_forces(const dem::Simulation& s, std::int64_t step) const override {
@@ -26,6 +27,7 @@ class CompareObserver final : public dem::Observer {
       run_.sheet_reference = dem::sheets(s).displacement;
       run_.fill_reference = body_positions(s, fill_);
       run_.fill_centres = dem::strain::body_centres(s, fill_);
+      if (at_collapse_) at_collapse_(s);
     }
     inner_.on_stage_start(s, stage);
   }
@@ -36,14 +38,16 @@ class CompareObserver final : public dem::Observer {
   std::string collapse_;
   std::int32_t fill_;
   CompareRun& run_;
+  const std::function<void(const dem::Simulation&)>& at_collapse_;
 };
 
 }  // namespace
 
 CompareRun run_compare_stages(dem::Simulation& sim, const dem::SceneDef& def, const std::string& collapse_stage,
-                              std::int32_t fill_material, dem::Observer& observer) {
+                              std::int32_t fill_material, dem::Observer& observer,
+                              const std::function<void(const dem::Simulation&)>& at_collapse) {
   CompareRun run;
-  CompareObserver watch(observer, collapse_stage, fill_material, run);
+  CompareObserver watch(observer, collapse_stage, fill_material, run, at_collapse);
   const std::vector<dem::StageSummary> stages = dem::run_stages(sim, def, watch);
   for (const auto& s : stages) {
     run.stages.push_back({s.name, s.steps, s.wall_seconds, s.simulated_time_s, dem::stop_reason_name(s.reason),

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -31,10 +32,12 @@ struct CompareRun {
   std::vector<std::string> warnings;
 };
 
-/// Runs `def`'s stages; `collapse_stage` names the one whose start is the reference.
+/// Runs `def`'s stages; `collapse_stage` names the one whose start is the reference,
+/// where `at_collapse` (if given) measures the state too.
 /// Throws dem::SimulationFailure (exit 1, the observer writes the last good state) and
 /// dem::SceneError as simulate does.
 CompareRun run_compare_stages(dem::Simulation& sim, const dem::SceneDef& def, const std::string& collapse_stage,
-                              std::int32_t fill_material, dem::Observer& observer);
+                              std::int32_t fill_material, dem::Observer& observer,
+                              const std::function<void(const dem::Simulation&)>& at_collapse = {});
 
 }  // namespace voidspan::cli

@@ -1,0 +1,66 @@
+// The compare fill at its porosity (docs/compare.md "The fill's porosity"): the
+// measure, in a control volume that leaves out the layers along the walls, the sheet
+// and the free surface, and the search of the deposition friction that reaches
+// fill.porosity, on a column of the same fill before the scene runs.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "compare_config.h"
+#include "dem_fem/diagnostics/box_cut_volume.h"
+#include "dem_fem/scene/simulation.h"
+
+namespace voidspan::cli {
+
+/// The fill's porosity in its control volume: x and y inset by inset_D D_max from the
+/// walls, z from the sheet's upper face + inset_D D_max to the free surface - inset_D
+/// D_max, the surface being the mean over profile_bin_m bins of the highest cluster
+/// centre + D_mean/4; the solid is each body's exact union volume inside the box.
+struct FillPorosity {
+  double porosity = 0;  ///< NaN when the control volume is empty
+  dem::AxisBox box;
+  double surface_m = 0;
+};
+/// `length_m`: the box's length (the scene's, or the search column's).
+FillPorosity measure_fill_porosity(const dem::Simulation& sim, const CompareCase& c, double length_m);
+/// The surface estimate above from the fill bodies' centres (id -> position).
+double fill_surface_m(const std::map<std::int64_t, dem::Vec3d>& bodies, const CompareCase& c, double length_m);
+/// One line that says what fill_porosity is (the JSON's and report's definition).
+std::string fill_porosity_definition(const CompareCase& c);
+
+struct FillTrial {
+  double friction = 0, porosity = 0;
+  std::int64_t steps = 0;
+  double wall_s = 0;
+};
+
+/// The search of numerical.deposition.friction_coefficient "auto".
+struct FillSearch {
+  bool ran = false;
+  double friction = 0;   ///< what the scene's deposition uses
+  bool met = false;      ///< a trial within the tolerance
+  std::vector<FillTrial> trials;
+  long long column_clusters = 0;
+  double wall_s = 0;
+};
+
+/// Deposits a column of the fill (column_length_m of the box, the same width, cloud,
+/// walls, damping, stages and dt, the sheet replaced by a rigid floor of friction
+/// tan delta_u) at growth friction mu_g and measures it as the scene's fill: mu_g = 0
+/// (the densest), then the fill's mu (the loosest), then regula falsi (Illinois) between
+/// them, up to max_trials columns. InputError at /fill/porosity when the target lies
+/// outside [n(0), n(mu)] by more than the tolerance; not met within max_trials: the
+/// trial closest to the target is used (the caller warns). `dt_s`: the scene's step.
+FillSearch search_deposition_friction(const CompareConfig& cfg, const std::string& base_dir, double dt_s);
+
+/// The scene's deposition stage (scene_doc and def) set to `friction`.
+void set_deposition_friction(CompareConfig& cfg, dem::SceneDef& def, double friction);
+
+/// The warning when the scene's fill is off the target by more than the tolerance
+/// (issue 13 §5), with the value, how it was prepared and the fix; "" otherwise.
+std::string fill_porosity_warning(const CompareCase& c, double porosity, const FillSearch& search);
+
+}  // namespace voidspan::cli
