@@ -43,6 +43,12 @@ voidspan_bad_compare(bad_sheet_shorter_than_cavity compare
 voidspan_bad_compare(bad_cavity_outside_sheet check
                      "/geometry/cavity/left_edge_m: the cavity \\[0.35, 0.65\\] m must lie on the sheet \\[0.4, 1\\] m")
 voidspan_bad_compare(bad_unknown_key compare "/subsoil/modulus_pa: unknown key \\(did you mean \"modulus_Pa\"\\?\\)")
+# A porosity the deposition cannot reach (issue 13 §5): the search's first column, at zero
+# friction, is denser than nothing below ~0.33; 0.25 is refused before any file is written.
+voidspan_cli_test(compare_bad_porosity_below_densest EXIT 2 ARGS compare ${c}/bad_porosity_below_densest.json
+                  --out ${VOIDSPAN_COMPARE_OUT}/bad_porosity
+                  ERR "/fill/porosity: 0.25 is below the densest fill the deposition gives: n = 0.3[0-9]+ at zero friction"
+                  ABSENT ${VOIDSPAN_COMPARE_OUT}/bad_porosity/scene.json)
 set(o ${VOIDSPAN_COMPARE_OUT}/fail_collapse)
 voidspan_cli_test(compare_fail_collapse_not_at_rest EXIT 1 CLEAN ${o} ARGS compare ${c}/fail_collapse_not_at_rest.json --out ${o}
                   ERR "stage \"collapse\": its criterion was not met within max_steps = 200"

@@ -167,5 +167,29 @@ TEST(CompareConfig, NullSheetSpeedLeavesTheSheetOutOfTheRestCriterion) {
   EXPECT_TRUE(cfg.resolved["numerical"]["collapse"]["rest"]["max_sheet_speed_m_per_s"].is_null());
 }
 
+TEST(CompareConfig, DepositionFrictionIsSearchedUnlessGiven) {
+  Json doc = example("paper_sinkhole_compare.json");
+  doc["numerical"]["deposition"].erase("friction_coefficient");  // default: "auto"
+  CompareConfig cfg = derive(doc);
+  EXPECT_TRUE(cfg.c.deposition_friction_auto);
+  EXPECT_EQ(cfg.resolved["numerical"]["deposition"]["friction_coefficient"], "auto");
+  EXPECT_DOUBLE_EQ(cfg.c.fill_inset_D, 1.0);
+  EXPECT_DOUBLE_EQ(cfg.c.porosity_tolerance, 0.005);
+  EXPECT_DOUBLE_EQ(cfg.c.column_length_m, 1.0);  // 2 max(width 0.5, height 0.5), within the 10 m box
+  EXPECT_EQ(cfg.scene_doc["sources"][cfg.fill_source]["material"], "fill");
+  doc["numerical"]["deposition"]["friction_coefficient"] = 0.07;
+  cfg = derive(doc);
+  EXPECT_FALSE(cfg.c.deposition_friction_auto);
+  EXPECT_DOUBLE_EQ(cfg.scene_doc["stages"][0]["actions"][0]["friction_coefficient"].get<double>(), 0.07);
+  doc["numerical"]["fill_porosity"] = {{"column_length_m", 12.0}, {"tolerance", 0.2}, {"inset_d", 1}};
+  const std::string e = errors_of(doc);
+  EXPECT_NE(e.find("/numerical/fill_porosity/tolerance"), std::string::npos) << e;
+  EXPECT_NE(e.find("/numerical/fill_porosity/inset_d: unknown key"), std::string::npos) << e;
+  doc["numerical"]["fill_porosity"] = {{"column_length_m", 12.0}};
+  EXPECT_NE(errors_of(doc).find("/numerical/fill_porosity/column_length_m: the column (12 m) must not be longer than the box (10 m)"),
+            std::string::npos)
+      << errors_of(doc);
+}
+
 }  // namespace
 }  // namespace voidspan::cli
