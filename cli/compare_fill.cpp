@@ -131,7 +131,9 @@ FillSearch search_deposition_friction(const CompareConfig& cfg, const std::strin
   const auto t0 = std::chrono::steady_clock::now();
   FillSearch s;
   s.ran = true;
-  const double target = c.porosity, tol = c.porosity_tolerance;
+  // A column is accepted within half the tolerance: the other half is left to the
+  // scene's difference from it (its sheet and subsoil instead of a floor, its own noise).
+  const double target = c.porosity, tol = 0.5 * c.porosity_tolerance;
   const auto trial = [&](double mu_g) {
     s.trials.push_back(run_column(cfg, base_dir, mu_g, dt_s, s.column_clusters));
     return s.trials.back().porosity - target;
@@ -148,13 +150,13 @@ FillSearch search_deposition_friction(const CompareConfig& cfg, const std::strin
     throw InputError("/fill/porosity: " + fmt(target) + " is below the densest fill the deposition gives: n = " +
                      fmt(s.trials[0].porosity) + " at zero friction on a " + fmt(c.column_length_m) + " m column of " +
                      std::to_string(s.column_clusters) + " clusters (in the control volume of docs/compare.md); raise it to at least " +
-                     fmt(s.trials[0].porosity - tol) + ", or prepare the fill otherwise (not available yet)");
+                     fmt(s.trials[0].porosity - 2 * tol) + ", or prepare the fill otherwise (not available yet)");
   const double fb = trial(c.mu);
   if (std::abs(fb) <= tol) return finish(c.mu, true);
   if (fb < 0)
     throw InputError("/fill/porosity: " + fmt(target) + " is above the loosest fill the deposition gives: n = " +
                      fmt(s.trials[1].porosity) + " at the fill's friction " + fmt(c.mu) +
-                     " (/numerical/micro_parameters); lower it to at most " + fmt(s.trials[1].porosity + tol));
+                     " (/numerical/micro_parameters); lower it to at most " + fmt(s.trials[1].porosity + 2 * tol));
   if (const auto mu_g = calib::illinois_search(trial, 0.0, fa, c.mu, fb, tol, c.porosity_max_trials - 2))
     return finish(*mu_g, true);
   const auto best = std::min_element(s.trials.begin(), s.trials.end(), [&](const FillTrial& a, const FillTrial& b) {

@@ -51,8 +51,8 @@ struct FillSearch {
 /// walls, damping, stages and dt, the sheet replaced by a rigid floor of friction
 /// tan delta_u) at growth friction mu_g and measures it as the scene's fill: mu_g = 0
 /// (the densest), then the fill's mu (the loosest), then regula falsi (Illinois) between
-/// them, up to max_trials columns. InputError at /fill/porosity when the target lies
-/// outside [n(0), n(mu)] by more than the tolerance; not met within max_trials: the
+/// them, up to max_trials columns, until one is within half the tolerance. InputError
+/// at /fill/porosity when the target lies outside [n(0), n(mu)] by more than that; not met within max_trials: the
 /// trial closest to the target is used (the caller warns). `dt_s`: the scene's step.
 FillSearch search_deposition_friction(const CompareConfig& cfg, const std::string& base_dir, double dt_s);
 

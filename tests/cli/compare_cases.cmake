@@ -59,8 +59,9 @@ voidspan_cli_test(compare_fail_collapse_not_at_rest EXIT 1 CLEAN ${o} ARGS compa
 # run's numbers: the golden values (tests/regression/golden/trapdoor_small_compare.json)
 # within 0.1 %. Measured: 5e-6 to 2e-4 apart, not bit for bit (docs/compare.md, "A
 # prepared embankment"); the porosity, taken at the collapse's start, is the same. Update
-# the bounds with the golden file. The fill deposited looser than asked is reported
-# (issue 13 §5).
+# the bounds with the golden file. The fill's porosity in its control volume (issue 13
+# §2) must be the 0.342 asked within the example's tolerance, 0.015 (docs/compare.md
+# "The fill's porosity").
 set(stem trapdoor_small_compare)
 set(o ${VOIDSPAN_COMPARE_OUT}/golden_${stem})
 set(r ${VOIDSPAN_COMPARE_OUT}/prepared_${stem})
@@ -70,15 +71,15 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json "${doc}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/${stem}.json)
 voidspan_cli_test(compare_prepared_embankment_reused EXIT 0 CLEAN ${r}
                   ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json --out ${r} --json
-                  RANGE numerical/sag_m=0.029581:0.02964022 numerical/strain_max=0.005749695:0.005761206
-                        numerical/T_max_kN_per_m=0.6051595:0.606371
-                        numerical/edge_displacement_left_m=0.001864728:0.001868461
-                        numerical/surface_settlement_m=0.02272443:0.02276992
-                        numerical/expansion_coefficient=1.023127:1.025175
-                        numerical/porosity=0.4527063:0.4527064 numerical/preparation_wall_time_s=0:0
-                        numerical/sheet_mass_scaling=44.3:44.31
+                  RANGE numerical/sag_m=0.02763731:0.02769264 numerical/strain_max=0.004824447:0.004834105
+                        numerical/T_max_kN_per_m=0.5113884:0.5124122
+                        numerical/edge_displacement_left_m=0.00149459:0.001497582
+                        numerical/surface_settlement_m=0.01838729:0.0184241
+                        numerical/expansion_coefficient=1.028597:1.030656
+                        numerical/porosity=0.4212572:0.4212574 numerical/preparation_wall_time_s=0:0
+                        numerical/fill_porosity=0.327:0.357
+                        numerical/sheet_mass_scaling=44.29692:44.31464
                   EQUAL numerical/stages/0/name=collapse numerical/time_step/limited_by=particles
                   KEYS numerical/prepared_from
-                  ERR "warning: the fill reached porosity 0.[0-9]+ as deposited, not the 0.342 asked at /fill/porosity"
-                  FILE_REGEX "${r}/report.md=Porosity.*time step [0-9.e-]+ s, limited by particles.*preparation: reused from")
+                  FILE_REGEX "${r}/report.md=0.3[0-9]+ in its control volume.*time step [0-9.e-]+ s, limited by particles.*preparation: reused from")
 set_tests_properties(compare_prepared_embankment_reused PROPERTIES DEPENDS golden_${stem})
