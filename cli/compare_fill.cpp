@@ -29,28 +29,58 @@ class QuietObserver final : public dem::Observer {
   bool needs_contact_forces(const dem::Simulation&, std::int64_t) const override { return false; }
 };
 
-/// The column's scene: the derived scene cut to column_length_m, the sheet replaced by
-/// a rigid floor at its upper face, the deposition and equilibrium stages only.
+/// The column's length: column_length_m moved to the nearest cell boundary of the
+/// subsoil lattice under it, plus the lattice's clearance from the walls (its first
+/// column's offset from x = 0), so that the bed reaches the right wall as it reaches the
+/// left one and no fill body falls through a gap.
+double column_length(const CompareConfig& cfg) {
+  const CompareCase& c = cfg.c;
+  const double l = c.column_length_m;
+  if (l >= c.length_m) return c.length_m;
+  double clearance = 0;
+  for (const Json& src : cfg.scene_doc["sources"])
+    if (src.value("kind", "") == "lattice") {
+      const double s = src["spacing_m"].get<double>(), lo = src["origin_m"][0].get<double>() - 0.5 * s;
+      if (lo < 0.5 * s) clearance = lo;  // the lattice at the left wall
+    }
+  for (const Json& src : cfg.scene_doc["sources"]) {
+    if (src.value("kind", "") != "lattice") continue;
+    const double s = src["spacing_m"].get<double>(), lo = src["origin_m"][0].get<double>() - 0.5 * s;
+    const auto n = src["counts"][0].get<long long>();
+    if (l < lo || l > lo + static_cast<double>(n) * s) continue;
+    const long long k = std::clamp<long long>(std::llround((l - lo) / s), 1, n);
+    return std::min(c.length_m, lo + static_cast<double>(k) * s + clearance);
+  }
+  return l;
+}
+
+/// The column's scene: the derived scene cut to column_length() without the sheet (the
+/// fill lies on the subsoil bed, its springs included), the deposition and equilibrium
+/// stages only.
 Json column_scene(const CompareConfig& cfg, double mu_g, double dt_s) {
   const CompareCase& c = cfg.c;
   const Json& sc = cfg.scene_doc;
-  const double l = c.column_length_m;
+  const double l = column_length(cfg);
   Json col = sc;
   for (const char* k : {"sheets", "restart_from", "start_stage"}) col.erase(k);
   col["description"] = "porosity search column of the compare fill (" + fmt(l) + " m of the box)";
-  Json src = sc["sources"][cfg.fill_source];
-  src["count"] = std::max<long long>(1, std::llround(static_cast<double>(c.cluster_count) * l / c.length_m));
-  src["box_max_m"][0] = l - src["box_min_m"][0].get<double>();
-  col["sources"] = Json::array({src});
-  const Json& fill = sc["materials"][0];
-  col["materials"].push_back({{"name", "floor"}, {"density_kg_per_m3", fill["density_kg_per_m3"]},
-                              {"normal_stiffness_N_per_m", fill["normal_stiffness_N_per_m"]},
-                              {"tangential_stiffness_N_per_m", fill["tangential_stiffness_N_per_m"]},
-                              {"friction_coefficient", std::tan(c.upper_friction_deg * std::acos(-1.0) / 180.0)}});
+  col["sources"] = Json::array();
+  for (std::size_t k = 0; k < sc["sources"].size(); ++k) {
+    Json src = sc["sources"][k];
+    if (k == cfg.fill_source) {
+      src["count"] = std::max<long long>(1, std::llround(static_cast<double>(c.cluster_count) * l / c.length_m));
+      src["box_max_m"][0] = l - src["box_min_m"][0].get<double>();
+    } else if (src.value("kind", "") == "lattice") {  // the subsoil: the columns whose spheres lie within l
+      const double x0 = src["origin_m"][0].get<double>(), s = src["spacing_m"].get<double>();
+      const auto fit = static_cast<long long>(std::floor((l - x0) / s + 0.5));  // the cells left of l
+      const long long nx = std::min(src["counts"][0].get<long long>(), fit);
+      if (nx < 1) continue;
+      src["counts"][0] = nx;
+    }
+    col["sources"].push_back(src);
+  }
   for (Json& w : col["walls"])
     if (w["name"] == "right") w["point_m"][0] = l;
-  col["walls"].push_back({{"kind", "plane"}, {"name", "floor"}, {"material", "floor"},
-                          {"point_m", {0, 0, 0.5 * c.sheet_thickness_m}}, {"normal", {0, 0, 1}}});
   Json stages = Json::array({sc["stages"][0], sc["stages"][1]});
   stages[0]["actions"][0]["friction_coefficient"] = mu_g;
   col["stages"] = stages;
@@ -75,11 +105,11 @@ FillTrial run_column(const CompareConfig& cfg, const std::string& base_dir, doub
                              "; give /numerical/deposition/friction_coefficient a number to skip the search");
   }
   clusters = static_cast<long long>(dem::clusters(sim).size());
-  t.porosity = measure_fill_porosity(sim, cfg.c, cfg.c.column_length_m).porosity;
+  t.porosity = measure_fill_porosity(sim, cfg.c, column_length(cfg)).porosity;
   t.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!std::isfinite(t.porosity))
     throw InputError("/numerical/fill_porosity/inset_D: the control volume of the search column is empty (inset " +
-                     fmt(cfg.c.fill_inset_D) + " D_max from the walls, floor and surface); lower it");
+                     fmt(cfg.c.fill_inset_D) + " D_max from the walls, the bed and the surface); lower it");
   return t;
 }
 
@@ -131,8 +161,9 @@ FillSearch search_deposition_friction(const CompareConfig& cfg, const std::strin
   const auto t0 = std::chrono::steady_clock::now();
   FillSearch s;
   s.ran = true;
+  s.column_length_m = column_length(cfg);
   // A column is accepted within half the tolerance: the other half is left to the
-  // scene's difference from it (its sheet and subsoil instead of a floor, its own noise).
+  // scene's difference from it (its sheet on the bed, its own noise).
   const double target = c.porosity, tol = 0.5 * c.porosity_tolerance;
   const auto trial = [&](double mu_g) {
     s.trials.push_back(run_column(cfg, base_dir, mu_g, dt_s, s.column_clusters));
@@ -144,21 +175,29 @@ FillSearch search_deposition_friction(const CompareConfig& cfg, const std::strin
     s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return s;
   };
-  const double fa = trial(0.0);
-  if (std::abs(fa) <= tol) return finish(0.0, true);
-  if (fa > 0)
-    throw InputError("/fill/porosity: " + fmt(target) + " is below the densest fill the deposition gives: n = " +
-                     fmt(s.trials[0].porosity) + " at zero friction on a " + fmt(c.column_length_m) + " m column of " +
-                     std::to_string(s.column_clusters) + " clusters (in the control volume of docs/compare.md); raise it to at least " +
-                     fmt(s.trials[0].porosity - 2 * tol) + ", or prepare the fill otherwise (not available yet)");
+  // The loosest end first, then a tenth of it: the frictionless column, much the
+  // slowest (it creeps long before its unbalanced-force ratio falls), only when the
+  // target lies below n(mu/10) and so needs it as the bracket's end and n_min.
   const double fb = trial(c.mu);
   if (std::abs(fb) <= tol) return finish(c.mu, true);
   if (fb < 0)
     throw InputError("/fill/porosity: " + fmt(target) + " is above the loosest fill the deposition gives: n = " +
-                     fmt(s.trials[1].porosity) + " at the fill's friction " + fmt(c.mu) +
-                     " (/numerical/micro_parameters); lower it to at most " + fmt(s.trials[1].porosity + 2 * tol));
-  if (const auto mu_g = calib::illinois_search(trial, 0.0, fa, c.mu, fb, tol, c.porosity_max_trials - 2))
-    return finish(*mu_g, true);
+                     fmt(s.trials[0].porosity) + " at the fill's friction " + fmt(c.mu) +
+                     " (/numerical/micro_parameters); lower it to at most " + fmt(s.trials[0].porosity + 2 * tol));
+  double a = 0.1 * c.mu, b = c.mu, fa = trial(a), fbb = fb;
+  if (std::abs(fa) <= tol) return finish(a, true);
+  if (fa > 0) {
+    b = a, fbb = fa, a = 0.0;
+    fa = trial(0.0);
+    if (std::abs(fa) <= tol) return finish(0.0, true);
+    if (fa > 0)
+      throw InputError("/fill/porosity: " + fmt(target) + " is below the densest fill the deposition gives: n = " +
+                       fmt(s.trials.back().porosity) + " at zero friction on a " + fmt(column_length(cfg)) + " m column of " +
+                       std::to_string(s.column_clusters) + " clusters (in the control volume of docs/compare.md); raise it to at least " +
+                       fmt(s.trials.back().porosity - 2 * tol) + ", or prepare the fill otherwise (not available yet)");
+  }
+  const int left = c.porosity_max_trials - static_cast<int>(s.trials.size());
+  if (const auto mu_g = calib::illinois_search(trial, a, fa, b, fbb, tol, left)) return finish(*mu_g, true);
   const auto best = std::min_element(s.trials.begin(), s.trials.end(), [&](const FillTrial& a, const FillTrial& b) {
     return std::abs(a.porosity - target) < std::abs(b.porosity - target);
   });

@@ -43,17 +43,20 @@ struct FillSearch {
   double friction = 0;   ///< what the scene's deposition uses
   bool met = false;      ///< a trial within the tolerance
   std::vector<FillTrial> trials;
+  double column_length_m = 0;  ///< column_length_m moved to a cell boundary of the subsoil lattice
   long long column_clusters = 0;
   double wall_s = 0;
 };
 
-/// Deposits a column of the fill (column_length_m of the box, the same width, cloud,
-/// walls, damping, stages and dt, the sheet replaced by a rigid floor of friction
-/// tan delta_u) at growth friction mu_g and measures it as the scene's fill: mu_g = 0
-/// (the densest), then the fill's mu (the loosest), then regula falsi (Illinois) between
-/// them, up to max_trials columns, until one is within half the tolerance. InputError
-/// at /fill/porosity when the target lies outside [n(0), n(mu)] by more than that; not met within max_trials: the
-/// trial closest to the target is used (the caller warns). `dt_s`: the scene's step.
+/// Deposits a column of the fill (column_length_m of the box, moved to the nearest cell
+/// boundary of the subsoil lattice: the same width, subsoil
+/// bed and its springs, cloud, walls, damping, stages and dt, without the sheet) at
+/// growth friction mu_g and measures it as the scene's fill: mu_g = mu (the loosest),
+/// mu/10, mu_g = 0 (the densest) only when the target lies below n(mu/10), then regula
+/// falsi (Illinois) in the bracket, up to max_trials columns, until one is within half
+/// the tolerance. InputError at /fill/porosity when the target lies outside
+/// [n(0), n(mu)] by more than that; none within it after max_trials: the trial closest
+/// to the target is used (the caller warns). `dt_s`: the scene's step.
 FillSearch search_deposition_friction(const CompareConfig& cfg, const std::string& base_dir, double dt_s);
 
 /// The scene's deposition stage (scene_doc and def) set to `friction`.

@@ -71,12 +71,12 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json "${doc}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/examples/${stem}.json)
 voidspan_cli_test(compare_prepared_embankment_reused EXIT 0 CLEAN ${r}
                   ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json --out ${r} --json
-                  RANGE numerical/sag_m=0.02763731:0.02769264 numerical/strain_max=0.004824447:0.004834105
-                        numerical/T_max_kN_per_m=0.5113884:0.5124122
-                        numerical/edge_displacement_left_m=0.00149459:0.001497582
-                        numerical/surface_settlement_m=0.01838729:0.0184241
-                        numerical/expansion_coefficient=1.028597:1.030656
-                        numerical/porosity=0.4212572:0.4212574 numerical/preparation_wall_time_s=0:0
+                  RANGE numerical/sag_m=0.03119899:0.03126145 numerical/strain_max=0.006129102:0.006141372
+                        numerical/T_max_kN_per_m=0.6468698:0.6481648
+                        numerical/edge_displacement_left_m=0.002027312:0.002031371
+                        numerical/surface_settlement_m=0.02010027:0.02014051
+                        numerical/expansion_coefficient=1.048811:1.050911
+                        numerical/porosity=0.4368631:0.4368633 numerical/preparation_wall_time_s=0:0
                         numerical/fill_porosity=0.327:0.357
                         numerical/sheet_mass_scaling=44.29692:44.31464
                   EQUAL numerical/stages/0/name=collapse numerical/time_step/limited_by=particles
