@@ -73,12 +73,18 @@ int run_compare(const CompareOptions& o) {
   if (cfg.c.deposition_friction_auto && cfg.c.prepared_from.empty()) {
     search = search_deposition_friction(cfg, config_dir(o.config), dem::time_step_s(sim));
     set_deposition_friction(cfg, scfg.def, search.friction);
+  } else if (cfg.c.deposition_friction_auto) {  // prepared: the friction its run found (reported, not rerun)
+    if (const double mu_g = prepared_deposition_friction(cfg.c.prepared_from); std::isfinite(mu_g))
+      set_deposition_friction(cfg, scfg.def, mu_g);
   }
 
   // The derived documents first: a failed run still leaves what it ran.
   fs::create_directories(out);
   write_file_atomic(fs::path(out) / "design_input.json", dump(cfg.design_doc));
   write_file_atomic(fs::path(out) / "scene.json", dump(cfg.scene_doc));
+  // Before the run too: a later run reusing this one's prepared embankment checks its
+  // fields against it (compare_prepared.h), even when this run's collapse fails.
+  write_file_atomic(fs::path(out) / "resolved_config.json", dump(cfg.resolved));
 
   std::vector<an::DesignResult> results;
   for (const auto& in : dcfg.runs) {
@@ -149,6 +155,12 @@ int run_compare(const CompareOptions& o) {
   Json numerical = numerical_json(c, profile, run, x);
   numerical["time_step"] = time_step_json(sim);
   if (!c.prepared_from.empty()) numerical["prepared_from"] = c.prepared_from;
+  numerical["cavity"] = {{"left_edge_m", c.cavity_left_m},
+                         {"width_m", c.cavity_width_m},
+                         {"given_left_edge_m", c.given_cavity_left_m},
+                         {"given_width_m", c.given_cavity_width_m},
+                         {"subsoil_layout", c.subsoil_per_segment ? "per_segment" : "uniform"},
+                         {"subsoil_spacing_m", c.subsoil_spacing_m}};
   if (!strain_json.is_null()) numerical["delaunay_strain"] = strain_json;
   Json given = primary;  // C_e is an input of the design, measured in the model
   given["expansion_coefficient"] = c.expansion_coefficient;
@@ -207,7 +219,7 @@ The config (JSON, "kind": "compare"; docs/compare.md lists every key):
   fill {porosity, unit_weight_kN_per_m3 | grain_density_kg_per_m3, friction_angle_deg, expansion_coefficient}
   sheet {fibres[] {count|orientations_deg, stiffness_kN_per_m, in_design_stiffness}, thickness_m, ...}
   interfaces {upper/lower_friction_angle_deg, mobilisation_displacement_m, E_ti_N_per_m3}
-  anchorage {left_end, right_end: free|fixed}; subsoil {modulus_Pa, thickness_m, sphere_diameter_m}
+  anchorage {left_end, right_end: free|fixed}; subsoil {modulus_Pa, thickness_m, sphere_diameter_m, layout}
   analytical {method, arching, options, checks}     (the design config's keys)
   numerical {particles, micro_parameters, stages (deposition, equilibrium, collapse), ...}
 Outputs of --out DIR: design_input.json, scene.json (rerun alone with voidspan design /

@@ -204,6 +204,15 @@ FillSearch search_deposition_friction(const CompareConfig& cfg, const std::strin
   return finish(best->friction, false);
 }
 
+double prepared_deposition_friction(const std::string& prepared_from) {
+  const auto scene = std::filesystem::path(prepared_from).parent_path().parent_path() / "scene.json";
+  try {
+    return load_json_file(scene.string()).at("stages").at(0).at("actions").at(0).at("friction_coefficient").get<double>();
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
+
 void set_deposition_friction(CompareConfig& cfg, dem::SceneDef& def, double friction) {
   cfg.c.deposition_friction = friction;
   cfg.scene_doc["stages"][0]["actions"][0]["friction_coefficient"] = friction;

@@ -59,6 +59,10 @@ struct FillSearch {
 /// to the target is used (the caller warns). `dt_s`: the scene's step.
 FillSearch search_deposition_friction(const CompareConfig& cfg, const std::string& base_dir, double dt_s);
 
+/// The deposition friction a prepared embankment was deposited at: its run's scene.json
+/// beside the simulation/ folder of `prepared_from` (NaN when it cannot be read).
+double prepared_deposition_friction(const std::string& prepared_from);
+
 /// The scene's deposition stage (scene_doc and def) set to `friction`.
 void set_deposition_friction(CompareConfig& cfg, dem::SceneDef& def, double friction);
 
