@@ -32,7 +32,8 @@ for k, v in d["differences"].items():
 n = d["numerical"]
 t = n["time_step"]
 print("dt", t["dt_s"], "s, limited by", t["limited_by"], t.get("particle_body") or "")
-print("porosity as deposited", n["porosity"], ", fill height", n["fill_height_m"], "m")
+print("fill porosity (control volume)", n["fill_porosity"], ", whole layer", n["porosity"], ", fill height", n["fill_height_m"], "m")
+print("fill preparation", json.dumps(n["fill_preparation"]))
 for s in n["stages"]:
     print("stage", s["name"], s["steps"], "steps,", s["simulated_time_s"], "s simulated,", s["wall_time_s"], "s wall,", s["stop_reason"])
 print("preparation", n["preparation_wall_time_s"], "s, collapse", n["collapse_wall_time_s"], "s")

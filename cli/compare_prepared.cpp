@@ -27,7 +27,7 @@ const std::vector<std::string>& prepared_embankment_fields() {
       "/subsoil",                                                                   // the lattice and its supports
       "/numerical/particles", "/numerical/sheet_element_size_m",                    // the fill's cloud, the mesh
       "/numerical/sheet_mass_scaling", "/numerical/time_step_safety_factor",        // restored, not recomputed
-      "/numerical/deposition", "/numerical/equilibrium"};                           // the preparation itself
+      "/numerical/deposition", "/numerical/equilibrium", "/numerical/fill_porosity"};  // the preparation itself
   return fields;
 }
 

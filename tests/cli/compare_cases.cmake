@@ -43,6 +43,12 @@ voidspan_bad_compare(bad_sheet_shorter_than_cavity compare
 voidspan_bad_compare(bad_cavity_outside_sheet check
                      "/geometry/cavity/left_edge_m: the cavity \\[0.35, 0.65\\] m must lie on the sheet \\[0.4, 1\\] m")
 voidspan_bad_compare(bad_unknown_key compare "/subsoil/modulus_pa: unknown key \\(did you mean \"modulus_Pa\"\\?\\)")
+# A porosity the deposition cannot reach (issue 13 §5): the search's columns (mu, mu/10,
+# then zero friction) find nothing below ~0.33; 0.25 is refused before any file is written.
+voidspan_cli_test(compare_bad_porosity_below_densest EXIT 2 ARGS compare ${c}/bad_porosity_below_densest.json
+                  --out ${VOIDSPAN_COMPARE_OUT}/bad_porosity
+                  ERR "/fill/porosity: 0.25 is below the densest fill the deposition gives: n = 0.3[0-9]+ at zero friction"
+                  ABSENT ${VOIDSPAN_COMPARE_OUT}/bad_porosity/scene.json)
 set(o ${VOIDSPAN_COMPARE_OUT}/fail_collapse)
 voidspan_cli_test(compare_fail_collapse_not_at_rest EXIT 1 CLEAN ${o} ARGS compare ${c}/fail_collapse_not_at_rest.json --out ${o}
                   ERR "stage \"collapse\": its criterion was not met within max_steps = 200"
@@ -52,11 +58,12 @@ voidspan_cli_test(compare_fail_collapse_not_at_rest EXIT 1 CLEAN ${o} ARGS compa
 # prepared embankment"). The collapse rerun from the golden run's
 # stage_equilibrium.checkpoint skips the preparation and gives that run's result bit for
 # bit: every number of result.json equal (SAME_AS, tolerance 0), only the wall times,
-# the stage list and prepared_from differ. The fill deposited looser than asked is
-# reported (issue 13 §5).
+# the stage list and prepared_from differ. The fill's porosity in its control volume
+# (issue 13 §2) must be the 0.342 asked within the example's tolerance, 0.015
+# (docs/compare.md "The fill's porosity").
 set(stem trapdoor_small_compare)
 set(o ${VOIDSPAN_COMPARE_OUT}/golden_${stem})
-set(prepared_skip stages prepared_from)
+set(prepared_skip stages prepared_from fill_preparation)
 # voidspan_compare_variant(name json [cavity left width] [porosity p]): data/examples/<stem>.json with
 # numerical.prepared_from set to the golden run's checkpoint (or not, "straight") and the
 # cavity or the porosity replaced, written to the build tree as <name>.json.
@@ -82,10 +89,10 @@ set(r ${VOIDSPAN_COMPARE_OUT}/prepared_${stem})
 voidspan_cli_test(compare_prepared_embankment_bitwise EXIT 0 CLEAN ${r}
                   ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/prepared_${stem}.json --out ${r} --json
                   SAME_AS ${o}/result.json KIND compare SAME_AS_SKIP ${prepared_skip}
-                  EQUAL numerical/stages/0/name=collapse RANGE numerical/preparation_wall_time_s=0:0
+                  EQUAL numerical/stages/0/name=collapse
+                  RANGE numerical/preparation_wall_time_s=0:0 numerical/fill_porosity=0.327:0.357
                   KEYS numerical/prepared_from
-                  ERR "warning: the fill reached porosity 0.[0-9]+ as deposited, not the 0.342 asked at /fill/porosity"
-                  FILE_REGEX "${r}/report.md=Porosity.*Cavity edges.*time step [0-9.e-]+ s, limited by particles.*preparation: reused from")
+                  FILE_REGEX "${r}/report.md=0.3[0-9]+ in its control volume.*Cavity edges.*time step [0-9.e-]+ s, limited by particles.*preparation: reused from")
 set_tests_properties(compare_prepared_embankment_bitwise PROPERTIES DEPENDS golden_${stem})
 
 # The same embankment under another cavity (0.4 m from x = 0.4 m instead of 0.3 m from
