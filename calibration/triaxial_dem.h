@@ -23,7 +23,7 @@ namespace voidspan::calib {
 
 struct TriaxialSampleSpec {
   bool clusters = true;                ///< two-sphere clusters (length 1.5 D) or spheres
-  std::int64_t count = 500;            ///< bodies (clusters or spheres)
+  std::int64_t count = 1500;           ///< bodies (clusters or spheres); docs/triaxial.md "Run time against error"
   double diameter_min_m = 0.02;        ///< member-sphere diameter D, uniform in [min, max]
   double diameter_max_m = 0.02667;     ///< the paper's spread 1.333
   double density_kg_per_m3 = 2650.0;

@@ -43,7 +43,7 @@ void read_sample(ObjectReader r, TriaxialConfig& c) {
     return;
   }
   s.clusters = r.choice("particle", {"clusters", "spheres"}, "clusters") == "clusters";
-  s.count = r.integer("count", NumberRule::count(2), 500);
+  s.count = r.integer("count", NumberRule::count(2), 1500);  // docs/triaxial.md "Run time against error"
   s.diameter_min_m = r.number("diameter_min_m", "m", NumberRule::positive(), 0.02);
   s.diameter_max_m = r.number("diameter_max_m", "m", NumberRule::positive(), 1.3333 * s.diameter_min_m);
   if (s.diameter_max_m < s.diameter_min_m)

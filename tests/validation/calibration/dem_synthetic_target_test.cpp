@@ -2,20 +2,16 @@
 // triaxial at a known mu is handed to the calibrator, which fits mu alone (1-D, COBYLA)
 // and must give mu back within what the target's tolerance and the seed noise allow.
 //
-// Each packing is prepared once (frictionless compaction does not depend on mu) and
-// every run reshears its consolidated sample (docs/triaxial.md "Shearing one sample
-// again"): consolidation at the run's mu, then the shear. That keeps ~30 triaxial runs
-// of 100 clusters within the suite's budget.
+// Each packing is prepared once (DemTriaxialRunner with a reference: the calibrator's
+// reuse_preparation; frictionless compaction does not depend on mu anyway) and every run
+// consolidates it at its mu and shears it. That keeps ~25 triaxial runs of 100 clusters
+// within the suite's budget.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <map>
-#include <mutex>
 #include <numbers>
 #include <string>
-#include <unistd.h>
 
 #include "calibration/calibrator.h"
 #include "calibration/local_evaluator.h"
@@ -43,43 +39,10 @@ TriaxialProtocol tiny_protocol() {
   return p;
 }
 
-/// Prepares and consolidates each seed's packing once (at a fixed reference mu, so the
-/// sample does not depend on which run comes first) and reshears it for every run.
-class ReshearRunner final : public TriaxialRunner {
- public:
-  explicit ReshearRunner(TriaxialProtocol p) : protocol_(std::move(p)) {
-    dir_ = std::filesystem::temp_directory_path() / ("voidspan_dem_synthetic_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  ~ReshearRunner() override {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  TriaxialHistory run(const MicroParameters& m, std::uint64_t seed) const override {
-    return run_triaxial(protocol_, m, seed, checkpoint(seed)).history;
-  }
-
- private:
-  std::string checkpoint(std::uint64_t seed) const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto it = paths_.find(seed);
-    if (it != paths_.end()) return it->second;
-    TriaxialProtocol p = protocol_;
-    p.checkpoint_path = (dir_ / ("seed" + std::to_string(seed) + ".ckpt")).string();
-    p.shear.max_axial_strain = 1e-4;  // only the consolidated sample is wanted
-    run_triaxial(p, {kKn, kRatio, kTrueMu}, seed);
-    return paths_.emplace(seed, p.checkpoint_path).first->second;
-  }
-
-  TriaxialProtocol protocol_;
-  std::filesystem::path dir_;
-  mutable std::mutex mutex_;
-  mutable std::map<std::uint64_t, std::string> paths_;
-};
-
 TEST(DemSyntheticTarget, RecoversTheFrictionCoefficientFromItsOwnPhiPeak) {
   const TriaxialProtocol p = tiny_protocol();
-  ReshearRunner runner(p);
+  // Each seed prepared once at the true parameters (the calibrator's reuse_preparation).
+  const DemTriaxialRunner runner(p, {kKn, kRatio, kTrueMu});
   auto defs = default_dem_params(0.5 * (p.sample.diameter_min_m + p.sample.diameter_max_m), p.sigma3_Pa);
   defs[0].fixed = kKn;
   defs[1].fixed = kRatio;
