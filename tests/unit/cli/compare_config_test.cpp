@@ -17,7 +17,11 @@ namespace {
 Json example(const std::string& name) { return load_json_file(std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/" + name); }
 
 /// The scene reader is run on the derived scene only where the engine has stages.
-CompareConfig derive(const Json& doc) { return read_compare_config(doc, "test.json", /*validate_scene=*/false); }
+/// As if the config sat beside the examples: their relative paths (the paper calibration
+/// summary) resolve.
+CompareConfig derive(const Json& doc) {
+  return read_compare_config(doc, std::string(VOIDSPAN_SOURCE_DIR) + "/data/examples/test.json", /*validate_scene=*/false);
+}
 
 std::string errors_of(const Json& doc) {
   try {
@@ -192,7 +196,9 @@ TEST(CompareConfig, BadInputNamesTheField) {
             std::string::npos)
       << errors_of(doc);
   doc = base;
-  doc["numerical"]["micro_parameters"].erase("source");
+  // Given values must say where they come from (the example reads a calibration file).
+  doc["numerical"]["micro_parameters"] = {
+      {"normal_stiffness_N_per_m", 1e6}, {"tangential_stiffness_N_per_m", 5e5}, {"friction_coefficient", 0.5}};
   EXPECT_NE(errors_of(doc).find("/numerical/micro_parameters/source: is required"), std::string::npos) << errors_of(doc);
 }
 
