@@ -37,7 +37,7 @@ function(voidspan_example_scene stem file)
   voidspan_scene_test(check_${stem} EXIT 0 ARGS check ${scene} OUT "\"kind\": \"scene\"")
   set(out ${VOIDSPAN_SCENE_OUT}/golden_${stem})
   set(extra)
-  if(stem MATCHES "^bench_")
+  if(stem MATCHES "^bench_|^paper_")  # minutes to hours: the golden pins the first steps
     set(extra --steps 10 --threads 2)
   endif()
   voidspan_cli_test(golden_${stem} EXIT 0 CLEAN ${out} ARGS simulate ${scene} --out ${out} --json ${extra}
