@@ -7,7 +7,8 @@
 #   2. the sheet's element size (ELEMENTS, m),
 #   3. the time-step safety factor (FACTORS),
 #   4. the cloud's seed at the base settings (SEEDS): the noise the rows are read against.
-# Prints the numerical sag, maximum strain, T_max, surface settlement, the fill's porosity,
+# Prints the fill's porosity (its control volume), the numerical sag, maximum strain,
+# T_max, surface settlement, the whole layer's porosity,
 # dt, the preparation and collapse wall times and the CPU seconds of each run.
 # Table in docs/compare.md ("Run time against error").
 #
@@ -39,13 +40,13 @@ row() {
     --out "$WORK/$name" > "$WORK/$name.out" 2> "$WORK/$name.err" || { echo "| $name | failed (see $WORK/$name.err) |"; return; }
   jq -r --arg name "$name" --arg cpu "$(awk '{print $1+$2}' "$WORK/$name.time")" '.numerical as $n |
     def r(x; k): x * k | round / k;
-    "| \($name) | \($n.clusters) | \(r($n.sag_m * 1000; 100)) | \(r($n.strain_max * 100; 1000)) | \(r($n.T_max_kN_per_m; 1000)) | \(r($n.surface_settlement_m * 1000; 100)) | \(r($n.porosity; 1000)) | \($n.dt_s | . * 1e8 | round / 1e8) | \(r($n.preparation_wall_time_s; 10)) | \(r($n.collapse_wall_time_s; 10)) | \($cpu) |"' \
+    "| \($name) | \($n.clusters) | \(r($n.fill_porosity; 1000)) | \(r($n.sag_m * 1000; 100)) | \(r($n.strain_max * 100; 1000)) | \(r($n.T_max_kN_per_m; 1000)) | \(r($n.surface_settlement_m * 1000; 100)) | \(r($n.porosity; 1000)) | \($n.dt_s | . * 1e8 | round / 1e8) | \(r($n.preparation_wall_time_s; 10)) | \(r($n.collapse_wall_time_s; 10)) | \($cpu) |"' \
     "$WORK/$name.out"
 }
 
 echo
-echo "| row | clusters | sag [mm] | strain max [%] | T_max [kN/m] | settlement [mm] | porosity | dt [s] | preparation [s] | collapse [s] | CPU [s] |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| row | clusters | fill porosity (control volume) | sag [mm] | strain max [%] | T_max [kN/m] | settlement [mm] | porosity | dt [s] | preparation [s] | collapse [s] | CPU [s] |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 row base '.'
 IFS=, read -ra seeds <<< "$SEEDS"
 for s in "${seeds[@]}"; do row "seed_$s" ".numerical.particles.seed = $s"; done
