@@ -25,6 +25,8 @@ COUNTS=${COUNTS:-150,600,1200}
 ELEMENTS=${ELEMENTS:-0.05,0.0125}
 FACTORS=${FACTORS:-0.1,0.4}
 SEEDS=${SEEDS:-4,5,6}
+BASE_ROW=${BASE_ROW:-1}   # 0: leave the base row out (already measured)
+BASE_DIR=$(cd "$(dirname "$BASE")" && pwd)
 
 [[ -x $VOIDSPAN ]] || { echo "no executable $VOIDSPAN (build the project first)" >&2; exit 2; }
 command -v jq >/dev/null || { apt-get update -qq && apt-get install -y -qq jq >/dev/null; }
@@ -32,10 +34,12 @@ cpu=$(lscpu | sed -n 's/^Model name: *//p' | head -1)
 echo "machine: $(nproc) cores, ${cpu:-unknown CPU}, load $(cut -d' ' -f1-3 /proc/loadavg); voidspan $($VOIDSPAN --version)"
 echo "base: $BASE ($(jq -r '.numerical.particles.count // "gradation"' "$BASE") clusters, element $(jq -r '.numerical.sheet_element_size_m // 0.05' "$BASE") m); $THREADS thread(s) per run"
 
-# row NAME JQ_EDIT: the base config edited by JQ_EDIT (paths made absolute first).
+# row NAME JQ_EDIT: the base config edited by JQ_EDIT, its relative file paths made
+# absolute first (the edited copy lives in $WORK, not beside the base).
 row() {
   local name=$1 edit=$2 cfg=$WORK/$1.json
-  jq "$edit" "$BASE" > "$cfg"
+  jq --arg dir "$BASE_DIR" '(.numerical.micro_parameters.calibration_file? // empty) |= (if startswith("/") then . else $dir + "/" + . end)
+    | (.numerical.prepared_from? // empty) |= (if startswith("/") then . else $dir + "/" + . end)' "$BASE" | jq "$edit" > "$cfg"
   /usr/bin/time -f "%U %S" -o "$WORK/$name.time" "$VOIDSPAN" compare "$cfg" --json --threads "$THREADS" \
     --out "$WORK/$name" > "$WORK/$name.out" 2> "$WORK/$name.err" || { echo "| $name | failed (see $WORK/$name.err) |"; return; }
   jq -r --arg name "$name" --arg cpu "$(awk '{print $1+$2}' "$WORK/$name.time")" '.numerical as $n |
@@ -47,7 +51,7 @@ row() {
 echo
 echo "| row | clusters | fill porosity (control volume) | sag [mm] | strain max [%] | T_max [kN/m] | settlement [mm] | porosity | dt [s] | preparation [s] | collapse [s] | CPU [s] |"
 echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
-row base '.'
+[[ $BASE_ROW == 0 ]] || row base '.'
 IFS=, read -ra seeds <<< "$SEEDS"
 for s in "${seeds[@]}"; do row "seed_$s" ".numerical.particles.seed = $s"; done
 IFS=, read -ra counts <<< "$COUNTS"

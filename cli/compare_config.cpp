@@ -127,7 +127,7 @@ struct StageSettings {
 
 /// `friction`: the stage also sets the fill's friction (deposition): a number, or
 /// "auto" (the default: NaN here), found by the porosity search (cli/compare_fill.h).
-StageSettings read_stage(ObjectReader r, double alpha_default, bool rest, long long max_steps_default,
+StageSettings read_stage(ObjectReader r, double alpha_default, bool rest, double max_time_default_s,
                          double* friction = nullptr) {
   StageSettings s;
   s.alpha = r.number("local_alpha", "", kAlpha, alpha_default);
@@ -160,7 +160,17 @@ StageSettings read_stage(ObjectReader r, double alpha_default, bool rest, long l
   } else {
     s.run["unbalanced_force_ratio"] = r.number("unbalanced_force_ratio", "", kFraction, 0.01);
   }
-  s.run["max_steps"] = r.integer("max_steps", NumberRule::count(1), max_steps_default);
+  // The guard: in simulated time (the default: it does not move with the safety
+  // factor) or in steps; the porosity search's column inherits it.
+  if (r.given("max_steps")) {
+    s.run["max_steps"] = r.integer("max_steps", NumberRule::count(1), 1);
+    if (r.given("max_time_s")) {
+      r.mark_known("max_time_s");
+      r.errors().add(r.child_pointer("max_time_s"), "give the guard once: \"max_steps\" or \"max_time_s\", not both");
+    }
+  } else {
+    s.run["max_time_s"] = r.number("max_time_s", "s", NumberRule::positive(), max_time_default_s);
+  }
   r.finish();
   return s;
 }
@@ -392,7 +402,7 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   const double safety = num.number("time_step_safety_factor", "", NumberRule::left_open(0, 1), 0.2);
   c.profile_bin_m = num.number("profile_bin_m", "m", NumberRule::positive(), 0.1);
   double mu_deposition = 0;
-  const StageSettings deposition = read_stage(num.object("deposition", false), 0.3, false, 500000, &mu_deposition);
+  const StageSettings deposition = read_stage(num.object("deposition", false), 0.3, false, 30.0, &mu_deposition);
   c.deposition_friction_auto = std::isnan(mu_deposition);
   c.deposition_friction = c.deposition_friction_auto ? 0.0 : mu_deposition;  // auto: set by the search
   {
@@ -402,10 +412,19 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
     c.porosity_max_trials = static_cast<int>(fp.integer("max_trials", NumberRule::closed(2, 20), 6));
     const auto column = fp.optional_number("column_length_m", "m", NumberRule::positive());
     if (column) c.column_length_m = *column;
+    if (const Json* v = fp.raw("column_sheet"); v && !v->is_null()) {
+      if (v->is_boolean()) c.column_sheet = v->get<bool>() ? CompareCase::ColumnSheet::always : CompareCase::ColumnSheet::never;
+      else if (!(v->is_string() && v->get<std::string>() == "auto"))
+        errors.add(fp.child_pointer("column_sheet"), "must be \"auto\", true or false");
+      fp.resolved()["column_sheet"] = *v;
+    } else {
+      fp.mark_known("column_sheet");
+      fp.resolved()["column_sheet"] = "auto";
+    }
     fp.finish();
   }
-  const StageSettings equilibrium = read_stage(num.object("equilibrium", false), 0.3, false, 500000);
-  const StageSettings collapse = read_stage(num.object("collapse", false), 0.05, true, 500000);
+  const StageSettings equilibrium = read_stage(num.object("equilibrium", false), 0.3, false, 30.0);
+  const StageSettings collapse = read_stage(num.object("collapse", false), 0.05, true, 30.0);
   cfg.threads = static_cast<int>(num.integer("threads", NumberRule::closed(1, 1024), 1));
   // A prepared embankment (the deposition and equilibrium of an earlier run of this
   // case, DIR/simulation/stage_equilibrium.checkpoint): the scene restarts from it at the

@@ -72,6 +72,11 @@ struct CompareCase {
   // the walls, the sheet and the free surface) and the search's tolerance and column.
   double fill_inset_D = 1, porosity_tolerance = 0.005, column_length_m = 0;
   int porosity_max_trials = 6;
+  /// numerical.fill_porosity.column_sheet: whether the search column keeps the sheet (cut
+  /// to its length) on the subsoil bed. "auto": only when the fill's smallest member
+  /// could pass through the bed's gaps (cli/compare_fill.h column_needs_sheet).
+  enum class ColumnSheet { when_needed, always, never };
+  ColumnSheet column_sheet = ColumnSheet::when_needed;
   double sheet_thickness_m = 0;
 
   double cavity_right_m() const { return cavity_left_m + cavity_width_m; }

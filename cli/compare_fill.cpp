@@ -54,15 +54,28 @@ double column_length(const CompareConfig& cfg) {
   return l;
 }
 
-/// The column's scene: the derived scene cut to column_length() without the sheet (the
-/// fill lies on the subsoil bed, its springs included), the deposition and equilibrium
-/// stages only.
+/// The column's scene: the derived scene cut to column_length(), the fill on the subsoil
+/// bed (its springs included), with the sheet cut to the column when column_needs_sheet,
+/// the deposition and equilibrium stages only.
 Json column_scene(const CompareConfig& cfg, double mu_g, double dt_s) {
   const CompareCase& c = cfg.c;
   const Json& sc = cfg.scene_doc;
   const double l = column_length(cfg);
   Json col = sc;
-  for (const char* k : {"sheets", "restart_from", "start_stage"}) col.erase(k);
+  for (const char* k : {"restart_from", "start_stage"}) col.erase(k);
+  if (column_needs_sheet(cfg) && sc.contains("sheets")) {
+    Json sheets = Json::array();
+    for (Json sh : sc["sheets"]) {
+      Json& mesh = sh["mesh"];
+      const double x0 = mesh["origin_m"][0].get<double>(), len = std::min(mesh["size_m"][0].get<double>(), l - x0);
+      if (len < mesh["element_size_m"].get<double>()) continue;  // the sheet lies beyond the column
+      mesh["size_m"][0] = len;
+      sheets.push_back(std::move(sh));
+    }
+    col["sheets"] = std::move(sheets);
+  } else {
+    col.erase("sheets");
+  }
   col["description"] = "porosity search column of the compare fill (" + fmt(l) + " m of the box)";
   col["sources"] = Json::array();
   for (std::size_t k = 0; k < sc["sources"].size(); ++k) {
@@ -101,8 +114,10 @@ FillTrial run_column(const CompareConfig& cfg, const std::string& base_dir, doub
   try {
     for (const auto& s : dem::run_stages(sim, col.def, quiet)) t.steps += s.steps;
   } catch (const dem::SimulationFailure& e) {
-    throw std::runtime_error("the porosity search's column (deposition friction " + fmt(mu_g) + ") failed: " + e.what() +
-                             "; give /numerical/deposition/friction_coefficient a number to skip the search");
+    throw std::runtime_error("the porosity search's column (deposition friction " + fmt(mu_g) + ", " +
+                             (column_needs_sheet(cfg) ? "with" : "without") + " the sheet) failed: " + e.what() +
+                             (column_needs_sheet(cfg) ? "" : "; if the fill fell through the subsoil bed, set /numerical/fill_porosity/column_sheet to true") +
+                             "; or give /numerical/deposition/friction_coefficient a number to skip the search");
   }
   clusters = static_cast<long long>(dem::clusters(sim).size());
   t.porosity = measure_fill_porosity(sim, cfg.c, column_length(cfg)).porosity;
@@ -120,6 +135,31 @@ std::string list_trials(const std::vector<FillTrial>& trials) {
 }
 
 }  // namespace
+
+double bed_gap_m(const CompareConfig& cfg) {
+  double gap = 0;
+  for (const Json& src : cfg.scene_doc["sources"]) {
+    if (src.value("kind", "") != "lattice") continue;
+    const double s = src["spacing_m"].get<double>(), r = 0.5 * src["diameter_m"].get<double>();
+    gap = std::max(gap, std::sqrt(2.0) * s - 2 * r);  // the hole between four spheres of a square cell
+    // The hole between two neighbours and a wall at distance w from their centres: the
+    // sphere of radius q touching the wall and both, (s/2)^2 + (w - q)^2 = (r + q)^2.
+    for (std::size_t a = 0; a < 2; ++a) {
+      const double w = src["origin_m"][a].get<double>();
+      gap = std::max(gap, 2 * (0.25 * s * s + w * w - r * r) / (2 * (w + r)));
+    }
+  }
+  return gap;
+}
+
+bool column_needs_sheet(const CompareConfig& cfg) {
+  switch (cfg.c.column_sheet) {
+    case CompareCase::ColumnSheet::always: return true;
+    case CompareCase::ColumnSheet::never: return false;
+    case CompareCase::ColumnSheet::when_needed: break;
+  }
+  return cfg.c.diameter_min_m <= bed_gap_m(cfg);
+}
 
 double fill_surface_m(const std::map<std::int64_t, dem::Vec3d>& bodies, const CompareCase& c, double length_m) {
   const auto bins = static_cast<std::size_t>(std::max(1.0, std::floor(length_m / c.profile_bin_m)));
@@ -162,6 +202,8 @@ FillSearch search_deposition_friction(const CompareConfig& cfg, const std::strin
   FillSearch s;
   s.ran = true;
   s.column_length_m = column_length(cfg);
+  s.column_sheet = column_needs_sheet(cfg);
+  s.bed_gap_m = bed_gap_m(cfg);
   // A column is accepted within half the tolerance: the other half is left to the
   // scene's difference from it (its sheet on the bed, its own noise).
   const double target = c.porosity, tol = 0.5 * c.porosity_tolerance;

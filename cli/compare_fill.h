@@ -44,13 +44,24 @@ struct FillSearch {
   bool met = false;      ///< a trial within the tolerance
   std::vector<FillTrial> trials;
   double column_length_m = 0;  ///< column_length_m moved to a cell boundary of the subsoil lattice
+  bool column_sheet = false;   ///< the column kept the sheet (column_needs_sheet)
+  double bed_gap_m = 0;        ///< bed_gap_m: what "auto" compared the fill's smallest member with
   long long column_clusters = 0;
   double wall_s = 0;
 };
 
+/// The widest gap of the subsoil bed a sphere can pass through (m): the hole of a square
+/// lattice cell, √2 s - d, or the one between two neighbours and a side wall.
+double bed_gap_m(const CompareConfig& cfg);
+/// Whether the search column keeps the sheet: numerical.fill_porosity.column_sheet, and
+/// with "auto" when the fill's smallest member (diameter_min_m) could pass the bed's
+/// gaps (bed_gap_m). Without the sheet the column is cheaper and its fill rests on the
+/// bed as the scene's rests on the sheet lying on it; a finer fill would fall through.
+bool column_needs_sheet(const CompareConfig& cfg);
+
 /// Deposits a column of the fill (column_length_m of the box, moved to the nearest cell
-/// boundary of the subsoil lattice: the same width, subsoil
-/// bed and its springs, cloud, walls, damping, stages and dt, without the sheet) at
+/// boundary of the subsoil lattice: the same width, subsoil bed and its springs, cloud,
+/// walls, damping, stages and dt; the sheet cut to the column when column_needs_sheet) at
 /// growth friction mu_g and measures it as the scene's fill: mu_g = mu (the loosest),
 /// mu/10, mu_g = 0 (the densest) only when the target lies below n(mu/10), then regula
 /// falsi (Illinois) in the bracket, up to max_trials columns, until one is within half

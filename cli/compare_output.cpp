@@ -86,7 +86,8 @@ Json numerical_json(const CompareCase& c, const SheetProfile& p, const CompareRu
     Json trials = Json::array();
     for (const auto& t : x.fill_search.trials)
       trials.push_back({{"deposition_friction", t.friction}, {"porosity", t.porosity}, {"steps", t.steps}, {"wall_time_s", t.wall_s}});
-    prep["column"] = {{"length_m", x.fill_search.column_length_m}, {"clusters", x.fill_search.column_clusters}, {"trials", trials},
+    prep["column"] = {{"length_m", x.fill_search.column_length_m}, {"clusters", x.fill_search.column_clusters},
+                      {"sheet", x.fill_search.column_sheet}, {"bed_gap_m", x.fill_search.bed_gap_m}, {"trials", trials},
                       {"met", x.fill_search.met}, {"wall_time_s", x.fill_search.wall_s}};
   }
   if (!x.fill_warning.empty()) prep["warning"] = x.fill_warning;

@@ -52,6 +52,9 @@ void read_run(ObjectReader r, dem::RunDef& run) {
     r.mark_known("rest");
   }
   run.max_steps = r.integer("max_steps", kInt64Type, run.max_steps);
+  run.max_time_s = r.optional_number("max_time_s", "s", NumberRule::positive());
+  if (r.given("max_steps") && r.given("max_time_s"))
+    r.errors().add(r.child_pointer("max_time_s"), "give the guard once: \"max_steps\" or \"max_time_s\", not both");
   // A config says how long to run; more than one criterion is the engine's error (a
   // C++ driver that steps itself gives none).
   if (!r.given("steps") && !r.given("time_s") && !r.given("unbalanced_force_ratio") && !r.given("rest")) {

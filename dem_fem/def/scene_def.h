@@ -6,7 +6,9 @@
 // rather than a plausible made-up value.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -178,6 +180,13 @@ struct RunDef {
   std::optional<double> unbalanced_force_ratio;    ///< until the ratio falls below this, or
   std::optional<RestDef> rest;                     ///< until the scene is at rest
   std::int64_t max_steps = 10'000'000;             ///< guard for the ratio and rest criteria
+  /// The guard in simulated time instead (replaces max_steps when set): a limit that
+  /// does not move with dt, so the time-step safety factor stays an accuracy setting.
+  std::optional<double> max_time_s;
+  /// The guard in steps for a step of dt_s.
+  std::int64_t guard_steps(double dt_s) const {
+    return max_time_s ? std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(*max_time_s / dt_s - 1e-9))) : max_steps;
+  }
 };
 
 /// A region of space for stage actions (a sphere is in it when its centre is).

@@ -291,6 +291,7 @@ void check_run(const RunDef& run, FieldProblems& p) {
     check_rest_criterion(*run.rest, "/run/rest", p);
   }
   p.number("/run/max_steps", static_cast<double>(run.max_steps), NumberRule::count(1), "");
+  if (run.max_time_s) p.number("/run/max_time_s", *run.max_time_s, NumberRule::positive(), "s");
 }
 
 void check_rest_criterion(const RestDef& r, const std::string& f, FieldProblems& p) {
@@ -363,6 +364,7 @@ void check_stages(const SceneDef& def, FieldProblems& p) {
       p.number(f + "/run/unbalanced_force_ratio", *r.unbalanced_force_ratio, NumberRule::open(0, 1), "");
     if (r.rest) check_rest_criterion(*r.rest, f + "/run/rest", p);
     p.number(f + "/run/max_steps", static_cast<double>(r.max_steps), NumberRule::count(1), "");
+    if (r.max_time_s) p.number(f + "/run/max_time_s", *r.max_time_s, NumberRule::positive(), "s");
   }
   if (def.start_stage) {
     if (def.stages.empty()) p.add("/start_stage", "needs /stages (it names the stage a restart starts at)");

@@ -64,7 +64,7 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
     target = start + static_cast<std::int64_t>(std::ceil(*def.time_s / s.dt - 1e-9));
     reason = StopReason::time;
   } else if (def.unbalanced_force_ratio || def.rest) {
-    target = start + def.max_steps;
+    target = start + def.guard_steps(s.dt);
     reason = StopReason::max_steps;
   }
   obs.on_start(sim);

@@ -48,8 +48,12 @@ bool met(const RunDef& r, StopReason reason) {
 
 std::string failure_message(const StageDef& st, const StageSummary& sum) {
   std::ostringstream os;
-  os << "stage \"" << st.name << "\": its criterion was not met within max_steps = " << st.run.max_steps
-     << " steps; reached: unbalanced force ratio " << sum.final_unbalanced_force_ratio;
+  os << "stage \"" << st.name << "\": its criterion was not met within ";
+  if (st.run.max_time_s)
+    os << "max_time_s = " << *st.run.max_time_s << " s (" << sum.steps << " steps)";
+  else
+    os << "max_steps = " << st.run.max_steps << " steps";
+  os << "; reached: unbalanced force ratio " << sum.final_unbalanced_force_ratio;
   const RestDef* r = st.run.rest ? &*st.run.rest : nullptr;
   if (st.run.unbalanced_force_ratio) os << " (limit " << *st.run.unbalanced_force_ratio << ")";
   if (r && r->unbalanced_force_ratio) os << " (limit " << *r->unbalanced_force_ratio << ")";
@@ -57,7 +61,8 @@ std::string failure_message(const StageDef& st, const StageSummary& sum) {
   if (r && r->max_particle_speed_m_per_s) os << " (limit " << *r->max_particle_speed_m_per_s << ")";
   os << ", max sheet speed " << sum.max_sheet_speed_m_per_s << " m/s";
   if (r && r->max_sheet_speed_m_per_s) os << " (limit " << *r->max_sheet_speed_m_per_s << ")";
-  os << "; raise /stages/" << sum.index << "/run/max_steps or relax the limits";
+  os << "; raise /stages/" << sum.index << "/run/" << (st.run.max_time_s ? "max_time_s" : "max_steps")
+     << " or relax the limits";
   return os.str();
 }
 

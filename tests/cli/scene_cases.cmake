@@ -133,6 +133,13 @@ voidspan_scene_test(fail_rest_never_met EXIT 1 ARGS simulate ${s}/fail_rest_neve
                     ERR "stage \"drop\": its criterion was not met within max_steps = 50 steps; reached: .*max particle speed .*\\(limit 1e-09\\)"
                         "last good state"
                     FILES ${o}/stage_drop.checkpoint ${o}/last_good.checkpoint)
+# The guard in simulated time (run.max_time_s): 0.0005 s at dt = 1e-5 s is 50 steps.
+set(o ${VOIDSPAN_SCENE_OUT}/fail_rest_never_met_time)
+voidspan_scene_test(fail_rest_never_met_time EXIT 1 ARGS simulate ${s}/fail_rest_never_met_time.json --out ${o}
+                    ERR "stage \"drop\": its criterion was not met within max_time_s = 0.0005 s \\(50 steps\\); reached: "
+                        "raise /stages/0/run/max_time_s"
+                    FILES ${o}/last_good.checkpoint)
+voidspan_bad_scene(bad_guard_twice simulate "/stages/0/run/max_time_s: give the guard once")
 set(o ${VOIDSPAN_SCENE_OUT}/staged_outputs)
 voidspan_scene_test(staged_outputs EXIT 0 ARGS simulate ${s}/staged_two_spheres.json --out ${o} --json
                     OUT "\"run_stages\"" "\"removed_particles\": 1" "\"stop_reason\": \"rest\""
