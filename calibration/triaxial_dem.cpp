@@ -534,10 +534,8 @@ std::shared_ptr<const PreparedSample> DemTriaxialRunner::prepared(std::uint64_t 
   // The first caller of a seed prepares it; the others wait for its result (or error).
   if (owner) {
     try {
-      TriaxialProtocol p = protocol_;
-      p.checkpoint_path.clear();
-      p.packing_out_path.clear();
-      promise.set_value(std::make_shared<const PreparedSample>(prepare_sample(p, *reference_, seed)));
+      // prepare_sample writes no file (no checkpoint, no packing), so the protocol is shared.
+      promise.set_value(std::make_shared<const PreparedSample>(prepare_sample(protocol_, *reference_, seed)));
     } catch (...) {
       promise.set_exception(std::current_exception());
     }

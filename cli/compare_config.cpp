@@ -153,6 +153,10 @@ StageSettings read_stage(ObjectReader r, double alpha_default, bool rest, double
     } else {
       crit["max_sheet_speed_m_per_s"] = q.number("max_sheet_speed_m_per_s", "m/s", NumberRule::positive(), 0.001);
     }
+    // The sag at rest instead (not checked unless given): robust to the ringing when the
+    // checks are several of its periods apart.
+    if (const auto v = q.optional_number("max_sheet_sag_rate_m_per_s", "m/s", NumberRule::positive()))
+      crit["max_sheet_sag_rate_m_per_s"] = *v;
     crit["check_every_steps"] = q.integer("check_every_steps", NumberRule::count(1), 100);
     crit["hold_checks"] = q.integer("hold_checks", NumberRule::count(1), 3);
     q.finish();

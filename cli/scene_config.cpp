@@ -35,6 +35,7 @@ void read_rest(ObjectReader r, dem::RestDef& rest) {
   rest.unbalanced_force_ratio = r.optional_number("unbalanced_force_ratio", "");
   rest.max_particle_speed_m_per_s = r.optional_number("max_particle_speed_m_per_s", "m/s");
   rest.max_sheet_speed_m_per_s = r.optional_number("max_sheet_speed_m_per_s", "m/s");
+  rest.max_sheet_sag_rate_m_per_s = r.optional_number("max_sheet_sag_rate_m_per_s", "m/s");
   rest.check_every_steps = r.integer("check_every_steps", kInt64Type, rest.check_every_steps);
   rest.hold_checks = r.integer("hold_checks", kInt64Type, rest.hold_checks);
   r.finish();

@@ -78,6 +78,7 @@ Json stages_json(const std::vector<dem::StageSummary>& stages) {
                  {"unbalanced_force_ratio", st.final_unbalanced_force_ratio},
                  {"max_particle_speed_m_per_s", st.max_particle_speed_m_per_s},
                  {"max_sheet_speed_m_per_s", st.max_sheet_speed_m_per_s},
+                 {"sheet_sag_rate_m_per_s", std::isfinite(st.sheet_sag_rate_m_per_s) ? Json(st.sheet_sag_rate_m_per_s) : Json()},
                  {"removed_particles", st.removed_particles},
                  {"wall_time_s", st.wall_seconds}});
   return a;

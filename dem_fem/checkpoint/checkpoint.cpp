@@ -117,6 +117,11 @@ void restore_payload(SimulationState& s, const char* payload, std::size_t len, c
   // Slots and offsets are derived. The cross-block j-sides need no saving: each
   // force evaluation rewrites those of touching pairs, and the others are zero.
   build_pair_derived(s.pairs, s.p, s.neighbors.part_cut);
+  // The active sublist's skin follows the restored skin (derived, not saved): without
+  // it a restart ran without the sublist, whose epochs bound the Verlet rebuilds
+  // (active_pairs.h), so the lists were rebuilt at other steps (not bitwise). Here it
+  // covers the checkpoint file and the in-memory snapshots alike.
+  s.neighbors.inner_skin = s.def.neighbors.inner_skin_fraction * s.neighbors.skin;
   s.dt_estimate.chosen_s = s.dt;
 }
 

@@ -170,6 +170,11 @@ struct RestDef {
   std::optional<double> unbalanced_force_ratio;      ///< below this (and contacts exist)
   std::optional<double> max_particle_speed_m_per_s;  ///< every sphere's |v| below this
   std::optional<double> max_sheet_speed_m_per_s;     ///< every sheet node's |v| below this
+  /// The sheet's lowest node height changes by less than this per second between two
+  /// checks (the first check has no rate and does not hold): the sag at rest, which a
+  /// ringing of micrometres at the nodes' highest frequencies does not reach once the
+  /// checks are some periods apart, unlike the instantaneous node speed.
+  std::optional<double> max_sheet_sag_rate_m_per_s;
   std::int64_t check_every_steps = 100;
   std::int64_t hold_checks = 3;
 };

@@ -295,15 +295,18 @@ void check_run(const RunDef& run, FieldProblems& p) {
 }
 
 void check_rest_criterion(const RestDef& r, const std::string& f, FieldProblems& p) {
-  if (!r.unbalanced_force_ratio && !r.max_particle_speed_m_per_s && !r.max_sheet_speed_m_per_s)
-    p.add(f, "must give at least one limit: \"unbalanced_force_ratio\", \"max_particle_speed_m_per_s\" or "
-             "\"max_sheet_speed_m_per_s\"");
+  if (!r.unbalanced_force_ratio && !r.max_particle_speed_m_per_s && !r.max_sheet_speed_m_per_s &&
+      !r.max_sheet_sag_rate_m_per_s)
+    p.add(f, "must give at least one limit: \"unbalanced_force_ratio\", \"max_particle_speed_m_per_s\", "
+             "\"max_sheet_speed_m_per_s\" or \"max_sheet_sag_rate_m_per_s\"");
   if (r.unbalanced_force_ratio)
     p.number(f + "/unbalanced_force_ratio", *r.unbalanced_force_ratio, NumberRule::open(0, 1), "");
   if (r.max_particle_speed_m_per_s)
     p.number(f + "/max_particle_speed_m_per_s", *r.max_particle_speed_m_per_s, NumberRule::positive(), "m/s");
   if (r.max_sheet_speed_m_per_s)
     p.number(f + "/max_sheet_speed_m_per_s", *r.max_sheet_speed_m_per_s, NumberRule::positive(), "m/s");
+  if (r.max_sheet_sag_rate_m_per_s)
+    p.number(f + "/max_sheet_sag_rate_m_per_s", *r.max_sheet_sag_rate_m_per_s, NumberRule::positive(), "m/s");
   p.number(f + "/check_every_steps", static_cast<double>(r.check_every_steps), NumberRule::count(1), "steps");
   p.number(f + "/hold_checks", static_cast<double>(r.hold_checks), NumberRule::count(1), "");
 }

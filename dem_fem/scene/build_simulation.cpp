@@ -466,10 +466,6 @@ Simulation build_simulation(const SceneDef& def) {
     check_restored_state(s, *def.restart_from);
     check_particle_set(s, scene_set, *def.restart_from);
     if (s.p.size() > 0) check_neighbor_grid(s, "/restart_from");
-    // The inner skin is derived, not saved: without it the restart would run without the
-    // active pair sublist, whose epochs bound the Verlet rebuilds (active_pairs.h), so the
-    // lists would be rebuilt at other steps and the sums reordered (not bitwise).
-    s.neighbors.inner_skin = def.neighbors.inner_skin_fraction * s.neighbors.skin;
     s.dt_estimate = estimate_critical_time_step(s);
     s.dt_limits = particle_time_step_limit(s, s.def.time_step.safety_factor);
     choose_sheet_time_step(s, s.dt, s.def.time_step.safety_factor, false);  // limits only: masses are restored

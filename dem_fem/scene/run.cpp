@@ -40,14 +40,16 @@ void pass_warnings(Simulation& sim, Observer& obs) {
   while (s.warnings_reported < s.warnings.size()) obs.on_warning(sim, s.warnings[s.warnings_reported++]);
 }
 
-/// Whether every limit of the rest criterion holds now.
-bool at_rest(const Simulation& sim, const RestDef& r) {
+/// Whether every limit of the rest criterion holds now. `sag_rate`: the lowest sheet
+/// node's height change per second since the last check (NaN at the first).
+bool at_rest(const Simulation& sim, const RestDef& r, double sag_rate) {
   const SimulationState& s = sim.state();
   if (r.unbalanced_force_ratio &&
       !(compute_unbalanced_force_ratio(s) < *r.unbalanced_force_ratio && count_touching_pairs(s) > 0))
     return false;
   if (r.max_particle_speed_m_per_s && !(max_particle_speed(sim) < *r.max_particle_speed_m_per_s)) return false;
   if (r.max_sheet_speed_m_per_s && !(max_sheet_node_speed(sim) < *r.max_sheet_speed_m_per_s)) return false;
+  if (r.max_sheet_sag_rate_m_per_s && !(sag_rate < *r.max_sheet_sag_rate_m_per_s)) return false;  // NaN: not held
   return true;
 }
 
@@ -76,6 +78,8 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
   const std::int64_t rest_every = rest_stop ? def.rest->check_every_steps : 1;
   const bool rest_ratio = rest_stop && def.rest->unbalanced_force_ratio;
   std::int64_t rest_held = 0;
+  const bool rest_sag = rest_stop && def.rest->max_sheet_sag_rate_m_per_s;
+  double last_sag_z = rest_sag ? lowest_sheet_node_z(sim) : std::nan(""), sag_rate = std::nan("");
   RecordContactForcesOnExit keep_recording{s};
   while (s.step < target) {
     if ((s.step - start) % kSnapshotEvery == 0) state_snapshot(sim, snapshot);
@@ -101,7 +105,12 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
       break;
     }
     if (rest_stop && (s.step - start) % rest_every == 0) {
-      rest_held = at_rest(sim, *def.rest) ? rest_held + 1 : 0;
+      if (rest_sag) {
+        const double z = lowest_sheet_node_z(sim);
+        sag_rate = std::abs(z - last_sag_z) / (static_cast<double>(rest_every) * s.dt);
+        last_sag_z = z;
+      }
+      rest_held = at_rest(sim, *def.rest, sag_rate) ? rest_held + 1 : 0;
       if (rest_held >= def.rest->hold_checks) {
         reason = StopReason::rest;
         break;
@@ -115,6 +124,7 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
   sum.simulated_time_s = s.time;
   sum.particle_steps_per_s = sum.wall_seconds > 0 ? static_cast<double>(sphere_steps) / sum.wall_seconds : 0.0;
   sum.reason = reason;
+  sum.sheet_sag_rate_m_per_s = sag_rate;
   sum.final_unbalanced_force_ratio = compute_unbalanced_force_ratio(s);
   sum.energies = compute_ledger(s);
   sum.timings = stage_timings(sim);

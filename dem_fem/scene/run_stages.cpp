@@ -61,6 +61,8 @@ std::string failure_message(const StageDef& st, const StageSummary& sum) {
   if (r && r->max_particle_speed_m_per_s) os << " (limit " << *r->max_particle_speed_m_per_s << ")";
   os << ", max sheet speed " << sum.max_sheet_speed_m_per_s << " m/s";
   if (r && r->max_sheet_speed_m_per_s) os << " (limit " << *r->max_sheet_speed_m_per_s << ")";
+  if (r && r->max_sheet_sag_rate_m_per_s)
+    os << ", sheet sag rate " << sum.sheet_sag_rate_m_per_s << " m/s (limit " << *r->max_sheet_sag_rate_m_per_s << ")";
   os << "; raise /stages/" << sum.index << "/run/" << (st.run.max_time_s ? "max_time_s" : "max_steps")
      << " or relax the limits";
   return os.str();
@@ -120,6 +122,7 @@ std::vector<StageSummary> run_stages(Simulation& sim, const SceneDef& def, Obser
     sum.final_unbalanced_force_ratio = sum.run.final_unbalanced_force_ratio;
     sum.max_particle_speed_m_per_s = max_particle_speed(sim);
     sum.max_sheet_speed_m_per_s = max_sheet_node_speed(sim);
+    sum.sheet_sag_rate_m_per_s = sum.run.sheet_sag_rate_m_per_s;
     sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (sum.criterion_met) s.staging.next_stage = static_cast<std::int64_t>(k + 1);
     out.push_back(sum);

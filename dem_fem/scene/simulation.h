@@ -34,6 +34,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -210,6 +211,8 @@ void set_local_damping(Simulation& sim, double alpha);
 /// Largest |v| of a moving sphere [m/s] (0 without); of a sheet node (0 without sheets).
 double max_particle_speed(const Simulation& sim);
 double max_sheet_node_speed(const Simulation& sim);
+/// The sheets' lowest node height z (m); NaN without a sheet node.
+double lowest_sheet_node_z(const Simulation& sim);
 
 EnergyLedger energies(const Simulation& sim);
 
@@ -249,6 +252,9 @@ struct RunSummary {
   double particle_steps_per_s = 0.0;  ///< spheres x steps / wall seconds
   StopReason reason = StopReason::steps;
   double final_unbalanced_force_ratio = 0.0;
+  /// A rest run with max_sheet_sag_rate_m_per_s: the rate at its last check (NaN before
+  /// the second check, and for other runs).
+  double sheet_sag_rate_m_per_s = std::numeric_limits<double>::quiet_NaN();
   EnergyLedger energies;
   std::vector<StageTiming> timings;
   std::vector<std::string> warnings;  ///< leave-domain warnings/removals, naming ids and step
@@ -289,6 +295,7 @@ struct StageSummary {
   double final_unbalanced_force_ratio = 0.0;
   double max_particle_speed_m_per_s = 0.0;
   double max_sheet_speed_m_per_s = 0.0;
+  double sheet_sag_rate_m_per_s = 0.0;  ///< RunSummary::sheet_sag_rate_m_per_s (NaN: not checked)
   std::int64_t removed_particles = 0;  ///< spheres removed by its actions
   double wall_seconds = 0.0;           ///< actions and run
   RunSummary run;                      ///< the run's own summary (energies at its end, timings)

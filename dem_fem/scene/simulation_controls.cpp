@@ -109,6 +109,13 @@ double max_sheet_node_speed(const Simulation& sim) {
   return std::sqrt(v2);
 }
 
+double lowest_sheet_node_z(const Simulation& sim) {
+  const SimulationState& s = sim.state();
+  if (!s.sheets || s.sheets->store.node_count() == 0) return std::nan("");
+  const SheetStore& st = s.sheets->store;
+  return *std::min_element(st.z.begin(), st.z.begin() + static_cast<std::ptrdiff_t>(st.node_count()));
+}
+
 void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& v) {
   WallStore& w = movable_wall(sim, index, "set_wall_velocity");
   w.mode[index] = WallStore::kVelocity;
