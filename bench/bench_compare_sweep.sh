@@ -24,10 +24,10 @@ BASE_DIR=$(cd "$(dirname "$BASE")" && pwd)
 cp "$BASE" "$WORK/base_config.json"  # the rows read this copy: an edit of the base mid-sweep does not reach them
 BASE=$WORK/base_config.json
 THREADS=${THREADS:-1}
-COUNTS=${COUNTS:-150,600,1200}
-ELEMENTS=${ELEMENTS:-0.05,0.0125}
-FACTORS=${FACTORS:-0.1,0.4}
-SEEDS=${SEEDS:-4,5,6}
+COUNTS=${COUNTS-150,600,1200}   # empty: no row of that kind
+ELEMENTS=${ELEMENTS-0.05,0.0125}
+FACTORS=${FACTORS-0.1,0.4}
+SEEDS=${SEEDS-4,5,6}
 BASE_ROW=${BASE_ROW:-1}   # 0: leave the base row out (already measured)
 
 [[ -x $VOIDSPAN ]] || { echo "no executable $VOIDSPAN (build the project first)" >&2; exit 2; }
