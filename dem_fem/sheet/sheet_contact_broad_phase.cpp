@@ -1,5 +1,7 @@
 #include "dem_fem/sheet/sheet_contact_broad_phase.h"
 
+#include "dem_fem/sheet/sheet_contact_geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -88,6 +90,21 @@ void sheet_triangle_box(const SheetTopology& topo, const SheetNodesView& nodes, 
   box[5] = std::max({a.z, b.z, c.z}) + pad;
 }
 
+namespace {
+
+/// The listing rule (header): the box test first (cheap, and the exact rule implies it),
+/// then the exact distance from the centre to the triangle.
+bool listed(const SheetBroadPhase& bp, const SheetTopology& topo, const SheetNodesView& nodes,
+            std::span<const SheetProps> sheets, std::uint32_t t, V3 c, double r) {
+  if (!sphere_in_sheet_box(&bp.box[6 * t], c, r)) return false;
+  const auto& tv = topo.tri[t];
+  const TriangleClosestPoint cp = closest_point_on_triangle(nodes.pos(tv[0]), nodes.pos(tv[1]), nodes.pos(tv[2]), c);
+  const double reach = r + 0.5 * sheets[topo.tri_sheet[t]].thickness + bp.skin;
+  return norm2(c - cp.q) <= reach * reach;
+}
+
+}  // namespace
+
 void build_sheet_broad_phase(SheetBroadPhase& bp, const SheetTopology& topo, const SheetNodesView& nodes,
                              std::span<const SheetProps> sheets, const SheetSpheresView& spheres, double skin) {
   if (!(skin >= 0.0)) throw std::invalid_argument("sheet broad phase: skin must be >= 0");
@@ -147,7 +164,7 @@ void build_sheet_broad_phase(SheetBroadPhase& bp, const SheetTopology& topo, con
     const V3 c = spheres.pos(s);
     std::uint32_t m = 0;
     for (std::uint32_t k = bp.cell_start[cell]; k < bp.cell_start[cell + 1]; ++k)
-      m += sphere_in_sheet_box(&bp.box[6 * bp.cell_tri[k]], c, spheres.radius[s]) ? 1u : 0u;
+      m += listed(bp, topo, nodes, sheets, bp.cell_tri[k], c, spheres.radius[s]) ? 1u : 0u;
     bp.count[s] = m;
   }
   std::size_t total = 0;
@@ -168,7 +185,7 @@ void build_sheet_broad_phase(SheetBroadPhase& bp, const SheetTopology& topo, con
     const V3 c = spheres.pos(s);
     std::uint32_t out = bp.begin[k];
     for (std::uint32_t j = bp.cell_start[cell]; j < bp.cell_start[cell + 1]; ++j)
-      if (sphere_in_sheet_box(&bp.box[6 * bp.cell_tri[j]], c, spheres.radius[s])) bp.tri[out++] = bp.cell_tri[j];
+      if (listed(bp, topo, nodes, sheets, bp.cell_tri[j], c, spheres.radius[s])) bp.tri[out++] = bp.cell_tri[j];
   }
 }
 

@@ -3,9 +3,13 @@
 // triangle boxes (no all-pairs loop), and kept until the motion since the build could
 // let an unlisted pair touch.
 //
-// Listing rule: (s, t) is a candidate iff the sphere (c_s, R_s) overlaps the axis-aligned
-// box of t's nodes inflated by e/2 + skin. An unlisted pair is therefore farther apart
-// than e/2 + R_s + skin (the distance to a triangle is at least that to its box).
+// Listing rule: (s, t) is a candidate iff the distance from c_s to the triangle is at most
+// R_s + e/2 + skin (tested after the cheaper necessary test: the sphere (c_s, R_s)
+// overlaps the axis-aligned box of t's nodes inflated by e/2 + skin). An unlisted pair is
+// therefore farther apart than R_s + e/2 + skin. The box alone lists more pairs (the box
+// of a flat triangle spans R_s + e/2 + skin to the side, the exact rule only about
+// sqrt(2 R_s skin) around a resting contact), and the narrow phase tests every listed
+// pair at every step: on the paper's scene the contact stage took a third less time.
 // Rebuild criterion: the list stays valid while
 //     max_s (|c_s - c_s,build| + max(0, R_s - R_s,build)) + max_i |x_i - x_i,build| <= skin,
 // because the distance from a sphere to a triangle drops by at most its own displacement

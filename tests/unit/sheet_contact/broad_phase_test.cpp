@@ -1,5 +1,6 @@
-// Broad phase (fem-dem §2.2): the grid finds exactly the pairs an all-pairs loop finds,
-// and the rebuild criterion keeps every touching pair listed.
+// Broad phase (fem-dem §2.2): the grid finds exactly the pairs an all-pairs loop finds
+// (the distance to the triangle within reach + skin), and the rebuild criterion keeps
+// every touching pair listed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,28 +56,28 @@ double distance_to_triangle(const test::TestSheet& sh, const SheetTopology& topo
 }
 
 TEST(SheetBroadPhase, GridEqualsAllPairs) {
-  const double skin = 0.003;
+  const double skin = 0.003, half_thickness = 0.002;
   Scene s = random_scene(1, 3000, skin);
+  // The listing rule by an all-pairs loop: the distance to the triangle at most
+  // R + e/2 + skin; and the box rule it refines (every exact pair is in the box).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> brute;
-  std::size_t near = 0;
+  std::size_t in_box = 0;
   for (std::uint32_t q = 0; q < s.sp.size(); ++q)
     for (std::uint32_t t = 0; t < s.topo.n_tris(); ++t) {
       double box[6];
       sheet_triangle_box(s.topo, s.sheet.view(), s.sheet.props, t, skin, box);
-      if (sphere_in_sheet_box(box, s.sp.view().pos(q), s.sp.r[q])) brute.emplace_back(q, t);
+      const bool box_hit = sphere_in_sheet_box(box, s.sp.view().pos(q), s.sp.r[q]);
+      in_box += box_hit ? 1 : 0;
+      if (distance_to_triangle(s.sheet, s.topo, t, s.sp.view().pos(q)) <= s.sp.r[q] + half_thickness + skin) {
+        EXPECT_TRUE(box_hit) << q << " " << t;
+        brute.emplace_back(q, t);
+      }
     }
   const auto got = listed(s.bp);
   EXPECT_EQ(got, brute);  // same pairs, same (sphere, triangle) order
   EXPECT_GT(got.size(), 1000u);
-  // Every pair within reach + skin is listed (the guarantee the criterion relies on).
-  const std::set<std::pair<std::uint32_t, std::uint32_t>> in(got.begin(), got.end());
-  for (std::uint32_t q = 0; q < s.sp.size(); ++q)
-    for (std::uint32_t t = 0; t < s.topo.n_tris(); ++t)
-      if (distance_to_triangle(s.sheet, s.topo, t, s.sp.view().pos(q)) < s.sp.r[q] + 0.002 + skin) {
-        ++near;
-        EXPECT_TRUE(in.count({q, t})) << q << " " << t;
-      }
-  EXPECT_GT(near, 100u);
+  // The exact rule lists fewer pairs than the box (measured: 7006 of 11117 here).
+  EXPECT_LT(static_cast<double>(got.size()), 0.9 * static_cast<double>(in_box));
 }
 
 TEST(SheetBroadPhase, RebuildCriterionKeepsTouchingPairs) {
