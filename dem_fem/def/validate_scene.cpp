@@ -322,6 +322,14 @@ void check_region(const RegionDef& r, const std::string& f, FieldProblems& p) {
 }
 
 /// Whether the name is [a-z0-9_]+ (it names a file: stage_<name>.checkpoint).
+/// The sag rate is measured on the sheets: without one it never holds, and the run
+/// would only end at its guard.
+void check_sag_rate_needs_sheet(const SceneDef& def, const RestDef& r, const std::string& f, FieldProblems& p) {
+  if (r.max_sheet_sag_rate_m_per_s && def.sheets.empty())
+    p.add(f + "/max_sheet_sag_rate_m_per_s", "needs a sheet (/sheets): without one no sag is measured and the run "
+                                             "could never come to rest; remove the limit or add the sheet");
+}
+
 bool stage_name_ok(const std::string& n) {
   if (n.empty()) return false;
   for (char c : n)
@@ -365,7 +373,10 @@ void check_stages(const SceneDef& def, FieldProblems& p) {
     if (r.time_s) p.number(f + "/run/time_s", *r.time_s, NumberRule::positive(), "s");
     if (r.unbalanced_force_ratio)
       p.number(f + "/run/unbalanced_force_ratio", *r.unbalanced_force_ratio, NumberRule::open(0, 1), "");
-    if (r.rest) check_rest_criterion(*r.rest, f + "/run/rest", p);
+    if (r.rest) {
+      check_rest_criterion(*r.rest, f + "/run/rest", p);
+      check_sag_rate_needs_sheet(def, *r.rest, f + "/run/rest", p);
+    }
     p.number(f + "/run/max_steps", static_cast<double>(r.max_steps), NumberRule::count(1), "");
     if (r.max_time_s) p.number(f + "/run/max_time_s", *r.max_time_s, NumberRule::positive(), "s");
   }
@@ -384,6 +395,7 @@ void check_rest(const SceneDef& def, FieldProblems& p) {
   // alpha = 1 would remove every unbalanced force: nothing could move.
   p.number("/damping/local_alpha", def.damping.local_alpha, NumberRule::right_open(0, 1), "");
   check_run(def.run, p);
+  if (def.run.rest) check_sag_rate_needs_sheet(def, *def.run.rest, "/run/rest", p);
   p.number("/threads", def.threads, NumberRule{1, kMaxThreads, false, false, true}, "");
   const auto& d = def.domain;
   if (d.min && d.max) position_box("/domain/min_m", "/domain/max_m", *d.min, *d.max, p);
