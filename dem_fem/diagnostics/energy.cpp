@@ -343,6 +343,18 @@ std::int64_t count_touching_pairs(const SimulationState& s) {
   return n;
 }
 
+std::int64_t count_free_bodies(const SimulationState& s) {
+  std::int64_t n = static_cast<std::int64_t>(s.ranges.last(SphereRanges::kVertical));
+  for (std::size_t k = 0; k < s.clusters.size(); ++k) n += s.clusters.inv_mass[k] != 0;
+  return n;
+}
+
+std::int64_t count_touching_wall_contacts(const SimulationState& s) {
+  std::int64_t n = 0;
+  for (std::uint8_t st : s.wall_contacts.state) n += st != 0;
+  return n;
+}
+
 double compute_coordination_number(const SimulationState& s) {
   const std::size_t bodies = s.ranges.spheres_end() + s.clusters.size();
   if (bodies == 0) return 0.0;

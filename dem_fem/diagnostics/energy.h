@@ -89,5 +89,8 @@ void bank_kick_change(SimulationState& s, const LedgerStart& before, double kick
 double compute_unbalanced_force_ratio(const SimulationState& s);
 double compute_coordination_number(const SimulationState& s);
 std::int64_t count_touching_pairs(const SimulationState& s);
+/// The bodies the unbalanced-force ratio averages over: moving spheres and free clusters.
+std::int64_t count_free_bodies(const SimulationState& s);
+std::int64_t count_touching_wall_contacts(const SimulationState& s);
 
 }  // namespace voidspan::dem

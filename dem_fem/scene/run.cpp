@@ -45,7 +45,7 @@ void pass_warnings(Simulation& sim, Observer& obs) {
 bool at_rest(const Simulation& sim, const RestDef& r, double sag_rate) {
   const SimulationState& s = sim.state();
   if (r.unbalanced_force_ratio &&
-      !(compute_unbalanced_force_ratio(s) < *r.unbalanced_force_ratio && count_touching_pairs(s) > 0))
+      !(compute_unbalanced_force_ratio(s) < *r.unbalanced_force_ratio && contact_network_formed(sim)))
     return false;
   if (r.max_particle_speed_m_per_s && !(max_particle_speed(sim) < *r.max_particle_speed_m_per_s)) return false;
   if (r.max_sheet_speed_m_per_s && !(max_sheet_node_speed(sim) < *r.max_sheet_speed_m_per_s)) return false;
@@ -100,7 +100,7 @@ RunSummary run(Simulation& sim, const RunDef& def, Observer& obs) {
     pass_warnings(sim, obs);
     obs.on_step(sim);
     if (ratio_stop && (s.step - start) % kRatioCheckEvery == 0 &&
-        compute_unbalanced_force_ratio(s) < *def.unbalanced_force_ratio && count_touching_pairs(s) > 0) {
+        compute_unbalanced_force_ratio(s) < *def.unbalanced_force_ratio && contact_network_formed(sim)) {
       reason = StopReason::unbalanced_force;
       break;
     }

@@ -219,6 +219,11 @@ EnergyLedger energies(const Simulation& sim);
 /// yade's unbalancedForce: mean |resultant force (incl. gravity) on free bodies| /
 /// mean |contact force| (fem-dem §3.4); 0 when there are no contacts.
 double unbalanced_force_ratio(const Simulation& sim);
+/// Whether the ratio means something: at least one contact end per free body (2 per
+/// touching pair, 1 per wall or sheet contact), i.e. a mean coordination of 1. A cloud
+/// in free fall with a few impacts has a tiny ratio (m g over a hard impact's force)
+/// and must not pass for a packing at rest.
+bool contact_network_formed(const Simulation& sim);
 /// Z = 2 N_c / N_b over bodies (clusters count once, wall contacts excluded) (§3.7).
 double coordination_number(const Simulation& sim);
 std::int64_t contact_count(const Simulation& sim);  ///< touching particle-particle contacts

@@ -116,6 +116,14 @@ double lowest_sheet_node_z(const Simulation& sim) {
   return *std::min_element(st.z.begin(), st.z.begin() + static_cast<std::ptrdiff_t>(st.node_count()));
 }
 
+bool contact_network_formed(const Simulation& sim) {
+  const SimulationState& s = sim.state();
+  std::int64_t ends = 2 * count_touching_pairs(s) + count_touching_wall_contacts(s);
+  if (s.sheets)
+    for (double un : s.sheets->slots.un) ends += un > 0;
+  return ends > 0 && ends >= count_free_bodies(s);
+}
+
 void set_wall_velocity(Simulation& sim, std::size_t index, const Vec3d& v) {
   WallStore& w = movable_wall(sim, index, "set_wall_velocity");
   w.mode[index] = WallStore::kVelocity;

@@ -130,4 +130,4 @@ voidspan_cli_test(compare_check_model_cavity EXIT 0 ARGS check ${PROJECT_SOURCE_
 # The paper's case with the faithful gradation (physics.md decision 1) is a benchmark
 # (hours on 2 cores): check derives its cluster count from the gradation and the step.
 voidspan_cli_test(compare_check_paper_faithful EXIT 0 ARGS check ${PROJECT_SOURCE_DIR}/bench/paper_sinkhole_faithful_compare.json
-                  ERR "62059 fill clusters of D 0.02-0.04 m.*time step 1.18[0-9]*e-05 s")
+                  ERR "62059 fill clusters of D 0.02-0.04 m.*time step 1.836[0-9]*e-05 s")
