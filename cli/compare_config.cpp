@@ -122,6 +122,7 @@ void read_micro(ObjectReader r, const std::string& base_dir, CompareCase& c) {
 /// A stage's damping and run criterion (unbalanced force ratio or rest, with a guard).
 struct StageSettings {
   double alpha = 0;
+  std::optional<double> sheet_alpha;  ///< the sheet nodes' own damping; unset: they follow alpha
   Json run;
 };
 
@@ -131,6 +132,7 @@ StageSettings read_stage(ObjectReader r, double alpha_default, bool rest, double
                          double* friction = nullptr) {
   StageSettings s;
   s.alpha = r.number("local_alpha", "", kAlpha, alpha_default);
+  s.sheet_alpha = r.optional_number("sheet_local_alpha", "", kAlpha);
   if (friction) {
     const Json* v = r.raw("friction_coefficient");
     if (!v || (v->is_string() && v->get<std::string>() == "auto")) {
@@ -185,6 +187,7 @@ Json stage_json(const std::string& name, Json actions, const StageSettings& s, b
   if (reference) j["reference_positions"] = true;
   j["actions"] = std::move(actions);
   j["damping"] = {{"local_alpha", s.alpha}};
+  if (s.sheet_alpha) j["damping"]["sheet_local_alpha"] = *s.sheet_alpha;
   j["run"] = s.run;
   return j;
 }

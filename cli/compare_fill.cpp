@@ -114,9 +114,10 @@ FillTrial run_column(const CompareConfig& cfg, const std::string& base_dir, doub
   try {
     for (const auto& s : dem::run_stages(sim, col.def, quiet)) t.steps += s.steps;
   } catch (const dem::SimulationFailure& e) {
+    const bool sheet = column_needs_sheet(cfg);
     throw std::runtime_error("the porosity search's column (deposition friction " + fmt(mu_g) + ", " +
-                             (column_needs_sheet(cfg) ? "with" : "without") + " the sheet) failed: " + e.what() +
-                             (column_needs_sheet(cfg) ? "" : "; if the fill fell through the subsoil bed, set /numerical/fill_porosity/column_sheet to true") +
+                             (sheet ? "with" : "without") + " the sheet) failed: " + e.what() +
+                             (sheet ? "" : "; if the fill fell through the subsoil bed, set /numerical/fill_porosity/column_sheet to true") +
                              "; or give /numerical/deposition/friction_coefficient a number to skip the search");
   }
   clusters = static_cast<long long>(dem::clusters(sim).size());

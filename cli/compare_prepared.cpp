@@ -16,6 +16,16 @@ const Json* at(const Json& doc, const std::string& pointer) {
 
 std::string shown(const Json* v) { return v ? v->dump() : std::string("absent"); }
 
+/// The value with its null members dropped, at every depth: an optional key added by a
+/// later version resolves to null, as if absent, and so matches an older file without it.
+Json without_nulls(const Json& v) {
+  if (!v.is_object()) return v;
+  Json out = Json::object();
+  for (const auto& [k, m] : v.items())
+    if (!m.is_null()) out[k] = without_nulls(m);
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& prepared_embankment_fields() {
@@ -51,7 +61,7 @@ void check_prepared_embankment(const CompareConfig& cfg, ConfigErrors& errors) {
   std::size_t differing = 0;
   for (const std::string& f : fields) {
     const Json *was = at(before, f), *now = at(cfg.resolved, f);
-    if ((was == nullptr) == (now == nullptr) && (!was || *was == *now)) continue;
+    if ((was == nullptr) == (now == nullptr) && (!was || without_nulls(*was) == without_nulls(*now))) continue;
     ++differing;
     errors.add(f, "differs from the prepared embankment's (" + shown(was) + " in " + resolved_path.string() + ", " +
                       shown(now) + " here)" +

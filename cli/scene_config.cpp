@@ -252,6 +252,7 @@ SceneConfig read_scene_config(const Json& doc, const std::string& source) {
   {
     ObjectReader r = root.object("damping", false);
     def.damping.local_alpha = r.number("local_alpha", "", def.damping.local_alpha);
+    def.damping.sheet_local_alpha = r.optional_number("sheet_local_alpha", "");
     r.finish();
   }
   // A staged scene gives each stage its run; both is the engine's error (it names both).

@@ -67,7 +67,13 @@ void read_stages(ObjectReader& root, dem::SceneDef& def) {
       });
       if (r.given("damping")) {
         ObjectReader d = r.object("damping", true);
-        st.local_alpha = d.number("local_alpha", "");
+        // One of the two at least; each sets its damping from this stage on.
+        if (d.given("sheet_local_alpha")) {
+          st.local_alpha = d.optional_number("local_alpha", "");
+          st.sheet_local_alpha = d.optional_number("sheet_local_alpha", "");
+        } else {
+          st.local_alpha = d.number("local_alpha", "");
+        }
         d.finish();
       } else if (r.present("damping")) {
         r.mark_known("damping");

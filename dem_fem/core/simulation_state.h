@@ -90,6 +90,8 @@ struct SimulationState {
   std::size_t parallel_min = 2048;
   double gx = 0.0, gy = 0.0, gz = 0.0;
   double local_alpha = 0.0;
+  std::optional<double> sheet_local_alpha;  ///< unset: the sheet nodes use local_alpha
+  double sheet_alpha() const { return sheet_local_alpha.value_or(local_alpha); }
   double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
   DomainDef::LeavePolicy leave_policy = DomainDef::LeavePolicy::error;
   TimeStepEstimate dt_estimate;

@@ -234,7 +234,7 @@ void sheet_stage(SimulationState& s) {
       const std::uint32_t i = r.node[k];
       S.v_before[3 * k] = st.vx[i], S.v_before[3 * k + 1] = st.vy[i], S.v_before[3 * k + 2] = st.vz[i];
     }
-  integrate_sheet(st, S.gather, SheetIntegrateDef{s.dt, s.local_alpha, s.ledger, s.kick_dt()});
+  integrate_sheet(st, S.gather, SheetIntegrateDef{s.dt, s.sheet_alpha(), s.ledger, s.kick_dt()});
   if (centre) {
     // The integrator books every force through vbar; the contact law booked its heat
     // with v^{n-1/2}. The node side of the second-order ledger, -f.(v^+ - v^-) dt/2,
@@ -385,7 +385,7 @@ void build_sheet_system(SimulationState& s, bool check_initial_overlap) {
 double choose_sheet_time_step(SimulationState& s, double target_dt_s, double margin, bool rescale) {
   if (!s.sheets) return std::numeric_limits<double>::infinity();
   SheetSystem& S = *s.sheets;
-  const double damp = damped_time_step_factor(s.local_alpha);
+  const double damp = damped_time_step_factor(s.sheet_alpha());
   S.limits.mass_scaling.assign(S.store.sheets.size(), 1.0);
   for (std::size_t k = 0; k < S.store.sheets.size(); ++k) {
     if (rescale && s.def.sheets[k]->auto_mass_scaling && std::isfinite(target_dt_s)) {
@@ -397,6 +397,7 @@ double choose_sheet_time_step(SimulationState& s, double target_dt_s, double mar
   }
   const SheetTimeStep ts = sheet_critical_time_step(S.store);
   S.limits.sheet_s = ts.critical_s * damp;
+  S.limits.sheet_undamped_s = ts.critical_s;
   S.limits.sheet_node = ts.node;
   S.limits.contact_s = S.contacts ? contact_time_step(s, S) : std::numeric_limits<double>::infinity();
   const double safety = s.def.time_step.safety_factor;
@@ -422,6 +423,27 @@ void check_sheet_time_step(const SimulationState& s, double dt) {
     os << "/time_step/dt_s = " << dt << " s is above the particle-sheet contact limit " << S.limits.contact_s
        << " s (stiffest interface on the lightest node); use dt <= " << S.limits.contact_s
        << " s or lower /sheets/*/interface E_ni, E_ti";
+    throw SceneError(os.str());
+  }
+}
+
+void check_stage_sheet_damping(const SimulationState& s) {
+  if (!s.sheets || s.sheets->store.node_count() == 0) return;
+  const double undamped = s.sheets->limits.sheet_undamped_s;
+  double local = s.def.damping.local_alpha;
+  std::optional<double> own = s.def.damping.sheet_local_alpha;
+  for (std::size_t k = 0; k < s.def.stages.size(); ++k) {
+    const StageDef& st = s.def.stages[k];
+    if (st.local_alpha) local = *st.local_alpha;
+    if (st.sheet_local_alpha) own = st.sheet_local_alpha;
+    if (!st.local_alpha && !st.sheet_local_alpha) continue;
+    const double alpha = own.value_or(local), limit = undamped * damped_time_step_factor(alpha);
+    if (s.dt <= limit) continue;
+    std::ostringstream os;
+    os << "/stages/" << k << "/damping/" << (st.sheet_local_alpha ? "sheet_local_alpha" : "local_alpha")
+       << ": the sheet nodes' damping " << alpha << " lowers their stable limit to " << limit
+       << " s, below the step in use " << s.dt << " s; lower it, lower /time_step/safety_factor, or raise the "
+       << "sheets' mass_scaling";
     throw SceneError(os.str());
   }
 }

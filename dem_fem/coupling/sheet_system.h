@@ -28,6 +28,7 @@ namespace voidspan::dem {
 /// The sheets' share of the time step (physics.md decision 6), for reports.
 struct SheetStepLimits {
   double sheet_s = 0.0;          ///< membrane limit with the damping factor (sheet_time_step.h)
+  double sheet_undamped_s = 0.0; ///< the same without damping (a stage may change the damping)
   std::int32_t sheet_node = -1;  ///< its limiting node (store index)
   double contact_s = 0.0;        ///< one particle on one node, stiffest pair (sheet_contact_dt_single)
   std::vector<double> mass_scaling;  ///< per sheet, as used (1 = physical)
@@ -70,6 +71,10 @@ double choose_sheet_time_step(SimulationState& s, double target_dt_s, double mar
 
 /// Throws SceneError when dt is above the sheets' limits (naming the sheet and node).
 void check_sheet_time_step(const SimulationState& s, double dt);
+/// SceneError naming the stage's field when a stage's damping puts the sheets' limit
+/// below the step in use (it shrinks by 1/sqrt(1 + alpha); the step is chosen with the
+/// scene's damping). Checked when the scene is built, not hours into its stages.
+void check_stage_sheet_damping(const SimulationState& s);
 
 /// Appends the two stages (nothing when the scene has no sheets).
 void add_sheet_contact_stage(SimulationState& s);

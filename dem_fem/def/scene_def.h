@@ -223,6 +223,8 @@ struct StageDef {
   std::string name;  ///< unique, [a-z0-9_]+ (names the stage checkpoint)
   std::vector<StageActionDef> actions;
   std::optional<double> local_alpha;  ///< local damping from this stage on
+  /// The sheet nodes' own local damping from this stage on (DampingDef::sheet_local_alpha).
+  std::optional<double> sheet_local_alpha;
   bool reference_positions = false;   ///< displacements are measured from this stage's start
   RunDef run;
 };
@@ -234,6 +236,10 @@ struct TimeStepDef {
 
 struct DampingDef {
   double local_alpha = 0.0;  ///< Cundall local non-viscous damping, [0, 1)
+  /// The sheet nodes' local damping when it differs from the particles' (unset: they
+  /// follow local_alpha). Damps the ringing of light, mass-scaled nodes without
+  /// touching the particles' dynamics (docs/compare.md "The sheet's own damping").
+  std::optional<double> sheet_local_alpha;
 };
 
 struct DomainDef {

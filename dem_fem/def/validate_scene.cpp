@@ -330,6 +330,13 @@ void check_sag_rate_needs_sheet(const SceneDef& def, const RestDef& r, const std
                                              "could never come to rest; remove the limit or add the sheet");
 }
 
+/// The sheet nodes' own damping, in [0, 1) and only with a sheet (it would damp nothing).
+void check_sheet_alpha(const SceneDef& def, const std::optional<double>& alpha, const std::string& f, FieldProblems& p) {
+  if (!alpha) return;
+  p.number(f, *alpha, NumberRule::right_open(0, 1), "");
+  if (def.sheets.empty()) p.add(f, "needs a sheet (/sheets): it damps the sheet nodes only; remove it or add the sheet");
+}
+
 bool stage_name_ok(const std::string& n) {
   if (n.empty()) return false;
   for (char c : n)
@@ -352,6 +359,7 @@ void check_stages(const SceneDef& def, FieldProblems& p) {
     else p.unique_name(f + "/name", st.name, "stage", seen);
     stage_names.push_back(st.name);
     if (st.local_alpha) p.number(f + "/damping/local_alpha", *st.local_alpha, NumberRule::right_open(0, 1), "");
+    check_sheet_alpha(def, st.sheet_local_alpha, f + "/damping/sheet_local_alpha", p);
     for (std::size_t a = 0; a < st.actions.size(); ++a) {
       const StageActionDef& act = st.actions[a];
       const std::string fa = f + "/actions/" + std::to_string(a);
@@ -394,6 +402,7 @@ void check_rest(const SceneDef& def, FieldProblems& p) {
   p.number("/time_step/safety_factor", def.time_step.safety_factor, NumberRule::left_open(0, 1), "");
   // alpha = 1 would remove every unbalanced force: nothing could move.
   p.number("/damping/local_alpha", def.damping.local_alpha, NumberRule::right_open(0, 1), "");
+  check_sheet_alpha(def, def.damping.sheet_local_alpha, "/damping/sheet_local_alpha", p);
   check_run(def.run, p);
   if (def.run.rest) check_sag_rate_needs_sheet(def, *def.run.rest, "/run/rest", p);
   p.number("/threads", def.threads, NumberRule{1, kMaxThreads, false, false, true}, "");

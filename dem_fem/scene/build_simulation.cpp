@@ -356,6 +356,7 @@ void choose_time_step(SimulationState& s) {
   apply_given_time_step(s);
   s.dt_estimate.chosen_s = s.dt;
   name_time_step_limit(s, false);
+  check_stage_sheet_damping(s);
 }
 
 /// Neighbour grid sanity: a skin or cell size of 0, NaN or Inf would make the cell grid
@@ -437,6 +438,7 @@ Simulation build_simulation(const SceneDef& def) {
   s.gy = def.gravity_m_per_s2[1];
   s.gz = def.gravity_m_per_s2[2];
   s.local_alpha = def.damping.local_alpha;
+  s.sheet_local_alpha = def.damping.sheet_local_alpha;
   s.leave_policy = def.domain.leave_policy;
   s.ledger = def.output.energy_ledger;
   s.materials = make_material_table(def.materials);
@@ -472,6 +474,7 @@ Simulation build_simulation(const SceneDef& def) {
     apply_given_time_step(s);
     s.dt_estimate.chosen_s = s.dt;
     name_time_step_limit(s, true);
+    check_stage_sheet_damping(s);
     set_servo_speed_caps(s);
     build_stages(s);
     return sim;

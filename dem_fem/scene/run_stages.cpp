@@ -83,13 +83,15 @@ std::vector<StageSummary> run_stages(Simulation& sim, const SceneDef& def, Obser
   else if (def.start_stage) first = stage_index(def, *def.start_stage);
   else if (def.restart_from) first = static_cast<std::size_t>(s.staging.next_stage);
   // Parameters set by the stages before the first one run here: as if they had run.
-  std::optional<double> alpha;
+  std::optional<double> alpha, sheet_alpha;
   for (std::size_t k = 0; k < first && k < def.stages.size(); ++k) {
     for (const StageActionDef& a : def.stages[k].actions)
       if (a.kind == StageActionDef::Kind::set_friction) set_friction(sim, *a.material, a.friction_coefficient);
     if (def.stages[k].local_alpha) alpha = def.stages[k].local_alpha;
+    if (def.stages[k].sheet_local_alpha) sheet_alpha = def.stages[k].sheet_local_alpha;
   }
   if (alpha) set_local_damping(sim, *alpha);
+  if (sheet_alpha) set_sheet_damping(sim, sheet_alpha);
   std::vector<StageSummary> out;
   for (std::size_t k = first; k < def.stages.size(); ++k) {
     const StageDef& st = def.stages[k];
@@ -112,6 +114,7 @@ std::vector<StageSummary> run_stages(Simulation& sim, const SceneDef& def, Obser
                            " (remove_particles) removed no particle: no sphere centre lies in its region");
     }
     if (st.local_alpha) set_local_damping(sim, *st.local_alpha);
+    if (st.sheet_local_alpha) set_sheet_damping(sim, st.sheet_local_alpha);
     if (st.reference_positions) set_reference_positions(sim);
     const double time0 = time_s(sim);
     sum.run = run(sim, st.run, obs);

@@ -208,6 +208,8 @@ std::int64_t remove_particles(Simulation& sim, const RegionDef& region, const st
 void set_reference_positions(Simulation& sim);
 /// Cundall local damping coefficient from the next step on (stage damping).
 void set_local_damping(Simulation& sim, double alpha);
+/// The sheet nodes' own damping from the next step on (unset: they follow local_alpha).
+void set_sheet_damping(Simulation& sim, std::optional<double> alpha);
 /// Largest |v| of a moving sphere [m/s] (0 without); of a sheet node (0 without sheets).
 double max_particle_speed(const Simulation& sim);
 double max_sheet_node_speed(const Simulation& sim);

@@ -91,6 +91,14 @@ void set_local_damping(Simulation& sim, double alpha) {
   build_stages(s);
 }
 
+void set_sheet_damping(Simulation& sim, std::optional<double> alpha) {
+  SimulationState& s = sim.state();
+  if (alpha && !(*alpha >= 0.0 && *alpha < 1.0))
+    throw SceneError("set_sheet_damping: sheet_local_alpha must be in [0, 1)");
+  s.sheet_local_alpha = alpha;
+  s.def.damping.sheet_local_alpha = alpha;
+}
+
 double max_particle_speed(const Simulation& sim) {
   const ParticleStore& p = sim.state().p;
   double v2 = 0.0;

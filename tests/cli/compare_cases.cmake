@@ -43,6 +43,7 @@ voidspan_bad_compare(bad_sheet_shorter_than_cavity compare
 voidspan_bad_compare(bad_cavity_outside_sheet check
                      "/geometry/cavity/left_edge_m: the cavity \\[0.35, 0.65\\] m must lie on the sheet \\[0.4, 1\\] m")
 voidspan_bad_compare(bad_guard_twice check "/numerical/deposition/max_time_s: give the guard once")
+voidspan_bad_compare(bad_sheet_damping check "/numerical/collapse/sheet_local_alpha: must be in .0, 1.. got 1")
 voidspan_bad_compare(bad_unknown_key compare "/subsoil/modulus_pa: unknown key \\(did you mean \"modulus_Pa\"\\?\\)")
 # A porosity the deposition cannot reach (issue 13 §5): the search's columns (mu, mu/10,
 # then zero friction) find nothing below ~0.33; 0.25 is refused before any file is written.

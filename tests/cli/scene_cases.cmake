@@ -141,6 +141,7 @@ voidspan_scene_test(fail_rest_never_met_time EXIT 1 ARGS simulate ${s}/fail_rest
                     FILES ${o}/last_good.checkpoint)
 voidspan_bad_scene(bad_guard_twice simulate "/stages/0/run/max_time_s: give the guard once")
 voidspan_bad_scene(bad_sag_rate_without_sheet check "/stages/0/run/rest/max_sheet_sag_rate_m_per_s: needs a sheet")
+voidspan_bad_scene(bad_sheet_damping check "3 errors" "/damping/sheet_local_alpha: must be in .0, 1.. got 1.5" "/damping/sheet_local_alpha: needs a sheet" "/stages/0/damping/sheet_local_alpha: needs a sheet")
 set(o ${VOIDSPAN_SCENE_OUT}/staged_outputs)
 voidspan_scene_test(staged_outputs EXIT 0 ARGS simulate ${s}/staged_two_spheres.json --out ${o} --json
                     OUT "\"run_stages\"" "\"removed_particles\": 1" "\"stop_reason\": \"rest\""

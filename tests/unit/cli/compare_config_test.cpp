@@ -242,6 +242,7 @@ TEST(CompareConfig, PreparedEmbankmentServesOtherCavitiesAndSheetsButNotAnotherF
   doc["numerical"]["micro_parameters"]["friction_coefficient"] = 0.6;
   doc["anchorage"]["right_end"] = "free";
   doc["numerical"]["collapse"]["local_alpha"] = 0.1;
+  doc["numerical"]["collapse"]["sheet_local_alpha"] = 0.7;
   EXPECT_EQ(errors_of(doc), "");
   // What may not: each differing field is named with both values.
   doc = base;
@@ -262,6 +263,25 @@ TEST(CompareConfig, PreparedEmbankmentServesOtherCavitiesAndSheetsButNotAnotherF
   EXPECT_EQ(errors_of(doc), "");
   doc["geometry"]["cavity"]["left_edge_m"] = 0.4;
   EXPECT_NE(errors_of(doc).find("/geometry/cavity: differs from the prepared embankment's"), std::string::npos)
+      << errors_of(doc);
+}
+
+TEST(CompareConfig, PreparedEmbankmentOfAnEarlierVersionWithoutAnOptionalKeyStillServes) {
+  // An earlier version's resolved config has no "sheet_local_alpha" in its preparation
+  // stages; this one resolves the unset key to null, which counts as absent.
+  const Json base = example("trapdoor_small_compare.json");
+  Json doc = base;
+  const std::string checkpoint = prepared_dir(base, "older");
+  const auto resolved = std::filesystem::path(checkpoint).parent_path().parent_path() / "resolved_config.json";
+  Json older = load_json_file(resolved.string());
+  ASSERT_TRUE(older["numerical"]["deposition"].contains("sheet_local_alpha"));
+  for (const char* stage : {"deposition", "equilibrium"}) older["numerical"][stage].erase("sheet_local_alpha");
+  std::ofstream(resolved) << older.dump(2);
+  doc["numerical"]["prepared_from"] = checkpoint;
+  EXPECT_EQ(errors_of(doc), "");
+  // Given a value now, the preparation differs.
+  doc["numerical"]["deposition"]["sheet_local_alpha"] = 0.5;
+  EXPECT_NE(errors_of(doc).find("/numerical/deposition: differs from the prepared embankment's"), std::string::npos)
       << errors_of(doc);
 }
 
