@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <sstream>
 #include <unordered_map>
@@ -227,11 +228,19 @@ void random_cloud(const ParticleSourceDef& src, const std::string& field, const 
     for (std::size_t m = 0; m < pos.size(); ++m) grid.add(pos[m], sh->radii[m] * b.diameter);
   };
   for (const BodySpec& b : before) add_body(b, &shapes[shape_index(b)]);
+  // The diameters are drawn first and placed largest first; only a body's place is
+  // retried. Redrawing the diameter with the place rejected large bodies more often in
+  // a crowded cloud and delivered a finer gradation than the uniform one asked (E[D^3]
+  // 3-12 % low, docs/compare.md "The delivered gradation"); largest first is also the
+  // order in which a dense cloud can still be placed.
+  std::vector<double> diameters(static_cast<std::size_t>(src.count));
+  for (double& d : diameters) d = rng.uniform(src.diameter_min_m, src.diameter_max_m);
+  std::stable_sort(diameters.begin(), diameters.end(), std::greater<>());
   for (std::int64_t k = 0; k < src.count; ++k) {
     bool placed = false;
     for (int attempt = 0; attempt < src.max_attempts_per_particle && !placed; ++attempt) {
       BodySpec b = proto;
-      b.diameter = rng.uniform(src.diameter_min_m, src.diameter_max_m);
+      b.diameter = diameters[static_cast<std::size_t>(k)];
       const double margin = bound * b.diameter;
       for (int a = 0; a < 3; ++a) {
         const auto ua = static_cast<std::size_t>(a);

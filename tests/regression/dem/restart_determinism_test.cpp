@@ -120,7 +120,7 @@ TEST(Restart, SectionsAreMatchedByNameAndAMissingOrForeignOneIsNamed) {
 void expect_threads_identical(int threads, const char* file) {
   const std::string path = temp_path(file);
   Simulation settle = build_simulation(mixed_scene(1));
-  steps(settle, kSteps);
+  steps(settle, 3 * kSteps);  // the cloud has landed: contacts on every thread's share
   write_checkpoint(settle, path);
   SceneDef one = mixed_scene(1), more = mixed_scene(threads);
   one.restart_from = more.restart_from = path;
