@@ -56,6 +56,8 @@ void read_run(ObjectReader r, dem::RunDef& run) {
   run.max_time_s = r.optional_number("max_time_s", "s", NumberRule::positive());
   if (r.given("max_steps") && r.given("max_time_s"))
     r.errors().add(r.child_pointer("max_time_s"), "give the guard once: \"max_steps\" or \"max_time_s\", not both");
+  else if (run.max_time_s)
+    r.resolved()["max_steps"] = nullptr;  // the guard is the time: a resolved config must read back as itself
   // A config says how long to run; more than one criterion is the engine's error (a
   // C++ driver that steps itself gives none).
   if (!r.given("steps") && !r.given("time_s") && !r.given("unbalanced_force_ratio") && !r.given("rest")) {
