@@ -3,8 +3,7 @@
 // (tests/validation/sheet/strip_case.h) as the sheet part alone does.
 #include <cmath>
 
-#include "validation/sheet/strip_case.h"
-#include "validation/sheet_engine/sheet_engine_helpers.h"
+#include "validation/sheet_engine/strip_sheet.h"
 
 namespace voidspan::test {
 namespace {
@@ -14,17 +13,7 @@ namespace {
 constexpr double kTolerance = 0.01;
 
 Json strip_scene(std::int64_t steps) {
-  using namespace dem::test;
-  Json sheet = {
-      {"name", "strip"},
-      {"mesh", {{"kind", "rectangle"}, {"size_m", {kStripSpan, kStripSpan / 40}}, {"counts", {40, 1}}}},
-      {"fibres", Json::array({{{"count", 1}, {"stiffness_N_per_m", kStripStiffness}}})},
-      {"areal_mass_kg_per_m2", kStripArealMass},
-      {"loads", {{"follower_pressure_Pa", -kStripPressure}}},
-      {"supports", Json::array({{{"nodes", "all"}, {"dofs", {"y"}}},
-                                {{"nodes", "edge"}, {"edge", "xmin"}},
-                                {{"nodes", "edge"}, {"edge", "xmax"}}})}};
-  return sheet_scene(sheet, {{"safety_factor", kStripSafety}}, kStripDamping, steps);
+  return sheet_scene(strip_sheet(), {{"safety_factor", dem::test::kStripSafety}}, dem::test::kStripDamping, steps);
 }
 
 TEST(SheetEngine, SheetWithoutParticlesGivesTheStripClosedForm) {

@@ -4,8 +4,7 @@
 #include <cmath>
 
 #include "thrown_error.h"
-#include "validation/sheet/strip_case.h"
-#include "validation/sheet_engine/sheet_engine_helpers.h"
+#include "validation/sheet_engine/strip_sheet.h"
 
 namespace voidspan::test {
 namespace {
@@ -49,17 +48,7 @@ TEST(SheetDamping, TheCoupledLedgerStillCloses) {
 
 /// The strip of sheet_alone_test, no damping, at `dt_s`, then a stage at `sheet_alpha`.
 Json strip_stages(double dt_s, double sheet_alpha) {
-  using namespace dem::test;
-  Json sheet = {
-      {"name", "strip"},
-      {"mesh", {{"kind", "rectangle"}, {"size_m", {kStripSpan, kStripSpan / 40}}, {"counts", {40, 1}}}},
-      {"fibres", Json::array({{{"count", 1}, {"stiffness_N_per_m", kStripStiffness}}})},
-      {"areal_mass_kg_per_m2", kStripArealMass},
-      {"loads", {{"follower_pressure_Pa", -kStripPressure}}},
-      {"supports", Json::array({{{"nodes", "all"}, {"dofs", {"y"}}},
-                                {{"nodes", "edge"}, {"edge", "xmin"}},
-                                {{"nodes", "edge"}, {"edge", "xmax"}}})}};
-  Json j = sheet_scene(sheet, {{"dt_s", dt_s}}, 0.0, 10);
+  Json j = sheet_scene(strip_sheet(), {{"dt_s", dt_s}}, 0.0, 10);
   j.erase("run");
   j["stages"] = Json::array({{{"name", "loose"}, {"run", {{"steps", 10}}}},
                              {{"name", "damped"}, {"damping", {{"sheet_local_alpha", sheet_alpha}}}, {"run", {{"steps", 10}}}}});
