@@ -96,6 +96,8 @@ Json column_scene(const CompareConfig& cfg, double mu_g, double dt_s) {
     if (w["name"] == "right") w["point_m"][0] = l;
   Json stages = Json::array({sc["stages"][0], sc["stages"][1]});
   stages[0]["actions"][0]["friction_coefficient"] = mu_g;
+  if (!col.contains("sheets"))  // the sheet's own damping has no sheet to damp here
+    for (Json& st : stages) st["damping"].erase("sheet_local_alpha");
   col["stages"] = stages;
   col["time_step"] = {{"dt_s", dt_s}};  // the scene's: the same deposition dynamics
   col["output"] = {{"energy_ledger", false}};

@@ -93,5 +93,24 @@ TEST(CompareFillColumn, AFillFinerThanTheGapsDepositsOnTheSheetAndFallsThroughWi
   }
 }
 
+TEST(CompareFillColumn, AColumnWithoutTheSheetDropsTheSheetsOwnDamping) {
+  // The 300-cluster fill's column has no sheet; the preparation's sheet_local_alpha
+  // would make its scene invalid ("needs a sheet").
+  Json doc = load_json_file(kExamples + "trapdoor_small_compare.json");
+  for (const char* st : {"deposition", "equilibrium"}) doc["numerical"][st]["sheet_local_alpha"] = 0.7;
+  CompareConfig cfg = read_compare_config(doc, kExamples + "test.json", /*validate_scene=*/false);
+  ASSERT_FALSE(column_needs_sheet(cfg));
+  cfg.c.column_length_m = 0.3;
+  cfg.c.porosity_max_trials = 2;
+  cfg.c.porosity_tolerance = 0.25;
+  const SceneConfig scfg = read_scene_config(cfg.scene_doc, kExamples + "scene.json");
+  EXPECT_EQ(scfg.def.stages.at(0).sheet_local_alpha, 0.7);  // the scene keeps it
+  const dem::Simulation sim = build_scene(scfg.def, kExamples + "scene.json");
+  const FillSearch s = search_deposition_friction(cfg, kExamples, dem::time_step_s(sim));
+  EXPECT_FALSE(s.column_sheet);
+  ASSERT_EQ(s.trials.size(), 1u);
+  EXPECT_GT(s.trials[0].porosity, 0.38);
+}
+
 }  // namespace
 }  // namespace voidspan::cli
