@@ -409,7 +409,7 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   const double safety = num.number("time_step_safety_factor", "", NumberRule::left_open(0, 1), 0.2);
   c.profile_bin_m = num.number("profile_bin_m", "m", NumberRule::positive(), 0.1);
   double mu_deposition = 0;
-  const StageSettings deposition = read_stage(num.object("deposition", false), 0.3, false, 30.0, &mu_deposition);
+  StageSettings deposition = read_stage(num.object("deposition", false), 0.3, false, 30.0, &mu_deposition);
   c.deposition_friction_auto = std::isnan(mu_deposition);
   c.deposition_friction = c.deposition_friction_auto ? 0.0 : mu_deposition;  // auto: set by the search
   {
@@ -430,8 +430,8 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
     }
     fp.finish();
   }
-  const StageSettings equilibrium = read_stage(num.object("equilibrium", false), 0.3, false, 30.0);
-  const StageSettings collapse = read_stage(num.object("collapse", false), 0.05, true, 30.0);
+  StageSettings equilibrium = read_stage(num.object("equilibrium", false), 0.3, false, 30.0);
+  StageSettings collapse = read_stage(num.object("collapse", false), 0.05, true, 30.0);
   cfg.threads = static_cast<int>(num.integer("threads", NumberRule::closed(1, 1024), 1));
   // A prepared embankment (the deposition and equilibrium of an earlier run of this
   // case, DIR/simulation/stage_equilibrium.checkpoint): the scene restarts from it at the
@@ -646,6 +646,12 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
   c.stage_damping = {deposition.alpha, equilibrium.alpha, collapse.alpha};
   c.collapse_damping = collapse.alpha;
   c.collapse_stage = "collapse";
+  // A scene stage's damping holds until a later stage sets it, the sheet's own too: when
+  // one compare stage gives sheet_local_alpha, the others say theirs (their local_alpha),
+  // so that "unset" means "as the particles" in every stage, not "as the stage before".
+  if (deposition.sheet_alpha || equilibrium.sheet_alpha || collapse.sheet_alpha)
+    for (StageSettings* st : {&deposition, &equilibrium, &collapse})
+      if (!st->sheet_alpha) st->sheet_alpha = st->alpha;
   sc["stages"] = Json::array({
       stage_json("deposition", Json::array({{{"kind", "set_friction"}, {"material", "fill"}, {"friction_coefficient", c.deposition_friction}}}),
                  deposition, false),

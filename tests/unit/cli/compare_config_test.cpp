@@ -285,6 +285,17 @@ TEST(CompareConfig, PreparedEmbankmentOfAnEarlierVersionWithoutAnOptionalKeyStil
       << errors_of(doc);
 }
 
+TEST(CompareConfig, TheSheetsOwnDampingOfOneStageDoesNotCarryIntoTheNext) {
+  Json doc = example("trapdoor_small_compare.json");
+  EXPECT_FALSE(derive(doc).scene_doc["stages"][2]["damping"].contains("sheet_local_alpha"));
+  for (const char* st : {"deposition", "equilibrium"}) doc["numerical"][st]["sheet_local_alpha"] = 0.7;
+  const Json stages = derive(doc).scene_doc["stages"];
+  EXPECT_EQ(stages[0]["damping"]["sheet_local_alpha"], 0.7);
+  EXPECT_EQ(stages[1]["damping"]["sheet_local_alpha"], 0.7);
+  // The collapse gives none: its sheet nodes take its own local_alpha, not the 0.7 before.
+  EXPECT_EQ(stages[2]["damping"]["sheet_local_alpha"], stages[2]["damping"]["local_alpha"]);
+}
+
 TEST(CompareConfig, NullSheetSpeedLeavesTheSheetOutOfTheRestCriterion) {
   Json doc = example("trapdoor_small_compare.json");
   EXPECT_DOUBLE_EQ(derive(doc).scene_doc["stages"][2]["run"]["rest"]["max_sheet_speed_m_per_s"].get<double>(), 0.001);
