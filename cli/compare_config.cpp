@@ -124,6 +124,7 @@ struct StageSettings {
   double alpha = 0;
   std::optional<double> sheet_alpha;  ///< the sheet nodes' own damping; unset: they follow alpha
   Json run;
+  double lowering_speed = 0, lowering_depth = 0;  ///< the collapse's support_lowering (0: none)
 };
 
 /// `friction`: the stage also sets the fill's friction (deposition): a number, or
@@ -144,6 +145,16 @@ StageSettings read_stage(ObjectReader r, double alpha_default, bool rest, double
     }
   }
   if (rest) {
+    // The trapdoor lowered at a controlled rate before it goes (null: removed at once).
+    if (r.given("support_lowering")) {
+      ObjectReader l = r.object("support_lowering", true);
+      s.lowering_speed = l.number("speed_m_per_s", "m/s", NumberRule::positive());
+      s.lowering_depth = l.number("depth_m", "m", NumberRule::positive());
+      l.finish();
+    } else {
+      if (r.present("support_lowering")) r.mark_known("support_lowering");
+      r.resolved()["support_lowering"] = nullptr;
+    }
     ObjectReader q = r.object("rest", false);
     Json crit = Json::object();
     crit["unbalanced_force_ratio"] = q.number("unbalanced_force_ratio", "", kFraction, 0.01);
@@ -642,10 +653,17 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
     region = {{"kind", "box"}, {"min_m", {c.cavity_left_m, -D, z_sub - D}},
               {"max_m", {c.cavity_right_m(), c.width_m + D, z_sub + D}}};
   }
+  c.lowering_speed_m_per_s = collapse.lowering_speed;
+  c.lowering_depth_m = collapse.lowering_depth;
+  const bool lowered = c.lowering_speed_m_per_s > 0;
   c.stage_names = {"deposition", "equilibrium", "collapse"};
   c.stage_damping = {deposition.alpha, equilibrium.alpha, collapse.alpha};
+  if (lowered) {
+    c.stage_names.insert(c.stage_names.begin() + 2, "lowering");
+    c.stage_damping.insert(c.stage_damping.begin() + 2, collapse.alpha);
+  }
   c.collapse_damping = collapse.alpha;
-  c.collapse_stage = "collapse";
+  c.collapse_stage = lowered ? "lowering" : "collapse";
   // A scene stage's damping holds until a later stage sets it, the sheet's own too: when
   // one compare stage gives sheet_local_alpha, the others say theirs (their local_alpha),
   // so that "unset" means "as the particles" in every stage, not "as the stage before".
@@ -656,13 +674,28 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
       stage_json("deposition", Json::array({{{"kind", "set_friction"}, {"material", "fill"}, {"friction_coefficient", c.deposition_friction}}}),
                  deposition, false),
       stage_json("equilibrium", Json::array({{{"kind", "set_friction"}, {"material", "fill"}, {"friction_coefficient", c.mu}}}),
-                 equilibrium, false),
-      stage_json("collapse", Json::array({{{"kind", "remove_particles"}, {"material", "subsoil"}, {"region", region}}}),
-                 collapse, true)});
+                 equilibrium, false)});
+  Json removal_region = region;
+  if (lowered) {
+    // The lowering: the supports go down at the given speed for depth / speed, the
+    // collapse's damping; then the collapse removes them where they went (the box
+    // reaches the depth) and runs to rest. Displacements are measured from its start.
+    StageSettings lowering = collapse;
+    lowering.run = {{"time_s", c.lowering_depth_m / c.lowering_speed_m_per_s}};
+    sc["stages"].push_back(stage_json("lowering",
+                                      Json::array({{{"kind", "lower_support"}, {"material", "subsoil"}, {"region", region},
+                                                    {"speed_m_per_s", c.lowering_speed_m_per_s},
+                                                    {"depth_m", c.lowering_depth_m}}}),
+                                      lowering, true));
+    if (!c.circular) removal_region["min_m"][2] = z_sub - D - c.lowering_depth_m;  // a cylinder has no height
+  }
+  sc["stages"].push_back(stage_json(
+      "collapse", Json::array({{{"kind", "remove_particles"}, {"material", "subsoil"}, {"region", removal_region}}}),
+      collapse, !lowered));
   sc["threads"] = cfg.threads;
   if (!c.prepared_from.empty()) {
     sc["restart_from"] = c.prepared_from;
-    sc["start_stage"] = "collapse";
+    sc["start_stage"] = c.collapse_stage;
   }
   sc["output"] = {{"directory", "simulation"}, {"vtu_every_steps", vtu_every}, {"csv_every_steps", csv_every}};
 
@@ -685,7 +718,8 @@ CompareConfig read_compare_config(const Json& doc, const std::string& source, bo
                                      {"/restart_from", "/numerical/prepared_from"},
                                      {"/stages/0", "/numerical/deposition"},
                                      {"/stages/1", "/numerical/equilibrium"},
-                                     {"/stages/2", "/numerical/collapse"}}));
+                                     {"/stages/2", "/numerical/collapse"},
+                                     {"/stages/3", "/numerical/collapse"}}));
     }
   }
   return cfg;

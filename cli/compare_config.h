@@ -57,10 +57,13 @@ struct CompareCase {
   std::vector<double> fibre_orientations_deg;  ///< per family slot of the sheet, in order
   double design_stiffness_N_per_m = 0;     ///< J given to the analytical method
   double sheet_plane_strain_stiffness_N_per_m = 0;  ///< of all the fibre groups, along x
-  std::vector<std::string> stage_names;    ///< in order; the last one is the collapse
+  std::vector<std::string> stage_names;    ///< in order; from collapse_stage on, the collapse
   std::vector<double> stage_damping;       ///< local alpha per stage
   double collapse_damping = 0;
-  std::string collapse_stage;
+  std::string collapse_stage;              ///< the first stage of the collapse (its start is the reference)
+  /// numerical.collapse.support_lowering: the subsoil over the cavity is lowered at this
+  /// speed by this depth (stage "lowering") before it is removed; 0 = removed at once.
+  double lowering_speed_m_per_s = 0, lowering_depth_m = 0;
   /// numerical.prepared_from: the checkpoint of a prepared embankment (absolute path;
   /// empty = prepare here). The run then starts at the collapse stage.
   std::string prepared_from;

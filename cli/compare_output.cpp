@@ -111,6 +111,10 @@ Json numerical_json(const CompareCase& c, const SheetProfile& p, const CompareRu
   Json damping = Json::object();
   for (std::size_t k = 0; k < c.stage_names.size(); ++k) damping[c.stage_names[k]] = c.stage_damping[k];
   j["local_damping"] = damping;
+  // How the support went: lowered at a rate (its speed and depth), or removed at once.
+  j["support_lowering"] = c.lowering_speed_m_per_s > 0
+                              ? Json{{"speed_m_per_s", c.lowering_speed_m_per_s}, {"depth_m", c.lowering_depth_m}}
+                              : Json(nullptr);
   return j;
 }
 
@@ -265,7 +269,14 @@ std::string compare_report_md(const CompareConfig& cfg, const std::string& sourc
     << "- **Damping**: Cundall local damping";
   for (std::size_t k = 0; k < c.stage_names.size(); ++k)
     o << (k ? ", " : " ") << c.stage_names[k] << " " << format_number(c.stage_damping[k]);
-  o << "; the collapse is dynamic, and its damping shapes the arching.\n"
+  if (c.lowering_speed_m_per_s > 0)
+    o << "; the support over the cavity was lowered at " << format_number(c.lowering_speed_m_per_s) << " m/s by "
+      << format_number(c.lowering_depth_m) << " m before it was removed (a trapdoor lowered at a controlled rate, "
+         "docs/compare.md \"The lowered trapdoor\").\n";
+  else
+    o << "; the support over the cavity was removed at once: the collapse is dynamic, and its damping shapes the "
+         "arching (numerical.collapse.support_lowering lowers it at a controlled rate).\n";
+  o
     << "- **Sheet stiffness**: the analytical J = " << format_number(c.design_stiffness_N_per_m * 1e-3)
     << " kN/m (the fibre groups marked in_design_stiffness); the model's sheet has "
     << format_number(c.sheet_plane_strain_stiffness_N_per_m * 1e-3) << " kN/m along x (decision 3), mass scaling "

@@ -49,10 +49,12 @@ CompareRun run_compare_stages(dem::Simulation& sim, const dem::SceneDef& def, co
   CompareRun run;
   CompareObserver watch(observer, collapse_stage, fill_material, run, at_collapse);
   const std::vector<dem::StageSummary> stages = dem::run_stages(sim, def, watch);
+  bool collapsing = false;  // the collapse is its first stage and those after it
   for (const auto& s : stages) {
     run.stages.push_back({s.name, s.steps, s.wall_seconds, s.simulated_time_s, dem::stop_reason_name(s.reason),
                           s.removed_particles});
-    (s.name == collapse_stage ? run.collapse_wall_s : run.preparation_wall_s) += s.wall_seconds;
+    collapsing = collapsing || s.name == collapse_stage;
+    (collapsing ? run.collapse_wall_s : run.preparation_wall_s) += s.wall_seconds;
   }
   return run;
 }

@@ -32,8 +32,9 @@ struct CompareRun {
   std::vector<std::string> warnings;
 };
 
-/// Runs `def`'s stages; `collapse_stage` names the one whose start is the reference,
-/// where `at_collapse` (if given) measures the state too.
+/// Runs `def`'s stages; `collapse_stage` names the first stage of the collapse: its
+/// start is the reference, where `at_collapse` (if given) measures the state too, and
+/// it and the stages after it count as the collapse's wall time.
 /// Throws dem::SimulationFailure (exit 1, the observer writes the last good state) and
 /// dem::SceneError as simulate does.
 CompareRun run_compare_stages(dem::Simulation& sim, const dem::SceneDef& def, const std::string& collapse_stage,

@@ -10,8 +10,9 @@ namespace {
 using ActionKind = dem::StageActionDef::Kind;
 using RegionKind = dem::RegionDef::Kind;
 
-constexpr std::array<Named<ActionKind>, 2> kActionKinds{
-    {{"remove_particles", ActionKind::remove_particles}, {"set_friction", ActionKind::set_friction}}};
+constexpr std::array<Named<ActionKind>, 3> kActionKinds{{{"remove_particles", ActionKind::remove_particles},
+                                                          {"set_friction", ActionKind::set_friction},
+                                                          {"lower_support", ActionKind::lower_support}}};
 constexpr std::array<Named<RegionKind>, 2> kRegionKinds{
     {{"box", RegionKind::box}, {"vertical_cylinder", RegionKind::vertical_cylinder}}};
 
@@ -43,10 +44,14 @@ void read_action(ObjectReader& r, dem::StageActionDef& a) {
   const auto kind = r.enumeration("kind", kActionKinds);
   if (!kind) r.errors().mark_unread(r.pointer());
   a.kind = kind.value_or(ActionKind::remove_particles);
-  if (kind == ActionKind::remove_particles) {
+  if (kind == ActionKind::remove_particles || kind == ActionKind::lower_support) {
     a.region = read_region(r.object("region", true));
     if (r.given("material")) a.material = r.string("material");
     else if (r.present("material")) r.mark_known("material");
+  }
+  if (kind == ActionKind::lower_support) {
+    a.speed_m_per_s = r.number("speed_m_per_s", "m/s");
+    a.depth_m = r.number("depth_m", "m");
   } else if (kind == ActionKind::set_friction) {
     a.material = r.string("material");
     a.friction_coefficient = r.number("friction_coefficient", "");

@@ -211,11 +211,17 @@ struct RegionDef {
 
 /// What a stage does at its start, before its run (in order).
 struct StageActionDef {
-  enum class Kind { remove_particles, set_friction };
+  enum class Kind { remove_particles, set_friction, lower_support };
   Kind kind = Kind::remove_particles;
-  RegionDef region;              ///< remove_particles
-  std::optional<std::string> material;  ///< remove_particles: only this material (filter); set_friction: required
+  RegionDef region;              ///< remove_particles, lower_support
+  /// remove_particles, lower_support: only this material (filter); set_friction: required
+  std::optional<std::string> material;
   double friction_coefficient = kNotSet;  ///< set_friction
+  /// lower_support: the elastic supports of the spheres in the region move their rest
+  /// height down at this speed from the stage's start (a trapdoor lowered at a controlled
+  /// rate) until depth_m below it; the motion goes on across later stages.
+  double speed_m_per_s = kNotSet;
+  double depth_m = kNotSet;
 };
 
 /// One stage of a staged scene (docs/config-scene.md "stages").

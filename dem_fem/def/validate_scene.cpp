@@ -363,10 +363,19 @@ void check_stages(const SceneDef& def, FieldProblems& p) {
     for (std::size_t a = 0; a < st.actions.size(); ++a) {
       const StageActionDef& act = st.actions[a];
       const std::string fa = f + "/actions/" + std::to_string(a);
-      if (act.kind == StageActionDef::Kind::remove_particles) {
+      if (act.kind == StageActionDef::Kind::remove_particles || act.kind == StageActionDef::Kind::lower_support) {
         check_region(act.region, fa + "/region", p);
         if (act.material) p.name_in(fa + "/material", *act.material, names, "material", "/materials");
-      } else {
+      }
+      if (act.kind == StageActionDef::Kind::lower_support) {
+        p.number(fa + "/speed_m_per_s", act.speed_m_per_s, NumberRule::positive(), "m/s");
+        p.number(fa + "/depth_m", act.depth_m, NumberRule::positive(), "m");
+        bool supported = false;
+        for (const ParticleSourceDef& src : def.sources) supported = supported || src.elastic_support.has_value();
+        if (!supported)
+          p.add(fa, "(lower_support) needs spheres on an elastic support (sources[].elastic_support): it moves "
+                    "their springs' rest height; a scene without supports removes its trapdoor with remove_particles");
+      } else if (act.kind == StageActionDef::Kind::set_friction) {
         if (!act.material) p.add(fa + "/material", "is required: the material whose friction coefficient is set");
         else p.name_in(fa + "/material", *act.material, names, "material", "/materials");
         p.number(fa + "/friction_coefficient", act.friction_coefficient, NumberRule::non_negative(), "");

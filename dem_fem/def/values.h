@@ -19,7 +19,7 @@ struct EnergyLedger {
   double viscous_dissipation = 0.0;    ///< contact dashpots, cumulative
   double local_damping_dissipation = 0.0;  ///< Cundall local damping, cumulative
   double work_gravity = 0.0;           ///< cumulative
-  double work_walls = 0.0;             ///< work of moving walls on the particles, cumulative
+  double work_walls = 0.0;             ///< work of moving walls and lowered supports on the particles, cumulative
   double work_size_change = 0.0;       ///< energy put in by changing the particle sizes, cumulative
   /// Time-centring of the contact work, cumulative (second-order ledger, see
   /// dem_fem/diagnostics/energy.h): the contact law books its heat with v^{n-1/2}, the

@@ -133,6 +133,7 @@ EnergyLedger compute_ledger(const SimulationState& s) {
   if (s.support.size() > 0) {  // exactly the old sums without supports
     L.support_elastic = support_elastic_energy(s);
     if (s.ledger) L.contact_time_centring += support_centring(s);
+    L.work_walls += s.support.work;  // a lowered support is a moving boundary
   }
   L.removed_energy = s.staging.removed_energy;
   L.initial_kinetic = s.energy.initial_kinetic;

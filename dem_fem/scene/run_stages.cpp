@@ -103,15 +103,17 @@ std::vector<StageSummary> run_stages(Simulation& sim, const SceneDef& def, Obser
     s.staging.next_stage = static_cast<std::int64_t>(k);
     for (std::size_t a = 0; a < st.actions.size(); ++a) {
       const StageActionDef& act = st.actions[a];
+      const std::string where = "stage \"" + st.name + "\": /stages/" + std::to_string(k) + "/actions/" + std::to_string(a);
       if (act.kind == StageActionDef::Kind::set_friction) {
         set_friction(sim, *act.material, act.friction_coefficient);
-        continue;
+      } else if (act.kind == StageActionDef::Kind::lower_support) {
+        if (lower_supports(sim, act.region, act.material, act.speed_m_per_s, act.depth_m) == 0)
+          warn(sim, obs, where + " (lower_support) lowered nothing: no supported sphere's centre lies in its region");
+      } else {
+        const std::int64_t n = remove_particles(sim, act.region, act.material);
+        sum.removed_particles += n;
+        if (n == 0) warn(sim, obs, where + " (remove_particles) removed no particle: no sphere centre lies in its region");
       }
-      const std::int64_t n = remove_particles(sim, act.region, act.material);
-      sum.removed_particles += n;
-      if (n == 0)
-        warn(sim, obs, "stage \"" + st.name + "\": /stages/" + std::to_string(k) + "/actions/" + std::to_string(a) +
-                           " (remove_particles) removed no particle: no sphere centre lies in its region");
     }
     if (st.local_alpha) set_local_damping(sim, *st.local_alpha);
     if (st.sheet_local_alpha) set_sheet_damping(sim, st.sheet_local_alpha);

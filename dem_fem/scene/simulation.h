@@ -203,6 +203,14 @@ void scale_particle_sizes(Simulation& sim, double factor);
 /// as EnergyLedger::removed_energy, so the balance holds across the removal. SceneError
 /// for an unknown material. (The trapdoor: the subsoil over the cavity, fem-dem §3.8.)
 std::int64_t remove_particles(Simulation& sim, const RegionDef& region, const std::optional<std::string>& material = {});
+/// Lowers the elastic supports (sources[].elastic_support) of the spheres whose centre
+/// lies in `region` (of `material` only, if given): from the next step on their rest
+/// height moves down at `speed_m_per_s` until `depth_m` below where it is now (a trapdoor
+/// lowered at a controlled rate, the quasi-static alternative to remove_particles). The
+/// work the moving supports do is booked with the walls' work. Returns the number of
+/// supports set moving. SceneError for an unknown material or a speed or depth <= 0.
+std::int64_t lower_supports(Simulation& sim, const RegionDef& region, const std::optional<std::string>& material,
+                            double speed_m_per_s, double depth_m);
 /// Particle displacements are measured from the current positions from now on
 /// (ParticleView::x_ref; the particle VTU's displacement_m).
 void set_reference_positions(Simulation& sim);

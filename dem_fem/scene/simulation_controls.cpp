@@ -16,6 +16,7 @@
 #include "dem_fem/scene/stage_assembly.h"
 #include "dem_fem/integrate/time_step.h"
 #include "dem_fem/scene/simulation.h"
+#include "dem_fem/support/elastic_support.h"
 
 namespace voidspan::dem {
 
@@ -56,14 +57,21 @@ void set_reference_positions(Simulation& sim) {
   s.staging.z_ref = s.p.z;
 }
 
+namespace {
+
+/// The index of a material filter (-1: none); SceneError naming the call when unknown.
+std::int32_t material_filter(const SimulationState& s, const std::optional<std::string>& material, const char* what) {
+  if (!material) return -1;
+  for (std::size_t m = 0; m < s.def.materials.size(); ++m)
+    if (s.def.materials[m].name == *material) return static_cast<std::int32_t>(m);
+  throw SceneError(std::string(what) + ": unknown material \"" + *material + "\"");
+}
+
+}  // namespace
+
 std::int64_t remove_particles(Simulation& sim, const RegionDef& region, const std::optional<std::string>& material) {
   SimulationState& s = sim.state();
-  std::int32_t mat = -1;
-  if (material) {
-    for (std::size_t m = 0; m < s.def.materials.size(); ++m)
-      if (s.def.materials[m].name == *material) mat = static_cast<std::int32_t>(m);
-    if (mat < 0) throw SceneError("remove_particles: unknown material \"" + *material + "\"");
-  }
+  const std::int32_t mat = material_filter(s, material, "remove_particles");
   std::vector<std::size_t> gone;
   for (std::size_t i = 0; i < s.p.size(); ++i)
     if ((mat < 0 || s.p.material[i] == mat) && region.contains(s.p.x[i], s.p.y[i], s.p.z[i])) gone.push_back(i);
@@ -76,6 +84,16 @@ std::int64_t remove_particles(Simulation& sim, const RegionDef& region, const st
   const double r1 = compute_ledger(s).residual();
   s.staging.removed_energy += r1 - r0;
   return static_cast<std::int64_t>(before_count - s.p.size());
+}
+
+std::int64_t lower_supports(Simulation& sim, const RegionDef& region, const std::optional<std::string>& material,
+                            double speed_m_per_s, double depth_m) {
+  SimulationState& s = sim.state();
+  const std::int32_t mat = material_filter(s, material, "lower_supports");
+  if (!(speed_m_per_s > 0.0 && std::isfinite(speed_m_per_s)))
+    throw SceneError("lower_supports: speed_m_per_s must be finite and > 0");
+  if (!(depth_m > 0.0 && std::isfinite(depth_m))) throw SceneError("lower_supports: depth_m must be finite and > 0");
+  return lower_supports(s, region, mat, speed_m_per_s, depth_m);
 }
 
 void set_local_damping(Simulation& sim, double alpha) {

@@ -11,6 +11,12 @@
 // + k dt/2 d^N u^{N+1/2} - (the same at the start), d = z - z_0: per step
 // +k dt^2/2 (u^{n-1/2})^2, and -k dt/2 d^N u^{N+1/2} while the ledger is read
 // (support_pending_centring), its start value banked at build.
+//
+// Lowered supports (stage action lower_support): z_0 = c^n moves down by rate * dt per
+// step, before the step's force, until its floor. Two more terms keep the ledger exact:
+// the work of the anchor, the energy above taken at c^n minus at c^{n-1} with the
+// positions of the step before (added to the walls' work), and in the sum by parts
+// d^n - d^{n-1} = dt u^{n-1/2} - (c^n - c^{n-1}), booked as -k dt/2 (c^n - c^{n-1}) u^{n-1/2}.
 #pragma once
 
 #include <cstdint>
@@ -19,11 +25,17 @@
 namespace voidspan::dem {
 
 struct SimulationState;
+struct RegionDef;
 
 /// Fills the support store from the scene's sources: `source_of_sphere[i]` is the
 /// source index of sphere i (store order). Registers the inbox, the checkpoint section
 /// and the sphere remap when some sphere is supported. Build time.
 void build_elastic_support(SimulationState& s, const std::vector<std::int32_t>& source_of_sphere);
+/// From the next step on, lowers z_0 of the supports of the spheres whose centre lies in
+/// `region` (of material index `material`, if >= 0) at `speed` [m/s] until `depth` [m]
+/// below its current value. Returns the number of supports set moving.
+std::int64_t lower_supports(SimulationState& s, const RegionDef& region, std::int32_t material, double speed,
+                            double depth);
 /// Adds the support stage to the stage list (when the store is not empty).
 void add_support_stage(SimulationState& s);
 

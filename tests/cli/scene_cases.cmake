@@ -126,6 +126,7 @@ voidspan_bad_scene(bad_stage_duplicate_name simulate "/stages/1/name: duplicate 
 voidspan_bad_scene(bad_stage_unknown_action simulate "/stages/0/actions/0/kind: .*explode")
 voidspan_bad_scene(bad_stage_inverted_region simulate "/stages/0/actions/0/region/max_m/0: must be > 0 m")
 voidspan_bad_scene(bad_support_without_vertical_only simulate "/sources/0/elastic_support: needs spheres with \"mobility\": \"vertical_only\"")
+voidspan_bad_scene(bad_lower_support_without_supports simulate "/stages/0/actions/0/speed_m_per_s: must be a finite number > 0 m/s, got -0.1.*/stages/0/actions/0: .lower_support. needs spheres on an elastic support")
 voidspan_bad_scene(bad_start_stage_unknown simulate "/start_stage: .*\"trapdoor\"")
 voidspan_bad_scene(bad_stages_and_run simulate "/stages: and /run are both given")
 set(o ${VOIDSPAN_SCENE_OUT}/fail_rest_never_met)

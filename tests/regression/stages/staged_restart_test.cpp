@@ -144,5 +144,33 @@ TEST(StagedRun, APreparedEmbankmentTakesOtherParametersButNotAnotherMeshOrPartic
   EXPECT_TRUE(contains_all(refusal(fewer), {"another particle set"})) << "a checkpoint of another particle set";
 }
 
+TEST(StagedRun, ALoweringSupportRestartedMidwayIsBitwiseTheStraightRun) {
+  // The trapdoor lowered at 5 cm/s over two stages: the motion the first one starts goes
+  // on in the second (its speed and floor are checkpoint state, not a parameter).
+  Json j = shortened();
+  Json lower = j["stages"][1];
+  lower["name"] = "lower_a";
+  lower["actions"][0] = {{"kind", "lower_support"}, {"material", "subsoil"}, {"region", lower["actions"][0]["region"]},
+                         {"speed_m_per_s", 0.05}, {"depth_m", 0.01}};
+  lower["run"] = Json{{"steps", 300}};
+  const Json then = {{"name", "lower_b"}, {"run", {{"steps", 300}}}};
+  j["stages"] = Json::array({j["stages"][0], lower, then});
+  const fs::path dir = fs::temp_directory_path() / "voidspan_staged_lowering";
+  Simulation sim = build_simulation(scene_of(j, 1));
+  const double z0 = sim.state().support.z0[0];
+  run_stages_into(sim, scene_of(j, 1), dir);
+  const std::vector<double> straight = final_state(sim);
+  double lowest = 0;
+  for (double z : sim.state().support.z0) lowest = std::min(lowest, z - z0);
+  EXPECT_LT(lowest, -1e-5) << "some support moved down";
+  EXPECT_GT(lowest, -0.01) << "and has not arrived";
+  SceneDef again = scene_of(j, 1);
+  again.restart_from = (dir / "stage_lower_a.checkpoint").string();
+  again.start_stage = "lower_b";
+  Simulation resumed = build_simulation(again);
+  run_stages_into(resumed, again, dir / "resumed");
+  EXPECT_EQ(final_state(resumed), straight);
+}
+
 }  // namespace
 }  // namespace voidspan::dem

@@ -296,6 +296,42 @@ TEST(CompareConfig, TheSheetsOwnDampingOfOneStageDoesNotCarryIntoTheNext) {
   EXPECT_EQ(stages[2]["damping"]["sheet_local_alpha"], stages[2]["damping"]["local_alpha"]);
 }
 
+TEST(CompareConfig, ALoweredSupportAddsALoweringStageBeforeTheRemoval) {
+  Json doc = example("trapdoor_small_compare.json");
+  const CompareConfig at_once = derive(doc);
+  EXPECT_EQ(at_once.c.collapse_stage, "collapse");
+  EXPECT_TRUE(at_once.resolved["numerical"]["collapse"]["support_lowering"].is_null());
+  doc["numerical"]["collapse"]["support_lowering"] = Json{{"speed_m_per_s", 0.05}, {"depth_m", 0.02}};
+  const CompareConfig cfg = derive(doc);
+  const Json stages = cfg.scene_doc["stages"];
+  ASSERT_EQ(stages.size(), 4u);
+  EXPECT_EQ(cfg.c.collapse_stage, "lowering") << "the references are taken where the support starts to move";
+  EXPECT_EQ(cfg.c.stage_names, (std::vector<std::string>{"deposition", "equilibrium", "lowering", "collapse"}));
+  const Json& lowering = stages[2];
+  EXPECT_EQ(lowering["name"], "lowering");
+  EXPECT_EQ(lowering["reference_positions"], true);
+  EXPECT_DOUBLE_EQ(lowering["run"]["time_s"].get<double>(), 0.02 / 0.05);
+  EXPECT_EQ(lowering["actions"][0]["kind"], "lower_support");
+  EXPECT_EQ(lowering["damping"], stages[3]["damping"]) << "the collapse's damping";
+  // The removal reaches the lowered spheres: its box goes the depth further down.
+  const Json& removal = stages[3]["actions"][0]["region"];
+  EXPECT_NEAR(removal["min_m"][2].get<double>(), lowering["actions"][0]["region"]["min_m"][2].get<double>() - 0.02, 1e-12);
+  EXPECT_EQ(removal["max_m"], lowering["actions"][0]["region"]["max_m"]);
+  EXPECT_FALSE(stages[3].contains("reference_positions"));
+  EXPECT_TRUE(stages[3]["run"].contains("rest"));
+  // A prepared embankment of the support removed at once serves, and restarts at the lowering.
+  doc["numerical"]["prepared_from"] = prepared_dir(example("trapdoor_small_compare.json"), "before_lowering");
+  EXPECT_EQ(derive(doc).scene_doc["start_stage"], "lowering");
+}
+
+TEST(CompareConfig, ALoweringWithoutSpeedOrWithANegativeDepthIsNamed) {
+  Json doc = example("trapdoor_small_compare.json");
+  doc["numerical"]["collapse"]["support_lowering"] = Json{{"depth_m", -0.02}};
+  const std::string e = errors_of(doc);
+  EXPECT_NE(e.find("/numerical/collapse/support_lowering/speed_m_per_s"), std::string::npos) << e;
+  EXPECT_NE(e.find("/numerical/collapse/support_lowering/depth_m"), std::string::npos) << e;
+}
+
 TEST(CompareConfig, NullSheetSpeedLeavesTheSheetOutOfTheRestCriterion) {
   Json doc = example("trapdoor_small_compare.json");
   EXPECT_DOUBLE_EQ(derive(doc).scene_doc["stages"][2]["run"]["rest"]["max_sheet_speed_m_per_s"].get<double>(), 0.001);

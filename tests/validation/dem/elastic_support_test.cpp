@@ -1,7 +1,9 @@
 // Elastic supports (sources[].elastic_support, fem-dem §3.8): a sphere on its spring
 // settles at z_0 - m g / k_s and oscillates at sqrt(k_s / m); a bed on a supported grid
 // is carried by the springs (their forces sum to its weight); the energy ledger closes
-// with the support's energy and centring in it.
+// with the support's energy and centring in it. A lowered support (lower_supports, the
+// trapdoor moved down at a controlled rate) carries its sphere down with it, stops at
+// its depth, and does the work -m g D of a quasi-static descent, the ledger closed.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -95,6 +97,74 @@ TEST(ElasticSupport, ABedOnASupportedGridIsCarriedByTheSprings) {
   EXPECT_NEAR(support_force_sum(sim.state()), weight, 1e-6 * weight);
   // Measured 9.4e-4 (1590 steps of a damped drop onto the grid; the undamped spring alone: 6e-5).
   EXPECT_LT(sum.energies.relative_residual(), 2e-3) << "residual " << sum.energies.residual() << " J";
+}
+
+RegionDef everywhere() {
+  RegionDef r;
+  r.min = {-1, -1, -1};
+  r.max = {1, 1, 1};
+  return r;
+}
+
+TEST(LoweredSupport, ASphereFollowsItsSupportDownAndStopsAtTheDepth) {
+  Simulation sim = build_simulation(one_sphere(0.7));
+  RunDef settle;
+  settle.steps = 20000;
+  run(sim, settle);
+  const double z_rest = particles(sim).z[0], depth = 0.01, speed = 0.05;
+  ASSERT_EQ(lower_supports(sim, everywhere(), std::nullopt, speed, depth), 1);
+  RunDef half;
+  half.time_s = 0.5 * depth / speed;
+  run(sim, half);
+  // Moving: the sphere rides on its spring, 5 mm down, give or take the oscillation the
+  // start set off (amplitude v / w = 17 um; local damping, which opposes the velocity,
+  // not the motion relative to the support, does not damp it while both move down).
+  const double amplitude = speed / std::sqrt(kKs / kMass);
+  EXPECT_NEAR(z_rest - particles(sim).z[0], 0.5 * depth, amplitude);
+  RunDef rest;
+  rest.time_s = depth / speed;  // the second half, then as long again at rest
+  run(sim, rest);
+  EXPECT_NEAR(z_rest - particles(sim).z[0], depth, 1e-6 * depth) << "it stops at the depth, not below";
+  EXPECT_NEAR(support_force_sum(sim.state()), kMass * 9.81, 1e-6 * kMass * 9.81);
+  EXPECT_EQ(lower_supports(sim, RegionDef{RegionDef::Kind::box, {5, 5, 5}, {6, 6, 6}}, std::nullopt, speed, depth), 0)
+      << "a region without supported spheres lowers nothing";
+}
+
+TEST(LoweredSupport, ItsWorkIsTheLoweredWeightAndTheLedgerCloses) {
+  SceneDef d = one_sphere(0.7);
+  d.time_step.dt_s = 2.0 * std::numbers::pi * std::sqrt(kMass / kKs) / 400.0;
+  Simulation sim = build_simulation(d);
+  RunDef settle;
+  settle.steps = 20000;
+  run(sim, settle);
+  set_local_damping(sim, 0.0);  // undamped from here: the ledger has nothing to hide in
+  const EnergyLedger e0 = energies(sim);
+  const double depth = 0.02, speed = 0.1;
+  // The sphere ends within the oscillation's amplitude of D below: gravity's work too.
+  const double amplitude_share = 2.0 * speed / std::sqrt(kKs / kMass) / depth;
+  ASSERT_EQ(lower_supports(sim, everywhere(), std::nullopt, speed, depth), 1);
+  RunDef r;
+  r.time_s = 1.5 * depth / speed;
+  const EnergyLedger e = run(sim, r).energies;
+  // The supports take out the lowered weight's work less the energy of the oscillation
+  // the start and the stop set off (each of amplitude v / w: together at most 2 m v^2,
+  // 10 % here; measured 1.75e-3 J of 1.74e-2 J).
+  const double weight_work = kMass * 9.81 * depth, jerks = 2.0 * kMass * speed * speed;
+  const double left = e.work_walls - e0.work_walls + weight_work;
+  EXPECT_GT(left, 0.0);
+  EXPECT_LT(left, jerks);
+  EXPECT_NEAR(e.work_gravity - e0.work_gravity, weight_work, amplitude_share * weight_work);
+  // Without the anchor's terms the residual would be the whole lowered weight.
+  EXPECT_LT(std::abs(e.residual() - e0.residual()), 1e-4 * weight_work)
+      << "residual " << e.residual() - e0.residual() << " J of " << weight_work << " J";
+}
+
+TEST(LoweredSupport, TheRejectedSpeedsAndDepthsAreNamed) {
+  Simulation sim = build_simulation(one_sphere(0.7));
+  EXPECT_THROW(lower_supports(sim, everywhere(), std::nullopt, 0.0, 0.01), SceneError);
+  EXPECT_THROW(lower_supports(sim, everywhere(), std::nullopt, 0.1, -1.0), SceneError);
+  EXPECT_THROW(lower_supports(sim, everywhere(), std::nullopt, std::nan(""), 0.01), SceneError);
+  EXPECT_THROW(lower_supports(sim, everywhere(), std::string("clay"), 0.1, 0.01), SceneError);
 }
 
 }  // namespace
