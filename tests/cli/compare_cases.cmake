@@ -70,7 +70,7 @@ set(prepared_skip stages prepared_from fill_preparation)
 # numerical.prepared_from set to the golden run's checkpoint (or not, "straight") and the
 # cavity or the porosity replaced, written to the build tree as <name>.json.
 function(voidspan_compare_variant name prepared)
-  cmake_parse_arguments(V "" "LEFT;WIDTH;POROSITY" "" ${ARGN})
+  cmake_parse_arguments(V "" "LEFT;WIDTH;POROSITY;LOWERING_SPEED;LOWERING_DEPTH" "" ${ARGN})
   file(READ ${PROJECT_SOURCE_DIR}/data/examples/${stem}.json doc)
   if(prepared)
     string(JSON doc SET "${doc}" numerical prepared_from "\"${o}/simulation/stage_equilibrium.checkpoint\"")
@@ -81,6 +81,10 @@ function(voidspan_compare_variant name prepared)
   endif()
   if(V_POROSITY)
     string(JSON doc SET "${doc}" fill porosity ${V_POROSITY})
+  endif()
+  if(V_LOWERING_SPEED)
+    string(JSON doc SET "${doc}" numerical collapse support_lowering
+           "{\"speed_m_per_s\": ${V_LOWERING_SPEED}, \"depth_m\": ${V_LOWERING_DEPTH}}")
   endif()
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}.json "${doc}")
 endfunction()
@@ -116,6 +120,21 @@ voidspan_cli_test(compare_prepared_embankment_other_cavity EXIT 0 CLEAN ${sp}
                   EQUAL numerical/stages/0/name=collapse)
 set_tests_properties(compare_prepared_embankment_other_cavity PROPERTIES
                      DEPENDS "golden_${stem};compare_other_cavity_straight")
+
+# The trapdoor lowered at 0.1 m/s by 6 cm (numerical.collapse.support_lowering) on the
+# same prepared embankment: a lowering stage (the reference) then the removal, to rest.
+# Measured at 0.2 / 0.1 / 0.05 / 0.025 m/s: sag 26.6 / 23.9 / 24.7 / 24.3 mm against the
+# sudden removal's 30.0 mm (docs/compare.md "The lowered trapdoor"); the RANGE holds the
+# slow-lowering sag, below the sudden one.
+voidspan_compare_variant(lowered_${stem} TRUE LOWERING_SPEED 0.1 LOWERING_DEPTH 0.06)
+set(r ${VOIDSPAN_COMPARE_OUT}/lowered_${stem})
+voidspan_cli_test(compare_lowered_trapdoor EXIT 0 CLEAN ${r}
+                  ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/lowered_${stem}.json --out ${r} --json
+                  EQUAL numerical/stages/0/name=lowering numerical/stages/0/stop_reason=time
+                        numerical/stages/1/name=collapse numerical/stages/1/removed_particles=16
+                  RANGE numerical/sag_m=0.020:0.0285 numerical/support_lowering/speed_m_per_s=0.1:0.1 numerical/preparation_wall_time_s=0:0
+                  FILE_REGEX "${r}/report.md=lowered at 0.1 m/s by 0.06 m before it was removed")
+set_tests_properties(compare_lowered_trapdoor PROPERTIES DEPENDS golden_${stem})
 
 # What a prepared embankment fixes may not change: another porosity is another fill.
 voidspan_compare_variant(prepared_other_fill_${stem} TRUE POROSITY 0.36)
