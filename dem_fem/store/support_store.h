@@ -15,8 +15,8 @@ struct SupportStore {
   std::vector<std::uint32_t> sphere;  // ascending sphere index
   std::vector<double> z0;             // unloaded height [m]
   std::vector<double> k;              // k_s = E A / H [N/m]
-  std::vector<double> rate;           // lowering speed of z_0 [m/s], 0 = fixed (empty: none lowers)
-  std::vector<double> floor;          // the z_0 the lowering stops at [m]
+  std::vector<double> rate;           // lowering speed of z_0 [m/s], 0 = never lowered (empty: none)
+  std::vector<double> floor;          // the z_0 the lowering stops at (and stays at) [m]
   /// Work of the lowered supports on the spheres, cumulative [J] (the ledger's input,
   /// with the walls' work; negative: a trapdoor going down takes energy out).
   double work = 0.0;

@@ -21,11 +21,10 @@ void lower_anchors(SimulationState& s) {
   const ParticleStore& p = s.p;
   double work = 0.0, centring = 0.0;
   for (std::size_t k = 0; k < sup.size(); ++k) {
-    if (sup.rate[k] == 0.0) continue;
+    if (sup.rate[k] == 0.0 || sup.z0[k] <= sup.floor[k]) continue;  // not lowered, or arrived
     const std::uint32_t i = sup.sphere[k];
     const double c0 = sup.z0[k], c1 = std::max(sup.floor[k], c0 - sup.rate[k] * s.dt);
     sup.z0[k] = c1;
-    if (c1 == sup.floor[k]) sup.rate[k] = 0.0;  // arrived: fixed from here on
     const double z = p.z[i], zp = z - s.dt * p.vz[i], dc = c1 - c0;
     // U = k/4 ((z^n - c)^2 + (z^{n-1} - c)^2), taken at c1 minus at c0
     work += 0.5 * sup.k[k] * dc * (dc + 2.0 * c0 - z - zp);
@@ -133,6 +132,21 @@ std::int64_t lower_supports(SimulationState& s, const RegionDef& region, std::in
     ++n;
   }
   return n;
+}
+
+LoweredLoad lowered_support_load(const SimulationState& s) {
+  const SupportStore& sup = s.support;
+  LoweredLoad l;
+  if (!sup.lowering()) return l;
+  const double g = -s.def.gravity_m_per_s2[2];
+  for (std::size_t k = 0; k < sup.size(); ++k) {
+    if (sup.rate[k] == 0.0) continue;
+    const std::uint32_t i = sup.sphere[k];
+    const double weight = s.p.inv_mass[i] > 0 ? g / s.p.inv_mass[i] : 0.0;
+    l.weight_N += weight;
+    l.extra_N += std::max(0.0, sup.k[k] * (sup.z0[k] - s.p.z[i]) - weight);
+  }
+  return l;
 }
 
 void add_support_stage(SimulationState& s) {

@@ -135,6 +135,14 @@ voidspan_cli_test(compare_lowered_trapdoor EXIT 0 CLEAN ${r}
                   RANGE numerical/sag_m=0.020:0.0285 numerical/support_lowering/speed_m_per_s=0.1:0.1 numerical/preparation_wall_time_s=0:0
                   FILE_REGEX "${r}/report.md=lowered at 0.1 m/s by 0.06 m before it was removed")
 set_tests_properties(compare_lowered_trapdoor PROPERTIES DEPENDS golden_${stem})
+# Lowered by 1 cm only, less than the sag: the sheet still rests on the supports when
+# they go, and the run says so.
+voidspan_compare_variant(shallow_lowered_${stem} TRUE LOWERING_SPEED 0.1 LOWERING_DEPTH 0.01)
+set(r ${VOIDSPAN_COMPARE_OUT}/shallow_lowered_${stem})
+voidspan_cli_test(compare_lowered_trapdoor_too_shallow EXIT 0 CLEAN ${r}
+                  ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/shallow_lowered_${stem}.json --out ${r}
+                  ERR "removed lowered supports that still carried [0-9.e+]+ N besides their spheres' weight.*lower them deeper than the sag")
+set_tests_properties(compare_lowered_trapdoor_too_shallow PROPERTIES DEPENDS golden_${stem})
 
 # What a prepared embankment fixes may not change: another porosity is another fill.
 voidspan_compare_variant(prepared_other_fill_${stem} TRUE POROSITY 0.36)
