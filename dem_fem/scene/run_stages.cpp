@@ -9,7 +9,6 @@
 #include "dem_fem/diagnostics/energy.h"
 #include "dem_fem/scene/simulation.h"
 #include "dem_fem/scene/stage_assembly.h"
-#include "dem_fem/support/elastic_support.h"
 
 namespace voidspan::dem {
 
@@ -118,18 +117,19 @@ std::vector<StageSummary> run_stages(Simulation& sim, const SceneDef& def, Obser
         if (lower_supports(sim, act.region, act.material, act.speed_m_per_s, act.depth_m) == 0)
           warn(sim, obs, where + " (lower_support) lowered nothing: no supported sphere's centre lies in its region");
       } else {
-        const LoweredLoad before = lowered_support_load(s);
+        const LoweredSupportContact before = lowered_support_contact(sim);
         const std::int64_t n = remove_particles(sim, act.region, act.material);
         sum.removed_particles += n;
         if (n == 0) warn(sim, obs, where + " (remove_particles) removed no particle: no sphere centre lies in its region");
-        // Lowered supports removed while something still rests on them: for that load the
-        // removal is as sudden as without the lowering.
-        const LoweredLoad after = lowered_support_load(s);
-        const double extra = before.extra_N - after.extra_N, weight = before.weight_N - after.weight_N;
-        if (extra > weight && weight > 0)
-          warn(sim, obs, where + " (remove_particles) removed lowered supports that still carried " + newtons(extra) +
-                             " besides their spheres' weight (" + newtons(weight) +
-                             "): what rests on them falls at once; lower them deeper than the sag");
+        // Lowered supports removed while the sheet or the fill still rests on them: for
+        // that load the removal is as sudden as without the lowering.
+        const LoweredSupportContact after = lowered_support_contact(sim);
+        const double pressed = before.sheet_force_N - after.sheet_force_N;
+        const std::int64_t touching = before.particle_contacts - after.particle_contacts;
+        if (before.spheres > after.spheres && (pressed > 0 || touching > 0))
+          warn(sim, obs, where + " (remove_particles) removed lowered supports that the sheet still pressed with " +
+                             newtons(pressed) + " and " + std::to_string(touching) +
+                             " particles touched: what rests on them falls at once; lower them deeper than the sag");
       }
     }
     if (st.local_alpha) set_local_damping(sim, *st.local_alpha);

@@ -211,6 +211,15 @@ std::int64_t remove_particles(Simulation& sim, const RegionDef& region, const st
 /// supports set moving. SceneError for an unknown material or a speed or depth <= 0.
 std::int64_t lower_supports(Simulation& sim, const RegionDef& region, const std::optional<std::string>& material,
                             double speed_m_per_s, double depth_m);
+/// What still rests on the lowered supports' spheres (those a lower_supports set moving):
+/// the sheets' push on them [N] and their touching contacts with bodies not on a support.
+/// Contacts, not spring forces: the springs also carry the spheres' own oscillation.
+struct LoweredSupportContact {
+  double sheet_force_N = 0.0;
+  std::int64_t particle_contacts = 0;
+  std::int64_t spheres = 0;  ///< lowered spheres
+};
+LoweredSupportContact lowered_support_contact(const Simulation& sim);
 /// Particle displacements are measured from the current positions from now on
 /// (ParticleView::x_ref; the particle VTU's displacement_m).
 void set_reference_positions(Simulation& sim);

@@ -96,6 +96,30 @@ std::int64_t lower_supports(Simulation& sim, const RegionDef& region, const std:
   return lower_supports(s, region, mat, speed_m_per_s, depth_m);
 }
 
+LoweredSupportContact lowered_support_contact(const Simulation& sim) {
+  const SimulationState& s = sim.state();
+  const SupportStore& sup = s.support;
+  LoweredSupportContact c;
+  if (!sup.lowering()) return c;
+  std::vector<std::uint8_t> lowered(s.p.size(), 0), supported(s.p.size(), 0);
+  for (std::size_t k = 0; k < sup.size(); ++k) {
+    supported[sup.sphere[k]] = 1;
+    lowered[sup.sphere[k]] = sup.rate[k] > 0.0;
+    c.spheres += sup.rate[k] > 0.0;
+  }
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    if (s.pairs.state[k] == 0) continue;
+    const std::uint32_t i = s.pairs.i[k], j = s.pairs.j[k];
+    c.particle_contacts += (lowered[i] && !supported[j]) || (lowered[j] && !supported[i]);
+  }
+  if (s.sheets) {
+    const SheetContactStore& sl = s.sheets->slots;
+    for (std::size_t k = 0; k < sl.sphere.size(); ++k)
+      if (sl.un[k] > 0.0 && lowered[sl.sphere[k]]) c.sheet_force_N += std::max(0.0, -sl.fz[k]);
+  }
+  return c;
+}
+
 void set_local_damping(Simulation& sim, double alpha) {
   SimulationState& s = sim.state();
   if (!(alpha >= 0.0 && alpha < 1.0)) throw SceneError("set_local_damping: local_alpha must be in [0, 1)");

@@ -134,21 +134,6 @@ std::int64_t lower_supports(SimulationState& s, const RegionDef& region, std::in
   return n;
 }
 
-LoweredLoad lowered_support_load(const SimulationState& s) {
-  const SupportStore& sup = s.support;
-  LoweredLoad l;
-  if (!sup.lowering()) return l;
-  const double g = -s.def.gravity_m_per_s2[2];
-  for (std::size_t k = 0; k < sup.size(); ++k) {
-    if (sup.rate[k] == 0.0) continue;
-    const std::uint32_t i = sup.sphere[k];
-    const double weight = s.p.inv_mass[i] > 0 ? g / s.p.inv_mass[i] : 0.0;
-    l.weight_N += weight;
-    l.extra_N += std::max(0.0, sup.k[k] * (sup.z0[k] - s.p.z[i]) - weight);
-  }
-  return l;
-}
-
 void add_support_stage(SimulationState& s) {
   for (const ParticleSourceDef& d : s.def.sources)
     if (d.elastic_support) {

@@ -36,12 +36,6 @@ void build_elastic_support(SimulationState& s, const std::vector<std::int32_t>& 
 /// below its current value. Returns the number of supports set moving.
 std::int64_t lower_supports(SimulationState& s, const RegionDef& region, std::int32_t material, double speed,
                             double depth);
-/// What the lowered supports (those a lower_support set moving, arrived or not) carry:
-/// their spheres' weight, and the spring force beyond it (what rests on them) [N].
-struct LoweredLoad {
-  double weight_N = 0.0, extra_N = 0.0;
-};
-LoweredLoad lowered_support_load(const SimulationState& s);
 /// Adds the support stage to the stage list (when the store is not empty).
 void add_support_stage(SimulationState& s);
 

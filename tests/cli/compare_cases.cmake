@@ -141,7 +141,7 @@ voidspan_compare_variant(shallow_lowered_${stem} TRUE LOWERING_SPEED 0.1 LOWERIN
 set(r ${VOIDSPAN_COMPARE_OUT}/shallow_lowered_${stem})
 voidspan_cli_test(compare_lowered_trapdoor_too_shallow EXIT 0 CLEAN ${r}
                   ARGS compare ${CMAKE_CURRENT_BINARY_DIR}/shallow_lowered_${stem}.json --out ${r}
-                  ERR "removed lowered supports that still carried [0-9.e+]+ N besides their spheres' weight.*lower them deeper than the sag")
+                  ERR "removed lowered supports that the sheet still pressed with [0-9.e+]+ N and [0-9]+ particles touched.*lower them deeper than the sag")
 set_tests_properties(compare_lowered_trapdoor_too_shallow PROPERTIES DEPENDS golden_${stem})
 
 # What a prepared embankment fixes may not change: another porosity is another fill.
